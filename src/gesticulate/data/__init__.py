@@ -1,0 +1,1 @@
+"""Corpora in the official layout: reading, writing, checking, normalisation, training windows."""

@@ -1,0 +1,40 @@
+"""The face parameters: the 52 ARKit blendshape coefficients, each in [0, 1].
+
+ARKit names make a face track usable in Unity, Unreal Live Link and Blender shape keys as it is.
+The order below is the order of the face vector the models learn (`FACE_DIM` numbers per frame).
+"""
+
+from __future__ import annotations
+
+ARKIT_BLENDSHAPES: tuple[str, ...] = (
+    # eyes
+    "eyeBlinkLeft", "eyeLookDownLeft", "eyeLookInLeft", "eyeLookOutLeft", "eyeLookUpLeft",
+    "eyeSquintLeft", "eyeWideLeft",
+    "eyeBlinkRight", "eyeLookDownRight", "eyeLookInRight", "eyeLookOutRight", "eyeLookUpRight",
+    "eyeSquintRight", "eyeWideRight",
+    # jaw
+    "jawForward", "jawLeft", "jawRight", "jawOpen",
+    # mouth
+    "mouthClose", "mouthFunnel", "mouthPucker", "mouthLeft", "mouthRight",
+    "mouthSmileLeft", "mouthSmileRight", "mouthFrownLeft", "mouthFrownRight",
+    "mouthDimpleLeft", "mouthDimpleRight", "mouthStretchLeft", "mouthStretchRight",
+    "mouthRollLower", "mouthRollUpper", "mouthShrugLower", "mouthShrugUpper",
+    "mouthPressLeft", "mouthPressRight", "mouthLowerDownLeft", "mouthLowerDownRight",
+    "mouthUpperUpLeft", "mouthUpperUpRight",
+    # brows
+    "browDownLeft", "browDownRight", "browInnerUp", "browOuterUpLeft", "browOuterUpRight",
+    # cheeks, nose, tongue
+    "cheekPuff", "cheekSquintLeft", "cheekSquintRight", "noseSneerLeft", "noseSneerRight",
+    "tongueOut",
+)
+FACE_DIM = len(ARKIT_BLENDSHAPES)
+# "Left"/"Right" are the avatar's own left and right, as in ARKit.
+
+
+def blendshape_index(name: str) -> int:
+    """Index of an ARKit blendshape in the face vector."""
+    try:
+        return ARKIT_BLENDSHAPES.index(name)
+    except ValueError:
+        raise KeyError(f"unknown blendshape {name!r}; the face vector holds the 52 ARKit names: "
+                       f"{', '.join(ARKIT_BLENDSHAPES)}") from None
