@@ -28,6 +28,7 @@ SAMPLES_PER_FRAME = SAMPLE_RATE // FPS  # 1600
 CHANNELS = 2
 SCENE_RE = re.compile(r"^(scene\d+)_audio\.wav$")
 N_TEST, N_VAL = 4, 2
+MIN_SCENES = N_TEST + N_VAL + 1  # the official split needs one train scene at least
 
 
 class CorpusError(ValueError):
@@ -72,8 +73,8 @@ def scene_names(directory: str | Path) -> list[str]:
 def split_scenes(names: list[str]) -> dict[str, list[str]]:
     """Official split on the sorted usable scenes: last 4 test, 2 before them val, the rest train."""
     n = len(names)
-    if n < N_TEST + N_VAL + 1:
-        raise CorpusError(f"a corpus needs at least {N_TEST + N_VAL + 1} scenes for the official split, found {n}")
+    if n < MIN_SCENES:
+        raise CorpusError(f"a corpus needs at least {MIN_SCENES} scenes for the official split, found {n}")
     return {
         "train": names[: n - N_TEST - N_VAL],
         "val": names[n - N_TEST - N_VAL : n - N_TEST],

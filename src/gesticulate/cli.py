@@ -1,0 +1,122 @@
+"""The `gesticulate` command: a thin layer over the library."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import typer
+from rich.console import Console
+from rich.table import Table
+
+from gesticulate.progress import progress_bar
+
+app = typer.Typer(help="Audio of a two-person conversation -> face, body and hand motion.", no_args_is_help=True,
+                  pretty_exceptions_enable=False)
+data_app = typer.Typer(help="Corpora in the official layout.", no_args_is_help=True)
+app.add_typer(data_app, name="data")
+console = Console()
+
+
+def fail(message: str) -> None:
+    console.print(f"[bold red]error:[/] {message}")
+    raise typer.Exit(2)
+
+
+@app.command()
+def synth(
+    out: Path = typer.Option(..., help="Corpus directory to write."),
+    scenes: int = typer.Option(8, min=1, help="Number of conversations (scenes); the official split needs 7 or more."),
+    minutes: float = typer.Option(1.0, min=0.05, help="Length of each scene in minutes."),
+    seed: int = typer.Option(0, help="Random seed: the same seed writes the same corpus."),
+    takes: int = typer.Option(1, min=1, help="Motion takes of the same audio written for every test scene."),
+) -> None:
+    """Write a synthetic two-person conversation corpus (speech synthesis + ground-truth motion)."""
+    from gesticulate.synth import synthesize_corpus
+
+    with progress_bar("synthesising scenes") as update:
+        names = synthesize_corpus(out, scenes=scenes, minutes=minutes, seed=seed, takes=takes, progress=update)
+    console.print(f"wrote {len(names)} scenes to {out}")
+
+
+@data_app.command("check")
+def data_check(directory: Path = typer.Argument(..., help="Corpus directory.")) -> None:
+    """Validate a corpus and list every problem with its file."""
+    from gesticulate.data.check import check_corpus
+    from gesticulate.data.corpus import Corpus
+
+    problems = check_corpus(directory)
+    if problems:
+        for p in problems:
+            console.print(f"[red]problem[/] {p}", highlight=False)
+        console.print(f"[bold red]{len(problems)} problem(s)[/]")
+        raise typer.Exit(1)
+    summary = Corpus(directory, validate=False).describe()
+    table = Table(title=f"{directory}: no problem", show_header=False)
+    for k, v in summary.items():
+        table.add_row(k, f"{v:.2f}" if isinstance(v, float) else str(v))
+    console.print(table)
+
+
+@app.command()
+def render(
+    corpus: Path = typer.Argument(..., help="Corpus directory."),
+    scene: str = typer.Option(None, help="Scene name (default: the first test scene)."),
+    out: Path = typer.Option(Path("out/render.mp4"), help="MP4 file to write."),
+    seconds: float = typer.Option(None, min=0.1, help="Render only the first SECONDS."),
+    dyadic: bool = typer.Option(False, help="Also draw the partner, facing the self."),
+    takes: bool = typer.Option(False, help="Render every ground-truth take of the scene side by side."),
+    size: int = typer.Option(512, min=64, help="Frame size in pixels."),
+) -> None:
+    """Render the ground-truth motion of a corpus scene to an MP4 with its audio."""
+    from gesticulate.data.corpus import Corpus
+    from gesticulate.data.layout import CorpusError
+
+    try:
+        c = Corpus(corpus)
+    except CorpusError as err:
+        fail(str(err))
+    if c.rig is None or not c.rig.is_mannequin:
+        fail(f"{corpus}: its motion is not for our avatar (rig {c.rig.name if c.rig else 'unknown'}); nothing to render")
+    name = scene or c.default_scene
+    if name not in c.names:
+        fail(f"{corpus}: no scene {name!r}; scenes are {', '.join(c.names)}")
+    stop = c.frames(name) if seconds is None else min(c.frames(name), int(round(seconds * c.fps)))
+    audio = c.audio(name, 0, stop)
+    from gesticulate.render import render_takes, render_video
+
+    with progress_bar(f"rendering {name}") as update:
+        if takes:
+            clips = [(b[:stop], f[:stop]) for b, f in c.takes(name)]
+            render_takes(out, clips, audio, size=size, progress=update)
+        else:
+            partner = _partner_motion(c, name, stop) if dyadic else None
+            render_video(out, np.asarray(c.body(name)[:stop]), np.asarray(c.face(name)[:stop]), audio,
+                         partner=partner, size=size, progress=update)
+    console.print(f"wrote {out}")
+
+
+def _partner_motion(c, name: str, stop: int):
+    """The partner's motion where the corpus has it (synthetic corpora write it), else a still rest pose."""
+    from gesticulate.synth import partner_motion
+
+    return partner_motion(c.directory, name, stop)
+
+
+@app.command()
+def demo(
+    out: Path = typer.Option(Path("out/demo"), help="Directory for the corpus and the video."),
+    seconds: float = typer.Option(20.0, min=5.0, help="Length of the demo conversation."),
+    seed: int = typer.Option(0, help="Random seed."),
+) -> None:
+    """The main job: synthesise a short two-person conversation and render the self's motion with sound."""
+    from gesticulate.synth import synthesize_conversation
+
+    scene_dir = out / "conversation"
+    with progress_bar("synthesising the conversation") as update:
+        name = synthesize_conversation(scene_dir, seconds=seconds, seed=seed, progress=update)
+    render(scene_dir, scene=name, out=out / "demo.mp4", seconds=None, dyadic=True, takes=False, size=512)
+
+
+if __name__ == "__main__":
+    app()

@@ -1,0 +1,37 @@
+"""Small corpora the tests make themselves."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from gesticulate.data.layout import SAMPLES_PER_FRAME, write_scene
+
+
+def make_corpus(directory: Path, body_dim: int, face_dim: int, scenes: int = 8, frames: int = 700,
+                seed: int = 0) -> Path:
+    """Random motion and noise audio in the official layout (no rig.json), one missing-face run a scene."""
+    rng = np.random.default_rng(seed)
+    for i in range(scenes):
+        t = frames + 30 * i
+        audio = (0.05 * rng.standard_normal((t * SAMPLES_PER_FRAME, 2))).astype(np.float32)
+        write_scene(directory, f"scene{i + 1:02d}", audio,
+                    rng.standard_normal((t, body_dim)).astype(np.float32),
+                    rng.standard_normal((t, face_dim)).astype(np.float32),
+                    np.arange(10, 20))
+    return directory
+
+
+@pytest.fixture
+def official_corpus(tmp_path: Path) -> Path:
+    """An official-layout corpus: 104-d body, 256-d face codes, a pickled data_stats.pth of arrays."""
+    d = make_corpus(tmp_path / "official", 104, 256)
+    torch.save({
+        "pose_mean": np.zeros(104), "pose_std": np.ones(104), "code_mean": np.zeros(256),
+        "code_std": np.ones(256), "audio_mean": np.zeros(2, np.float32),
+        "audio_std_flat": np.full(1, 0.05, np.float32), "pose_std_flat": np.ones(1),
+    }, d / "data_stats.pth")
+    return d
