@@ -1,0 +1,1 @@
+"""Evaluation: the paper's metrics, baselines and the report."""

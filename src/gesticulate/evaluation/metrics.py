@@ -1,0 +1,89 @@
+"""The paper's Table 1 metrics (section 5.1; defined as in the official eval script) on raw motion.
+
+Motion sets are arrays (S, N, T, D): S samples generated from the same audio, N clips, T frames,
+D dims, in de-normalised space. Ground truth is (N, T, D) or (S', N, T, D) for several takes.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy import linalg
+
+DIV_G_PAIRS = 10_000
+
+
+def as_samples(x: np.ndarray) -> np.ndarray:
+    """(N, T, D) -> (1, N, T, D); (S, N, T, D) unchanged."""
+    x = np.asarray(x, dtype=np.float64)
+    if x.ndim == 3:
+        return x[None]
+    if x.ndim != 4:
+        raise ValueError(f"motion sets are (samples, clips, frames, dims) or (clips, frames, dims), got {x.shape}")
+    return x
+
+
+def static_features(x: np.ndarray) -> np.ndarray:
+    """Every frame's pose/expression as one row."""
+    x = as_samples(x)
+    return x.reshape(-1, x.shape[-1])
+
+
+def kinetic_features(x: np.ndarray) -> np.ndarray:
+    """Every frame's velocity x[t+1] - x[t] as one row."""
+    x = as_samples(x)
+    return np.diff(x, axis=2).reshape(-1, x.shape[-1])
+
+
+def frechet_distance(a: np.ndarray, b: np.ndarray) -> float:
+    """Frechet distance between Gaussians fitted to two sets of rows (n, D)."""
+    mu1, mu2 = a.mean(0), b.mean(0)
+    s1, s2 = np.atleast_2d(np.cov(a, rowvar=False)), np.atleast_2d(np.cov(b, rowvar=False))
+    covmean = linalg.sqrtm(s1 @ s2)
+    if not np.isfinite(covmean).all():
+        eps = np.eye(len(s1)) * 1e-6
+        covmean = linalg.sqrtm((s1 + eps) @ (s2 + eps))
+    if np.iscomplexobj(covmean):
+        if not np.allclose(np.diagonal(covmean).imag, 0, atol=1e-3):
+            raise ValueError(f"imaginary component {np.abs(covmean.imag).max():.3g} in the Frechet distance")
+        covmean = covmean.real
+    return float(np.sum((mu1 - mu2) ** 2) + np.trace(s1) + np.trace(s2) - 2 * np.trace(covmean))
+
+
+def fd_g(gt: np.ndarray, pred: np.ndarray) -> float:
+    """FD of static poses/expressions."""
+    return frechet_distance(static_features(gt), static_features(pred))
+
+
+def fd_k(gt: np.ndarray, pred: np.ndarray) -> float:
+    """FD of velocities."""
+    return frechet_distance(kinetic_features(gt), kinetic_features(pred))
+
+
+def div_g(x: np.ndarray, pairs: int = DIV_G_PAIRS, seed: int = 0) -> float:
+    """Mean L2 distance between random pairs of static rows (two draws without replacement)."""
+    rows = static_features(x)
+    n = min(pairs, len(rows))
+    rng = np.random.default_rng(seed)
+    i, j = rng.choice(len(rows), n, replace=False), rng.choice(len(rows), n, replace=False)
+    return float(np.linalg.norm(rows[i] - rows[j], axis=-1).mean())
+
+
+def div_k(x: np.ndarray) -> float:
+    """Variance over time of every (sample, clip, dim) sequence, averaged: the amount of motion."""
+    return float(as_samples(x).var(axis=2).mean())
+
+
+def div_sample(x: np.ndarray) -> float:
+    """Variance across samples of the same audio at every (clip, frame, dim), averaged."""
+    x = as_samples(x)
+    if len(x) < 2:
+        raise ValueError("Div_sample needs at least two samples of the same audio")
+    return float(x.var(axis=0).mean())
+
+
+def table1(gt: np.ndarray, pred: np.ndarray, seed: int = 0) -> dict[str, float]:
+    """All Table 1 columns for one method; Div_sample only when pred holds several samples."""
+    pred = as_samples(pred)
+    row = {"FD_g": fd_g(gt, pred), "FD_k": fd_k(gt, pred), "Div_g": div_g(pred, seed=seed), "Div_k": div_k(pred)}
+    row["Div_sample"] = div_sample(pred) if len(pred) > 1 else float("nan")
+    return row

@@ -1,0 +1,64 @@
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from gesticulate.evaluation import metrics
+from gesticulate.evaluation.lip_metrics import lip_errors
+
+rng = np.random.default_rng(0)
+
+
+def test_identical_sets_have_zero_fd() -> None:
+    x = rng.standard_normal((3, 4, 200, 5))
+    assert metrics.fd_g(x, x) == pytest.approx(0.0, abs=1e-8)
+    assert metrics.fd_k(x, x) == pytest.approx(0.0, abs=1e-8)
+
+
+def test_fd_matches_closed_form_for_gaussians() -> None:
+    # N(0, I) vs N(mu, s^2 I): FD = |mu|^2 + D (1 - s)^2
+    d, mu, s = 4, np.array([1.0, -2.0, 0.5, 0.0]), 2.0
+    a = rng.standard_normal((1, 1, 200_000, d))
+    b = mu + s * rng.standard_normal((1, 1, 200_000, d))
+    assert metrics.fd_g(a, b) == pytest.approx(np.sum(mu**2) + d * (1 - s) ** 2, rel=0.02)
+
+
+def test_fd_k_sees_speed_not_position() -> None:
+    t = np.arange(300)[:, None]
+    slow, fast = np.sin(t / 20.0)[None], np.sin(t / 5.0)[None]
+    assert metrics.fd_g(slow, fast) < 0.01
+    assert metrics.fd_k(slow, fast) > 10 * metrics.fd_k(slow, slow + 1.0) + 1e-3
+
+
+def test_div_g_closed_form() -> None:
+    # two independent N(0, I) rows in D dims: E|x - y| = 2 Gamma((D+1)/2) / Gamma(D/2) for |N(0, 2I)|
+    from math import gamma, sqrt
+
+    d = 3
+    x = rng.standard_normal((1, 20, 1000, d))
+    expected = sqrt(2) * sqrt(2) * gamma((d + 1) / 2) / gamma(d / 2)
+    assert metrics.div_g(x) == pytest.approx(expected, rel=0.03)
+    assert metrics.div_g(np.ones((1, 2, 6000, d))) == 0.0
+
+
+def test_div_k_and_div_sample() -> None:
+    still = np.ones((5, 3, 100, 4))
+    assert metrics.div_k(still) == 0.0 and metrics.div_sample(still) == 0.0
+    x = rng.normal(0, 3.0, (2000, 2, 50, 2))
+    assert metrics.div_sample(x) == pytest.approx(9.0, rel=0.05)
+    assert metrics.div_k(x) == pytest.approx(9.0 * 49 / 50, rel=0.05)  # per-sequence population variance
+    with pytest.raises(ValueError, match="at least two samples"):
+        metrics.div_sample(x[:1])
+    row = metrics.table1(x[:, :1], x[:5])
+    assert set(row) == {"FD_g", "FD_k", "Div_g", "Div_k", "Div_sample"}
+
+
+def test_lip_errors_known_answer() -> None:
+    # keypoints: 0 upper, 1 lower, 2 left corner, 3 right corner
+    gt = np.zeros((10, 4, 3)); gt[:, 1, 1] = -0.010; gt[:, 2, 0] = 0.025; gt[:, 3, 0] = -0.025
+    pred = gt.copy(); pred[:, 1, 1] = -0.013  # mouth 3 mm more open
+    err = lip_errors(gt, pred, upper=0, lower=1, left=2, right=3)
+    assert err["vertical"] == pytest.approx(9.0)  # (3 mm)^2
+    assert err["horizontal"] == pytest.approx(0.0)
+    assert err["mesh_l2"] == pytest.approx(9.0 / 4)
+    assert lip_errors(gt, gt, upper=0, lower=1, left=2, right=3) == {"horizontal": 0.0, "vertical": 0.0, "mesh_l2": 0.0}
