@@ -1,0 +1,127 @@
+"""Body motion model J (paper §3.2, Fig. 4c): the face network plus a cross-attention to guide poses.
+
+Guide poses P are body poses at 1 fps (frames 0, 30, 60, ...): ground truth at training, the
+guide transformer's samples decoded by the RVQ-VAE at inference. They are a separate key
+sequence whose rotary positions are their frame indices, so frame t "knows" how far it is
+from each guide pose; any number of them works (the official code caps them at 20).
+Training loss = masked x0 MSE + lambda_vel (2.0) x velocity MSE.
+"""
+
+from __future__ import annotations
+
+import torch
+from torch import Tensor, nn
+
+from gesticulate.models.audio_encoder import build_audio_encoder
+from gesticulate.models.config import BodyDiffusionConfig
+from gesticulate.models.diffusion import NoiseSchedule, sample
+from gesticulate.models.film_transformer import Conditioning, FiLMTransformer
+from gesticulate.models.guidance import guided_denoiser
+from gesticulate.models.losses import masked_mse, velocity_loss
+
+
+def num_guide_poses(num_frames: int, stride: int = 30) -> int:
+    return -(-num_frames // stride)
+
+
+def guide_positions(num_guide: int, stride: int = 30, device: torch.device | str | None = None) -> Tensor:
+    """Frame index of each guide pose: 0, stride, 2 * stride, ..."""
+    return torch.arange(num_guide, device=device) * stride
+
+
+def extract_guide_poses(motion: Tensor, stride: int = 30, mask: Tensor | None = None) -> tuple[Tensor, Tensor | None]:
+    """motion (B, T, C) -> guide poses (B, ceil(T / stride), C) and their validity (B, K) from `mask`."""
+    poses = motion[:, ::stride]
+    return poses, (None if mask is None else mask[:, ::stride])
+
+
+def _rand(n: int, device: torch.device, generator: torch.Generator | None) -> Tensor:
+    gen_device = generator.device if generator is not None else device
+    return torch.rand(n, generator=generator, device=gen_device).to(device)
+
+
+class BodyDiffusion(nn.Module):
+    def __init__(self, config: BodyDiffusionConfig):
+        super().__init__()
+        self.config = config
+        self.audio_encoder = build_audio_encoder(config.audio) if config.use_audio else None
+        cond_dim = self.audio_encoder.dim if self.audio_encoder is not None else None
+        guide_dim = config.body_dim if config.use_guide_poses else None
+        self.denoiser = FiLMTransformer(config.denoiser, config.body_dim, cond_dim, guide_dim)
+        self.schedule = NoiseSchedule(config.diffusion)
+
+    @property
+    def is_conditional(self) -> bool:
+        return self.config.use_audio or self.config.use_guide_poses
+
+    def condition_features(self, audio: Tensor | None, num_frames: int, mask: Tensor | None = None) -> Tensor | None:
+        if self.audio_encoder is None:
+            return None
+        if audio is None:
+            raise ValueError("this body model is conditioned on audio: pass audio")
+        return self.audio_encoder(audio, num_frames, mask)
+
+    def _encode(self, feats: Tensor | None, guide_poses: Tensor | None, mask: Tensor | None,
+                cond_drop: Tensor | None, guide_drop: Tensor | None, guide_mask: Tensor | None) -> Conditioning:
+        positions = None
+        if self.config.use_guide_poses:
+            if guide_poses is None:
+                raise ValueError("this body model is conditioned on guide poses: pass guide_poses")
+            positions = guide_positions(guide_poses.shape[1], self.config.guide_stride, guide_poses.device)
+            if guide_mask is None and mask is not None:
+                guide_mask = mask[:, positions.clamp_max(mask.shape[1] - 1)] & (positions < mask.shape[1])
+        return self.denoiser.encode_condition(feats, mask, cond_drop, guide_poses, positions, guide_mask, guide_drop)
+
+    def encode_condition(self, audio: Tensor | None, guide_poses: Tensor | None, num_frames: int,
+                         mask: Tensor | None = None, cond_drop: Tensor | None = None,
+                         guide_drop: Tensor | None = None, guide_mask: Tensor | None = None) -> Conditioning:
+        """Audio -> memory tokens; guide poses (B, K, body_dim) at frames 0, stride, ... -> guide tokens."""
+        return self._encode(self.condition_features(audio, num_frames, mask), guide_poses, mask, cond_drop, guide_drop, guide_mask)
+
+    def forward(self, x_t: Tensor, t: Tensor, audio: Tensor | None, guide_poses: Tensor | None,
+                mask: Tensor | None = None, cond_drop: Tensor | None = None, guide_drop: Tensor | None = None) -> Tensor:
+        """x_t (B, T, body_dim), t (B,) -> predicted clean body motion (B, T, body_dim)."""
+        cond = self.encode_condition(audio, guide_poses, x_t.shape[1], mask, cond_drop, guide_drop)
+        return self.denoiser(x_t, t, cond, mask)
+
+    def training_loss(self, body: Tensor, audio: Tensor | None, mask: Tensor | None = None,
+                      guide_poses: Tensor | None = None, generator: torch.Generator | None = None) -> dict[str, Tensor]:
+        """body (B, T, body_dim) normalised; mask (B, T) valid frames; guide poses default to body[:, ::stride]."""
+        b = body.shape[0]
+        if guide_poses is None and self.config.use_guide_poses:
+            guide_poses, _ = extract_guide_poses(body, self.config.guide_stride)
+        t = self.schedule.sample_timesteps(b, body.device, generator)
+        gen_device = generator.device if generator is not None else body.device
+        noise = torch.randn(body.shape, generator=generator, device=gen_device, dtype=body.dtype).to(body.device)
+        x_t = self.schedule.add_noise(body, noise, t)
+        cond_drop = _rand(b, body.device, generator) < self.config.cond_drop_prob
+        guide_drop = _rand(b, body.device, generator) < self.config.guide_drop_prob
+        x0 = self(x_t, t, audio, guide_poses, mask, cond_drop, guide_drop)
+        mse = masked_mse(x0, body, mask)
+        vel = velocity_loss(x0, body, mask)
+        loss = mse + self.config.lambda_vel * vel
+        return {"loss": loss, "mse": mse.detach(), "velocity": vel.detach()}
+
+    @torch.no_grad()
+    def sample(self, audio: Tensor | None, num_frames: int, guide_poses: Tensor | None = None, *,
+               batch_size: int | None = None, guidance_scale: float | Tensor = 1.0, sampler: str = "ddim",
+               steps: int = 50, generator: torch.Generator | None = None, known: Tensor | None = None,
+               known_mask: Tensor | None = None, mask: Tensor | None = None) -> Tensor:
+        """Body (B, T, body_dim), normalised. Guidance drops audio and guide poses together (README s = 2)."""
+        ref = audio if audio is not None else guide_poses
+        b = ref.shape[0] if ref is not None else (batch_size or 1)
+        device = ref.device if ref is not None else self.denoiser.input_proj.weight.device
+        was_training = self.training
+        self.eval()
+        try:
+            feats = self.condition_features(audio, num_frames, mask)  # once per clip
+            cond = self._encode(feats, guide_poses, mask, None, None, None)
+            uncond = None
+            if self.is_conditional:
+                drop = torch.ones(b, dtype=torch.bool, device=device)
+                uncond = self._encode(feats, guide_poses, mask, drop, drop, None)
+            denoise = guided_denoiser(self.denoiser, cond, uncond, guidance_scale, mask)
+            return sample(denoise, (b, num_frames, self.config.body_dim), config=self.config.diffusion, sampler=sampler,
+                          steps=steps, generator=generator, known=known, known_mask=known_mask, device=device)
+        finally:
+            self.train(was_training)

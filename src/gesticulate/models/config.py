@@ -1,0 +1,221 @@
+"""Typed configs of every model, the `small` and `paper` presets, ablations, JSON round trip.
+
+Data dimensions (face / body vector sizes, lip keypoints) are never baked in: every preset takes
+them as arguments, from the rig metadata of the corpus.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import types
+import typing
+from dataclasses import dataclass, field, fields, is_dataclass, replace
+from typing import Any, Literal, TypeVar
+
+PRESETS = ("small", "paper")
+ABLATIONS = ("full", "w/o P", "w/o A", "uncond", "w/o L")
+
+
+@dataclass
+class AudioEncoderConfig:
+    """A learned log-mel encoder ("log_mel") or a pretrained speech model ("pretrained")."""
+
+    kind: Literal["log_mel", "pretrained"] = "log_mel"
+    channels: int = 2  # self, partner
+    n_mels: int = 80
+    frames_per_motion_frame: int = 4
+    dim: int = 128
+    conv_blocks: int = 2
+    depth: int = 2  # transformer layers over the combined self+partner sequence
+    heads: int = 4
+    ff_dim: int = 512
+    dropout: float = 0.1
+    # kind="pretrained": a transformers Wav2Vec2 / HuBERT / WavLM directory, fed 48 kHz waveform
+    pretrained_dir: str | None = None
+    pretrained_layer: int | None = None  # index into hidden_states; None = last layer
+    pretrained_config: dict | None = None  # the model's own config, so checkpoints rebuild offline
+    freeze_pretrained: bool = True
+    sample_rate: int = 48_000
+    fps: int = 30
+
+
+@dataclass
+class LipRegressorConfig:
+    num_keypoints: int = 24
+    audio: AudioEncoderConfig = field(default_factory=AudioEncoderConfig)
+    dim: int = 128
+    depth: int = 3
+    heads: int = 4
+    ff_dim: int = 512
+    dropout: float = 0.1
+
+
+@dataclass
+class FiLMTransformerConfig:
+    """The x0 denoiser shared by the face and body models."""
+
+    dim: int = 128
+    depth: int = 4
+    heads: int = 4
+    ff_dim: int = 512
+    dropout: float = 0.1
+    cond_encoder_depth: int = 0  # self-attention layers over the conditioning before cross-attention
+
+
+@dataclass
+class DiffusionConfig:
+    num_train_timesteps: int = 1000
+    beta_schedule: str = "squaredcos_cap_v2"  # the cosine schedule
+    prediction_type: str = "sample"  # the network predicts x0
+
+
+@dataclass
+class FaceDiffusionConfig:
+    face_dim: int = 52
+    audio: AudioEncoderConfig = field(default_factory=AudioEncoderConfig)
+    lip: LipRegressorConfig = field(default_factory=LipRegressorConfig)
+    denoiser: FiLMTransformerConfig = field(default_factory=FiLMTransformerConfig)
+    diffusion: DiffusionConfig = field(default_factory=DiffusionConfig)
+    use_audio: bool = True
+    use_lip_regressor: bool = True  # False = the paper's "w/o L" ablation
+    lip_condition: Literal["keypoints", "features", "both"] = "both"
+    cond_drop_prob: float = 0.2
+    lambda_vel: float = 0.0
+
+
+@dataclass
+class BodyDiffusionConfig:
+    body_dim: int = 315
+    audio: AudioEncoderConfig = field(default_factory=AudioEncoderConfig)
+    denoiser: FiLMTransformerConfig = field(default_factory=FiLMTransformerConfig)
+    diffusion: DiffusionConfig = field(default_factory=DiffusionConfig)
+    use_audio: bool = True  # False = "w/o A"
+    use_guide_poses: bool = True  # False = "w/o P"
+    guide_stride: int = 30  # guide poses at 1 fps
+    cond_drop_prob: float = 0.2
+    guide_drop_prob: float = 0.2  # independent of the audio drop, as in the official training
+    lambda_vel: float = 2.0
+
+
+@dataclass
+class RVQConfig:
+    pose_dim: int = 315
+    latent_dim: int = 64
+    hidden_dim: int = 64
+    num_quantizers: int = 4
+    codebook_size: int = 1024
+    ema_decay: float = 0.99
+    kmeans_init: bool = True
+    kmeans_iters: int = 10
+    # a code whose EMA usage falls below this share of the mean usage is re-seeded from the batch
+    # (vector-quantize-pytorch's ratio form; the official absolute threshold of 2 hits almost every
+    # code when a batch holds 80 vectors for 1024 codes)
+    dead_code_ratio: float = 0.1
+    commit_weight: float = 0.02
+    rotation_trick: bool = False  # False = the plain straight-through estimator of the paper
+
+
+@dataclass
+class GuideTransformerConfig:
+    codebook_size: int = 1024
+    num_quantizers: int = 4
+    audio: AudioEncoderConfig = field(default_factory=AudioEncoderConfig)
+    dim: int = 64
+    depth: int = 6
+    heads: int = 8
+    ff_dim: int = 1024
+    dropout: float = 0.1
+    guide_stride: int = 30
+    cond_drop_prob: float = 0.2
+    label_smoothing: float = 0.1
+
+
+@dataclass
+class ModelPreset:
+    lip: LipRegressorConfig
+    face: FaceDiffusionConfig
+    rvq: RVQConfig
+    guide: GuideTransformerConfig
+    body: BodyDiffusionConfig
+
+
+def _audio(name: str) -> AudioEncoderConfig:
+    if name == "small":
+        return AudioEncoderConfig(dim=128, conv_blocks=2, depth=2, heads=4, ff_dim=512)
+    # paper: 512-wide features per channel like wav2vec's conv encoder, two attention layers on top
+    return AudioEncoderConfig(dim=512, conv_blocks=3, depth=2, heads=8, ff_dim=2048)
+
+
+def preset(name: str, *, body_dim: int, face_dim: int, num_lip_keypoints: int) -> ModelPreset:
+    """All five model configs of a preset, for a rig with the given dimensions."""
+    if name not in PRESETS:
+        raise ValueError(f"unknown preset {name!r}; choose from {PRESETS}")
+    if name == "small":
+        lip = LipRegressorConfig(num_keypoints=num_lip_keypoints, audio=_audio(name), dim=128, depth=3, heads=4, ff_dim=512)
+        face_net = FiLMTransformerConfig(dim=128, depth=4, heads=4, ff_dim=512, cond_encoder_depth=1)
+        body_net = FiLMTransformerConfig(dim=128, depth=4, heads=4, ff_dim=512)
+        rvq = RVQConfig(pose_dim=body_dim, latent_dim=64, hidden_dim=128, codebook_size=256)
+        guide = GuideTransformerConfig(codebook_size=256, audio=_audio(name), dim=64, depth=4, heads=4, ff_dim=256)
+    else:
+        lip = LipRegressorConfig(num_keypoints=num_lip_keypoints, audio=_audio(name), dim=512, depth=6, heads=4, ff_dim=1024)
+        face_net = FiLMTransformerConfig(dim=512, depth=8, heads=8, ff_dim=1024, cond_encoder_depth=2)
+        body_net = FiLMTransformerConfig(dim=256, depth=6, heads=8, ff_dim=1024)
+        rvq = RVQConfig(pose_dim=body_dim, latent_dim=64, hidden_dim=64, codebook_size=1024)
+        guide = GuideTransformerConfig(codebook_size=1024, audio=_audio(name), dim=64, depth=6, heads=8, ff_dim=1024)
+    face = FaceDiffusionConfig(face_dim=face_dim, audio=_audio(name), lip=lip, denoiser=face_net)
+    body = BodyDiffusionConfig(body_dim=body_dim, audio=_audio(name), denoiser=body_net)
+    return ModelPreset(lip=lip, face=face, rvq=rvq, guide=guide, body=body)
+
+
+C = TypeVar("C", FaceDiffusionConfig, BodyDiffusionConfig)
+
+
+def with_ablation(config: C, ablation: str) -> C:
+    """The config of one of the paper's ablations: body "w/o P", "w/o A", "uncond"; face "w/o L"."""
+    if ablation not in ABLATIONS:
+        raise ValueError(f"unknown ablation {ablation!r}; choose from {ABLATIONS}")
+    if ablation == "full":
+        return config
+    if isinstance(config, BodyDiffusionConfig):
+        flags = {"w/o P": dict(use_guide_poses=False), "w/o A": dict(use_audio=False),
+                 "uncond": dict(use_audio=False, use_guide_poses=False)}
+    else:
+        flags = {"w/o L": dict(use_lip_regressor=False), "w/o A": dict(use_audio=False),
+                 "uncond": dict(use_audio=False, use_lip_regressor=False)}
+    if ablation not in flags:
+        raise ValueError(f"ablation {ablation!r} does not apply to {type(config).__name__}")
+    return replace(config, **flags[ablation])
+
+
+# --- JSON round trip -------------------------------------------------------------------------
+
+def config_to_dict(config: Any) -> dict:
+    return dataclasses.asdict(config)
+
+
+T = TypeVar("T")
+
+
+def _dataclass_in(tp: Any) -> type | None:
+    """The dataclass inside `tp` (itself, or one arm of `X | None`)."""
+    if is_dataclass(tp):
+        return tp
+    if typing.get_origin(tp) in (typing.Union, types.UnionType):
+        for arm in typing.get_args(tp):
+            if is_dataclass(arm):
+                return arm
+    return None
+
+
+def config_from_dict(cls: type[T], data: dict) -> T:
+    """Rebuild a (nested) config dataclass; unknown keys are an error, missing keys take defaults."""
+    hints = typing.get_type_hints(cls)
+    names = {f.name for f in fields(cls)}
+    unknown = set(data) - names
+    if unknown:
+        raise ValueError(f"{cls.__name__}: unknown config keys {sorted(unknown)}")
+    kwargs = {}
+    for key, value in data.items():
+        sub = _dataclass_in(hints[key])
+        kwargs[key] = config_from_dict(sub, value) if sub is not None and isinstance(value, dict) else value
+    return cls(**kwargs)

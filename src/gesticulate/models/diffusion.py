@@ -1,0 +1,123 @@
+"""The diffusion process, apart from any network: cosine schedule, x0 prediction, 1000 steps.
+
+Training noises x0 with the DDPM forward process; sampling runs a diffusers DDIM or DPM-Solver++
+scheduler with the network's x0 prediction (prediction_type "sample"), in as few steps as asked.
+Samplers are plain functions over a `Denoiser` (x_t, t) -> x0, k-diffusion style: guidance and
+the conditioning live in the denoiser closure (see guidance.py), not here.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import torch
+from diffusers import DDIMScheduler, DDPMScheduler, DPMSolverMultistepScheduler
+from torch import Tensor
+
+from gesticulate.models.config import DiffusionConfig
+
+Denoiser = Callable[[Tensor, Tensor], Tensor]  # (x_t (B, T, C), t (B,) int) -> x0 (B, T, C)
+SAMPLERS = ("ddim", "dpmsolver++")
+
+
+def _randn(shape: tuple[int, ...], generator: torch.Generator | None, device: torch.device | str | None, dtype: torch.dtype) -> Tensor:
+    gen_device = generator.device if generator is not None else device
+    return torch.randn(shape, generator=generator, device=gen_device, dtype=dtype).to(device)
+
+
+class NoiseSchedule:
+    """The forward process q(x_t | x0) = N(sqrt(abar_t) x0, (1 - abar_t) I) of training."""
+
+    def __init__(self, config: DiffusionConfig = DiffusionConfig()):
+        self.config = config
+        ddpm = DDPMScheduler(num_train_timesteps=config.num_train_timesteps, beta_schedule=config.beta_schedule,
+                             prediction_type=config.prediction_type)
+        self.alphas_cumprod = ddpm.alphas_cumprod.float()
+        self.num_train_timesteps = config.num_train_timesteps
+
+    def sample_timesteps(self, batch: int, device: torch.device | str | None = None,
+                         generator: torch.Generator | None = None) -> Tensor:
+        gen_device = generator.device if generator is not None else device
+        return torch.randint(0, self.num_train_timesteps, (batch,), generator=generator, device=gen_device).to(device)
+
+    def add_noise(self, x0: Tensor, noise: Tensor, t: Tensor) -> Tensor:
+        abar = self.alphas_cumprod.to(x0.device)[t.long()].to(x0.dtype)
+        abar = abar.reshape(-1, *([1] * (x0.dim() - 1)))
+        return abar.sqrt() * x0 + (1 - abar).sqrt() * noise
+
+
+def make_scheduler(sampler: str, config: DiffusionConfig = DiffusionConfig()) -> DDIMScheduler | DPMSolverMultistepScheduler:
+    """A fresh (stateful) diffusers scheduler; "trailing" spacing starts at t = 999 even with 5 steps."""
+    common = dict(num_train_timesteps=config.num_train_timesteps, beta_schedule=config.beta_schedule,
+                  prediction_type=config.prediction_type, timestep_spacing="trailing")
+    if sampler == "ddim":
+        return DDIMScheduler(**common, clip_sample=False, set_alpha_to_one=True)
+    if sampler == "dpmsolver++":
+        return DPMSolverMultistepScheduler(**common, algorithm_type="dpmsolver++", solver_order=2,
+                                           final_sigmas_type="zero", lower_order_final=True)
+    raise ValueError(f"unknown sampler {sampler!r}; choose from {SAMPLERS}")
+
+
+@torch.no_grad()
+def sample(
+    denoiser: Denoiser,
+    shape: tuple[int, int, int],
+    *,
+    config: DiffusionConfig = DiffusionConfig(),
+    sampler: str = "ddim",
+    steps: int = 50,
+    generator: torch.Generator | None = None,
+    known: Tensor | None = None,
+    known_mask: Tensor | None = None,
+    device: torch.device | str | None = None,
+    dtype: torch.dtype = torch.float32,
+) -> Tensor:
+    """Draw x0 of `shape` (B, T, C) from pure noise in `steps` denoising steps.
+
+    known / known_mask: in-painting. Where known_mask (B, T) or (B, T, C) is True, the state is
+    replaced after every step by `known` noised to the next step's level (one fixed noise draw),
+    and the x0 prediction by `known` itself, so the result equals `known` there and the rest
+    joins it smoothly (used to chain windows of long audio). Seeded entirely by `generator`.
+    """
+    if device is None:
+        device = known.device if known is not None else "cpu"
+    scheduler = make_scheduler(sampler, config)
+    scheduler.set_timesteps(steps, device=device)
+    timesteps = scheduler.timesteps
+    schedule = NoiseSchedule(config)
+    x = _randn(shape, generator, device, dtype) * scheduler.init_noise_sigma
+    keep = None
+    if known is not None:
+        if known_mask is None:
+            raise ValueError("known needs known_mask")
+        keep = known_mask.to(device).bool()
+        while keep.dim() < len(shape):
+            keep = keep.unsqueeze(-1)
+        keep = keep.expand(shape)
+        known = known.to(device=device, dtype=dtype)
+        known_noise = _randn(shape, generator, device, dtype)
+
+        def renoise(x: Tensor, i: int) -> Tensor:
+            if i >= len(timesteps):
+                return torch.where(keep, known, x)
+            t = timesteps[i].expand(shape[0])
+            return torch.where(keep, schedule.add_noise(known, known_noise, t), x)
+
+        x = renoise(x, 0)
+    for i, t in enumerate(timesteps):
+        x_in = scheduler.scale_model_input(x, t)
+        x0 = denoiser(x_in, t.expand(shape[0]).long())
+        if keep is not None:
+            x0 = torch.where(keep, known, x0)
+        x = scheduler.step(x0, t, x, generator=generator).prev_sample
+        if keep is not None:
+            x = renoise(x, i + 1)
+    return x
+
+
+def sample_ddim(denoiser: Denoiser, shape: tuple[int, int, int], **kwargs) -> Tensor:
+    return sample(denoiser, shape, sampler="ddim", **kwargs)
+
+
+def sample_dpmpp(denoiser: Denoiser, shape: tuple[int, int, int], **kwargs) -> Tensor:
+    return sample(denoiser, shape, sampler="dpmsolver++", **kwargs)

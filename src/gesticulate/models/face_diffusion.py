@@ -1,0 +1,141 @@
+"""Face motion model F (paper §3.1, Fig. 4a): x0-diffusion conditioned on audio + lip regressor.
+
+The lip regressor is pretrained, then frozen inside this model and kept in eval mode (the
+official code leaves its dropout on during diffusion training); its weights are saved with the
+face model so a checkpoint is self-contained.
+"""
+
+from __future__ import annotations
+
+import torch
+from torch import Tensor, nn
+
+from gesticulate.models.audio_encoder import build_audio_encoder
+from gesticulate.models.config import FaceDiffusionConfig
+from gesticulate.models.diffusion import NoiseSchedule, sample
+from gesticulate.models.film_transformer import Conditioning, FiLMTransformer
+from gesticulate.models.guidance import guided_denoiser
+from gesticulate.models.lip_regressor import LipRegressor
+from gesticulate.models.losses import masked_mse, velocity_loss
+
+
+def _rand(n: int, device: torch.device, generator: torch.Generator | None) -> Tensor:
+    gen_device = generator.device if generator is not None else device
+    return torch.rand(n, generator=generator, device=gen_device).to(device)
+
+
+class FaceDiffusion(nn.Module):
+    def __init__(self, config: FaceDiffusionConfig, lip_regressor: LipRegressor | None = None):
+        super().__init__()
+        self.config = config
+        self.audio_encoder = build_audio_encoder(config.audio) if config.use_audio else None
+        self.lip_regressor = None
+        if config.use_lip_regressor:
+            if lip_regressor is not None:
+                config.lip = lip_regressor.config
+            self.lip_regressor = lip_regressor if lip_regressor is not None else LipRegressor(config.lip)
+            self.lip_regressor.requires_grad_(False)
+            self.lip_regressor.eval()
+        kinds = {m.input_kind for m in (self.audio_encoder, self.lip_regressor) if m is not None}
+        if len(kinds) > 1:
+            raise ValueError("the audio encoder and the lip regressor must take the same audio input")
+        cond_dim = 0
+        if self.audio_encoder is not None:
+            cond_dim += self.audio_encoder.dim
+        if self.lip_regressor is not None:
+            if config.lip_condition in ("keypoints", "both"):
+                cond_dim += 3 * config.lip.num_keypoints
+            if config.lip_condition in ("features", "both"):
+                cond_dim += self.lip_regressor.feature_dim
+        self.denoiser = FiLMTransformer(config.denoiser, config.face_dim, cond_dim or None)
+        self.schedule = NoiseSchedule(config.diffusion)
+
+    @property
+    def is_conditional(self) -> bool:
+        return self.denoiser.cond_dim is not None
+
+    def train(self, mode: bool = True) -> "FaceDiffusion":
+        super().train(mode)
+        if self.lip_regressor is not None:
+            self.lip_regressor.eval()
+        return self
+
+    def condition_features(self, audio: Tensor | None, num_frames: int, mask: Tensor | None = None) -> Tensor | None:
+        """(B, T, cond_dim): audio encoding, then lip keypoints (flattened) and lip features."""
+        if not self.is_conditional:
+            return None
+        if audio is None:
+            raise ValueError("this face model is conditioned on audio: pass audio")
+        parts = []
+        if self.audio_encoder is not None:
+            parts.append(self.audio_encoder(audio, num_frames, mask))
+        if self.lip_regressor is not None:
+            with torch.no_grad():
+                lips = self.lip_regressor(audio, num_frames, mask)
+            if self.config.lip_condition in ("keypoints", "both"):
+                parts.append(lips.keypoints.flatten(2))
+            if self.config.lip_condition in ("features", "both"):
+                parts.append(lips.features)
+        return torch.cat(parts, dim=-1)
+
+    def encode_condition(self, audio: Tensor | None, num_frames: int, mask: Tensor | None = None,
+                         cond_drop: Tensor | None = None) -> Conditioning:
+        return self.denoiser.encode_condition(self.condition_features(audio, num_frames, mask), mask, cond_drop)
+
+    def forward(self, x_t: Tensor, t: Tensor, audio: Tensor | None, mask: Tensor | None = None,
+                cond_drop: Tensor | None = None) -> Tensor:
+        """x_t (B, T, face_dim), t (B,) -> predicted clean face (B, T, face_dim)."""
+        return self.denoiser(x_t, t, self.encode_condition(audio, x_t.shape[1], mask, cond_drop), mask)
+
+    def training_loss(self, face: Tensor, audio: Tensor | None, mask: Tensor | None = None,
+                      face_valid: Tensor | None = None, generator: torch.Generator | None = None) -> dict[str, Tensor]:
+        """face (B, T, face_dim) normalised; mask (B, T) valid frames; face_valid (B, T) False where the face is missing.
+
+        Loss = masked x0 MSE (+ lambda_vel x velocity loss); the audio (+ lips) are dropped
+        for a cond_drop_prob share of the samples so the model also learns the unconditional
+        x0 used by classifier-free guidance.
+        """
+        b, frames, _ = face.shape
+        loss_mask = torch.ones(b, frames, dtype=torch.bool, device=face.device) if mask is None else mask.bool()
+        if face_valid is not None:
+            loss_mask = loss_mask & face_valid.bool()
+        face = torch.where(loss_mask[..., None], face, torch.zeros_like(face))  # missing frames may hold anything
+        t = self.schedule.sample_timesteps(b, face.device, generator)
+        gen_device = generator.device if generator is not None else face.device
+        noise = torch.randn(face.shape, generator=generator, device=gen_device, dtype=face.dtype).to(face.device)
+        x_t = self.schedule.add_noise(face, noise, t)
+        drop = _rand(b, face.device, generator) < self.config.cond_drop_prob
+        x0 = self(x_t, t, audio, mask, drop)
+        mse = masked_mse(x0, face, loss_mask)
+        out = {"mse": mse.detach()}
+        loss = mse
+        if self.config.lambda_vel:
+            vel = velocity_loss(x0, face, loss_mask)
+            loss = loss + self.config.lambda_vel * vel
+            out["velocity"] = vel.detach()
+        out["loss"] = loss
+        return out
+
+    @torch.no_grad()
+    def sample(self, audio: Tensor | None, num_frames: int, *, batch_size: int | None = None,
+               guidance_scale: float | Tensor = 1.0, sampler: str = "ddim", steps: int = 50,
+               generator: torch.Generator | None = None, known: Tensor | None = None,
+               known_mask: Tensor | None = None, mask: Tensor | None = None) -> Tensor:
+        """Face (B, T, face_dim) for the audio, normalised. README guidance for the face: 10."""
+        if audio is not None:
+            b, device = audio.shape[0], audio.device
+        else:
+            b, device = batch_size or 1, self.denoiser.input_proj.weight.device
+        was_training = self.training
+        self.eval()
+        try:
+            feats = self.condition_features(audio, num_frames, mask)
+            cond = self.denoiser.encode_condition(feats, mask)
+            uncond = None
+            if self.is_conditional:
+                uncond = self.denoiser.encode_condition(feats, mask, torch.ones(b, dtype=torch.bool, device=device))
+            denoise = guided_denoiser(self.denoiser, cond, uncond, guidance_scale, mask)
+            return sample(denoise, (b, num_frames, self.config.face_dim), config=self.config.diffusion, sampler=sampler,
+                          steps=steps, generator=generator, known=known, known_mask=known_mask, device=device)
+        finally:
+            self.train(was_training)

@@ -1,0 +1,43 @@
+"""Classifier-free guidance on the x0 prediction, with both passes in ONE batched forward.
+
+x0 = x0_uncond + s * (x0_cond - x0_uncond). s = 1 is the conditional model alone and s = 0 the
+unconditional one (each then runs a single pass); anything else runs the conditional and null
+conditionings as one 2B batch. The conditioning is encoded once per clip by the caller, and the
+cross-attention K/V of the conditioning are cached across the denoising steps.
+"""
+
+from __future__ import annotations
+
+import torch
+from torch import Tensor
+
+from gesticulate.models.diffusion import Denoiser
+from gesticulate.models.film_transformer import Conditioning, FiLMTransformer
+
+
+def combine(x0_cond: Tensor, x0_uncond: Tensor, scale: float | Tensor) -> Tensor:
+    if isinstance(scale, Tensor):
+        scale = scale.to(x0_cond).reshape(-1, *([1] * (x0_cond.dim() - 1)))
+    return x0_uncond + scale * (x0_cond - x0_uncond)
+
+
+def guided_denoiser(net: FiLMTransformer, cond: Conditioning, uncond: Conditioning | None,
+                    scale: float | Tensor = 1.0, mask: Tensor | None = None) -> Denoiser:
+    """A Denoiser (x_t, t) -> guided x0 for the batch described by `cond` / `uncond`.
+
+    `uncond` None (an unconditional model) ignores the scale. `scale` may be per sample (B,).
+    """
+    caches = net.new_caches()
+    plain = isinstance(scale, (int, float))
+    if uncond is None or (plain and scale == 1):
+        return lambda x_t, t: net(x_t, t, cond, mask, caches)
+    if plain and scale == 0:
+        return lambda x_t, t: net(x_t, t, uncond, mask, caches)
+    both = cond.cat(uncond)
+    both_mask = None if mask is None else torch.cat([mask, mask])
+
+    def denoise(x_t: Tensor, t: Tensor) -> Tensor:
+        x0_cond, x0_uncond = net(torch.cat([x_t, x_t]), torch.cat([t, t]), both, both_mask, caches).chunk(2)
+        return combine(x0_cond, x0_uncond, scale)
+
+    return denoise

@@ -1,0 +1,232 @@
+"""Guide-pose transformer P (paper §3.2, Fig. 4b, appendix B.3).
+
+Autoregressive over the RVQ tokens of the 1 fps guide poses, flattened time-major
+([k0 l0, k0 l1, k0 l2, k0 l3, k1 l0, ...]): causal self-attention over the tokens so far,
+non-causal cross-attention to the WHOLE clip's audio, and FiLM from the clip's mean audio
+embedding (no diffusion step here). Nucleus (top-p) sampling is the user's diversity knob.
+
+Beyond the official code: one embedding table per residual level plus a level embedding of the
+token being predicted (the official shares one table across levels); cross-attention queries sit
+at the frame of the keyframe they predict, so audio and tokens share a time line; a KV cache makes
+sampling K keyframes cost one audio encoding and one token step per token (the official re-runs
+the audio stack and the whole prefix for each of its 80 tokens); sampling can continue a given
+token prefix, and optionally apply classifier-free guidance to the logits.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import torch
+import torch.nn.functional as F
+from einops import rearrange, repeat
+from rotary_embedding_torch import RotaryEmbedding
+from torch import Tensor, nn
+
+from gesticulate.models.attention import LayerCache, rotary_freqs
+from gesticulate.models.audio_encoder import build_audio_encoder
+from gesticulate.models.config import GuideTransformerConfig
+from gesticulate.models.film_transformer import CrossInput, FiLMDecoderLayer
+
+
+def nucleus_sample(logits: Tensor, top_p: float = 0.94, temperature: float = 1.0,
+                   generator: torch.Generator | None = None) -> Tensor:
+    """Sample (B,) token ids from (B, C) logits among the smallest set of tokens whose probability
+    reaches top_p (the most likely token is always kept). top_p -> 0 or temperature 0 is argmax."""
+    if temperature <= 0 or top_p <= 0:
+        return logits.argmax(-1)
+    probs = torch.softmax(logits.float() / temperature, dim=-1)
+    sorted_p, order = probs.sort(dim=-1, descending=True, stable=True)
+    before = sorted_p.cumsum(-1) - sorted_p  # probability mass strictly ahead of each token
+    keep = before < top_p
+    keep[..., 0] = True
+    sorted_p = torch.where(keep, sorted_p, torch.zeros_like(sorted_p))
+    cdf = (sorted_p / sorted_p.sum(-1, keepdim=True)).cumsum(-1)
+    # inverse-CDF draw: one uniform per row from `generator`, on whatever device it lives
+    gen_device = generator.device if generator is not None else logits.device
+    u = torch.rand(logits.shape[0], 1, generator=generator, device=gen_device).to(logits.device)
+    choice = torch.searchsorted(cdf, u * cdf[:, -1:], right=True)
+    choice = torch.minimum(choice, keep.sum(-1, keepdim=True) - 1)  # never past the nucleus
+    return order.gather(-1, choice)[..., 0]
+
+
+@dataclass
+class AudioContext:
+    memory: Tensor  # (B, T, dim)
+    mask: Tensor | None  # (B, T)
+    pooled: Tensor  # (B, dim): the FiLM vector
+
+    def cat(self, other: "AudioContext") -> "AudioContext":
+        mask = None if self.mask is None else torch.cat([self.mask, other.mask])
+        return AudioContext(torch.cat([self.memory, other.memory]), mask, torch.cat([self.pooled, other.pooled]))
+
+
+@dataclass
+class GuideState:
+    """Incremental decoding state: the audio context and each layer's KV cache."""
+
+    audio: AudioContext
+    caches: list[LayerCache]
+    length: int = 0  # input positions fed so far (position 0 is the start token)
+
+
+class GuideTransformer(nn.Module):
+    def __init__(self, config: GuideTransformerConfig):
+        super().__init__()
+        self.config = config
+        q, c, d = config.num_quantizers, config.codebook_size, config.dim
+        self.audio_encoder = build_audio_encoder(config.audio)
+        self.input_kind = self.audio_encoder.input_kind
+        self.start_token = q * c
+        self.token_embedding = nn.Embedding(q * c + 1, d)  # level l code i -> row l * C + i; last row: start
+        self.level_embedding = nn.Embedding(q, d)  # the level of the token being predicted
+        self.audio_proj = nn.Linear(self.audio_encoder.dim, d)
+        self.memory_norm = nn.LayerNorm(d)
+        self.audio_pool = nn.Sequential(nn.LayerNorm(d), nn.Linear(d, d), nn.SiLU(), nn.Linear(d, d))
+        self.null_memory = nn.Parameter(torch.randn(d) * 0.02)
+        self.null_pooled = nn.Parameter(torch.zeros(d))
+        self.rotary = RotaryEmbedding(d // config.heads)
+        self.layers = nn.ModuleList([
+            FiLMDecoderLayer(d, config.heads, config.ff_dim, config.dropout, cross_attend=True, causal=True)
+            for _ in range(config.depth)
+        ])
+        self.out_norm = nn.LayerNorm(d)
+        self.to_logits = nn.Linear(d, q * c)  # one head per level, picked by the target level
+
+    # --- pieces --------------------------------------------------------------------------------
+
+    def encode_audio(self, audio: Tensor, num_frames: int | None = None, mask: Tensor | None = None,
+                     cond_drop: Tensor | None = None) -> AudioContext:
+        """The clip's audio as cross-attention memory + pooled FiLM vector; dropped samples get nulls."""
+        return self._context(self.audio_encoder(audio, num_frames, mask), mask, cond_drop)
+
+    def _context(self, h: Tensor, mask: Tensor | None, cond_drop: Tensor | None) -> AudioContext:
+        b, frames, _ = h.shape
+        drop = torch.zeros(b, dtype=torch.bool, device=h.device) if cond_drop is None else cond_drop.bool()
+        memory = self.memory_norm(self.audio_proj(h))
+        if mask is None:
+            mean = memory.mean(1)
+        else:
+            w = mask.to(memory.dtype)[..., None]
+            mean = (memory * w).sum(1) / w.sum(1).clamp_min(1.0)
+        pooled = torch.where(drop[:, None], self.null_pooled.expand(b, -1), self.audio_pool(mean))
+        memory = torch.where(drop[:, None, None], self.null_memory.expand(b, frames, -1), memory)
+        return AudioContext(memory, mask, pooled)
+
+    def _input_ids(self, codes: Tensor, first_token: int) -> Tensor:
+        """Flat codes (B, n) of tokens first_token ... -> embedding rows (offset by their level)."""
+        q, c = self.config.num_quantizers, self.config.codebook_size
+        levels = (torch.arange(codes.shape[1], device=codes.device) + first_token) % q
+        return codes.long() + levels * c
+
+    def _run(self, ids: Tensor, start: int, audio: AudioContext, caches: list[LayerCache] | None) -> Tensor:
+        """Input rows (B, L) at positions start ... start + L - 1 -> logits (B, L, C) of the tokens they predict."""
+        q, c, stride = self.config.num_quantizers, self.config.codebook_size, self.config.guide_stride
+        positions = torch.arange(start, start + ids.shape[1], device=ids.device)
+        levels = positions % q
+        x = self.token_embedding(ids) + self.level_embedding(levels)
+        self_freqs = rotary_freqs(self.rotary, positions)
+        query_frames = (positions // q) * stride  # the frame of the keyframe being predicted
+        memory_frames = torch.arange(audio.memory.shape[1], device=ids.device)
+        cross = CrossInput(audio.memory, rotary_freqs(self.rotary, query_frames), rotary_freqs(self.rotary, memory_frames), audio.mask)
+        for i, layer in enumerate(self.layers):
+            x = layer(x, audio.pooled, freqs=self_freqs, cross=cross, cache=None if caches is None else caches[i])
+        logits = rearrange(self.to_logits(self.out_norm(x)), "b l (q c) -> b l q c", q=q)
+        return logits.gather(2, repeat(levels, "l -> b l 1 c", b=ids.shape[0], c=c))[:, :, 0]
+
+    # --- training ------------------------------------------------------------------------------
+
+    def forward(self, codes: Tensor, audio: Tensor, num_frames: int | None = None, mask: Tensor | None = None,
+                cond_drop: Tensor | None = None) -> Tensor:
+        """Teacher forcing: flat codes (B, S) -> logits (B, S + 1, C); logits[:, s] predicts token s."""
+        ctx = self.encode_audio(audio, num_frames, mask, cond_drop)
+        start = torch.full((codes.shape[0], 1), self.start_token, dtype=torch.long, device=codes.device)
+        return self._run(torch.cat([start, self._input_ids(codes, 0)], dim=1), 0, ctx, None)
+
+    def training_loss(self, tokens: Tensor, audio: Tensor, num_frames: int | None = None, mask: Tensor | None = None,
+                      keyframe_mask: Tensor | None = None, generator: torch.Generator | None = None) -> dict[str, Tensor]:
+        """tokens (B, K, Q) from GuidePoseVQ.encode; cross-entropy with label smoothing over valid keyframes.
+
+        The audio is dropped (null memory) for cond_drop_prob of the samples, as in the official
+        training, which also lets sampling use classifier-free guidance on the logits.
+        """
+        b, k, q = tokens.shape
+        flat = rearrange(tokens, "b k q -> b (k q)")
+        gen_device = generator.device if generator is not None else tokens.device
+        drop = torch.rand(b, generator=generator, device=gen_device).to(tokens.device) < self.config.cond_drop_prob
+        logits = self(flat[:, :-1], audio, num_frames, mask, drop)
+        ce = F.cross_entropy(rearrange(logits, "b s c -> b c s"), flat.long(), reduction="none",
+                             label_smoothing=self.config.label_smoothing)
+        if keyframe_mask is None and mask is not None:
+            keyframe_mask = mask[:, :: self.config.guide_stride][:, :k]
+        w = torch.ones_like(ce) if keyframe_mask is None else repeat(keyframe_mask.to(ce.dtype), "b k -> b (k q)", q=q)
+        loss = (ce * w).sum() / w.sum().clamp_min(1.0)
+        acc = ((logits.argmax(-1) == flat).to(ce.dtype) * w).sum() / w.sum().clamp_min(1.0)
+        return {"loss": loss, "accuracy": acc.detach()}
+
+    # --- sampling ------------------------------------------------------------------------------
+
+    def init_state(self, audio: Tensor, num_frames: int | None = None, mask: Tensor | None = None,
+                   cond_drop: Tensor | None = None) -> GuideState:
+        """Encode the audio once; the returned state is fed tokens with step()."""
+        ctx = self.encode_audio(audio, num_frames, mask, cond_drop)
+        return GuideState(ctx, [LayerCache() for _ in self.layers])
+
+    def step(self, state: GuideState, codes: Tensor | None = None) -> Tensor:
+        """Feed the next tokens (B, n) flat codes (the start token is fed first, automatically).
+
+        Returns logits (B, L, C) for the newly fed positions; the last row predicts the next token.
+        """
+        b = state.audio.memory.shape[0]
+        device = state.audio.memory.device
+        parts = []
+        if state.length == 0:
+            parts.append(torch.full((b, 1), self.start_token, dtype=torch.long, device=device))
+        if codes is not None and codes.shape[1]:
+            parts.append(self._input_ids(codes.to(device), max(state.length - 1, 0)))
+        if not parts:
+            raise ValueError("nothing to feed")
+        ids = torch.cat(parts, dim=1)
+        logits = self._run(ids, state.length, state.audio, state.caches)
+        state.length += ids.shape[1]
+        return logits
+
+    @torch.no_grad()
+    def sample(self, audio: Tensor, num_keyframes: int | None = None, *, num_frames: int | None = None,
+               mask: Tensor | None = None, top_p: float = 0.94, temperature: float = 1.0,
+               generator: torch.Generator | None = None, prefix: Tensor | None = None,
+               guidance_scale: float = 1.0) -> Tensor:
+        """Guide-pose tokens (B, K, Q) for the audio; K defaults to ceil(T / guide_stride).
+
+        prefix (B, P, Q): tokens of the first P keyframes, kept as they are (continuing the
+        previous window of long audio). guidance_scale != 1 applies classifier-free guidance to
+        the logits, cond and null audio in one batch (the official sampler has no guidance).
+        """
+        q = self.config.num_quantizers
+        was_training = self.training
+        self.eval()
+        try:
+            guided = guidance_scale != 1.0
+            b = audio.shape[0]
+            h = self.audio_encoder(audio, num_frames, mask)  # once per clip
+            ctx = self._context(h, mask, None)
+            k = num_keyframes if num_keyframes is not None else -(-h.shape[1] // self.config.guide_stride)
+            if guided:
+                ctx = ctx.cat(self._context(h, mask, torch.ones(b, dtype=torch.bool, device=h.device)))
+            state = GuideState(ctx, [LayerCache() for _ in self.layers])
+            known = torch.zeros(b, 0, dtype=torch.long, device=audio.device)
+            if prefix is not None:
+                known = rearrange(prefix.to(audio.device).long(), "b p q -> b (p q)")[:, : k * q]
+            tokens = [known]
+            total = k * q
+            feed = known
+            for j in range(known.shape[1], total):
+                logits = self.step(state, torch.cat([feed, feed]) if guided else feed)[:, -1]
+                if guided:
+                    cond, uncond = logits.chunk(2)
+                    logits = uncond + guidance_scale * (cond - uncond)
+                feed = nucleus_sample(logits, top_p, temperature, generator)[:, None]
+                tokens.append(feed)
+            return rearrange(torch.cat(tokens, dim=1), "b (k q) -> b k q", q=q)
+        finally:
+            self.train(was_training)

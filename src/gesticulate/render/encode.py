@@ -1,0 +1,81 @@
+"""Streaming MP4 writer: H.264 (yuv420p, plays everywhere) with the clip's audio muxed as AAC.
+
+Frames go to ffmpeg through a pipe as they are rendered, so memory stays constant however
+long the clip. The audio is padded or trimmed to exactly the video's duration first
+(frames / fps seconds), so the two streams end together.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+DEFAULT_SAMPLE_RATE = 48_000
+
+
+def fit_audio(audio: np.ndarray, frames: int, fps: float, sample_rate: int) -> np.ndarray:
+    """Pad with silence or trim (N, C) audio to the duration of `frames` video frames."""
+    target = int(round(frames * sample_rate / fps))
+    if len(audio) >= target:
+        return audio[:target]
+    return np.concatenate([audio, np.zeros((target - len(audio), audio.shape[1]), audio.dtype)])
+
+
+class VideoWriter:
+    """`with VideoWriter(path, (w, h), fps, audio) as out: out.write(frame)` for (h, w, 3) uint8."""
+
+    def __init__(self, path: str | os.PathLike, size: tuple[int, int], fps: float = 30,
+                 audio: np.ndarray | None = None, sample_rate: int = DEFAULT_SAMPLE_RATE,
+                 frames: int | None = None, quality: float = 7.0) -> None:
+        self.path = Path(path)
+        self.size = size
+        self.fps = fps
+        self._audio = audio
+        self._sample_rate = sample_rate
+        self._frames = frames
+        self._quality = quality
+        self._writer = None
+        self._wav: str | None = None
+        self.written = 0
+
+    def __enter__(self) -> "VideoWriter":
+        import imageio_ffmpeg
+
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        audio_path = None
+        if self._audio is not None:
+            import soundfile
+
+            if self._frames is None:
+                raise ValueError("give the number of frames to mux audio (it is fitted to the video's length)")
+            fd, self._wav = tempfile.mkstemp(suffix=".wav", prefix="gesticulate-")
+            os.close(fd)
+            audio = fit_audio(self._audio, self._frames, self.fps, self._sample_rate)
+            soundfile.write(self._wav, np.clip(audio, -1.0, 1.0), self._sample_rate, subtype="PCM_16")
+            audio_path = self._wav
+        self._writer = imageio_ffmpeg.write_frames(
+            str(self.path), self.size, fps=self.fps, codec="libx264", pix_fmt_out="yuv420p",
+            quality=self._quality, macro_block_size=2, audio_path=audio_path,
+            audio_codec="aac" if audio_path else None,
+            output_params=["-movflags", "+faststart"],
+        )
+        self._writer.send(None)
+        return self
+
+    def write(self, frame: np.ndarray) -> None:
+        width, height = self.size
+        if frame.shape != (height, width, 3) or frame.dtype != np.uint8:
+            raise ValueError(f"frames must be ({height}, {width}, 3) uint8, got {frame.shape} {frame.dtype}")
+        self._writer.send(np.ascontiguousarray(frame))
+        self.written += 1
+
+    def __exit__(self, exc_type, exc, tb) -> None:
+        try:
+            if self._writer is not None:
+                self._writer.close()
+        finally:
+            if self._wav is not None:
+                Path(self._wav).unlink(missing_ok=True)

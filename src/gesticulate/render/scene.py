@@ -1,0 +1,106 @@
+"""Where avatars stand and where the camera looks: the single-avatar view, the two-person
+scene, and head close-ups for stills.
+
+Motion data may come in any world placement (the official corpus is not centred), so scenes
+frame each clip from its own root translation and facing rather than assume the origin.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from gesticulate.render.avatar import Avatar
+from gesticulate.render.camera import Camera
+from gesticulate.render.mesh import Mesh
+from gesticulate.rig import pose as rig_pose
+
+UPPER_BODY_HEIGHT = 1.08  # metres of avatar the default view shows: hips to above the head
+CAMERA_DISTANCE = 2.6
+SEAT_DISTANCE = 1.35  # between the two people of a dyad
+
+
+def facing_yaw(body: np.ndarray) -> float:
+    """Mean heading (radians about +y, 0 = facing +z) of the root over a clip (T, 315) or frame."""
+    _, orientation, _ = rig_pose.decompose(np.asarray(body).reshape(-1, rig_pose.POSE_DIM))
+    forward = orientation[:, :, 2].mean(0)  # where the root's +z axis points
+    return float(np.arctan2(forward[0], forward[2]))
+
+
+def yaw_matrix(yaw: float) -> np.ndarray:
+    c, s = np.cos(yaw), np.sin(yaw)
+    return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+
+
+def front_camera(target: np.ndarray, yaw: float, height: float = UPPER_BODY_HEIGHT,
+                 distance: float = CAMERA_DISTANCE, aspect: float = 1.0) -> Camera:
+    """A camera in front of someone facing `yaw`, `height` metres of them in view around `target`."""
+    forward = np.array([np.sin(yaw), 0.0, np.cos(yaw)])
+    eye = np.asarray(target, float) + forward * distance + (0.0, 0.10 * distance / CAMERA_DISTANCE, 0.0)
+    fov = 2 * np.degrees(np.arctan(0.5 * height / (distance * min(aspect, 1.0))))  # portrait: keep the width
+    return Camera(eye=tuple(eye), target=tuple(target), fov_y=float(fov))
+
+
+def head_camera(head_position: np.ndarray, yaw: float, height: float = 0.30) -> Camera:
+    """A close-up of the head (for stills of expressions)."""
+    return front_camera(np.asarray(head_position, float) + (0.0, -0.01, 0.0), yaw, height, distance=1.2)
+
+
+@dataclass
+class SingleScene:
+    """One avatar, camera in front, following its root translation."""
+
+    avatar: Avatar
+    yaw: float
+    aspect: float = 1.0
+    close_up: bool = False
+
+    def frame(self, body: np.ndarray, face: np.ndarray) -> tuple[list[Mesh], Camera]:
+        meshes = self.avatar.meshes(body, face)
+        if self.close_up:
+            head = meshes[-1].vertices
+            center = 0.5 * (head.min(0) + head.max(0))
+            return meshes, head_camera(center, self.yaw)
+        return meshes, front_camera(self.avatar.anchor(body), self.yaw, aspect=self.aspect)
+
+
+def _placement(translation: np.ndarray, yaw: float) -> np.ndarray:
+    m = np.eye(4)
+    m[:3, :3] = yaw_matrix(yaw)
+    m[:3, 3] = translation
+    return m
+
+
+@dataclass
+class DyadicScene:
+    """Two people facing each other, turned a little towards a camera that sees both faces."""
+
+    self_avatar: Avatar
+    partner_avatar: Avatar
+    self_body: np.ndarray  # (T, 315), used once to centre and orient each person
+    partner_body: np.ndarray
+    aspect: float = 1.0
+    turn: float = np.radians(50.0)  # how far each turns from the camera towards the other
+
+    def __post_init__(self) -> None:
+        half = SEAT_DISTANCE / 2
+        self._placements = []
+        for body, x, yaw in ((self.self_body, -half, self.turn), (self.partner_body, half, -self.turn)):
+            body = np.asarray(body).reshape(-1, rig_pose.POSE_DIM)
+            center = body[:, rig_pose.POSE_LAYOUT.translation].astype(float).mean(0)
+            recentre = _placement(-np.array([center[0], 0.0, center[2]]), 0.0)
+            seat = _placement(np.array([x, 0.0, 0.0]), yaw)
+            self._placements.append(seat @ _placement(np.zeros(3), -facing_yaw(body)) @ recentre)
+        self._height = float(np.asarray(self.self_body)[..., 1].mean())
+        width = SEAT_DISTANCE + 0.9
+        distance = 3.0
+        fov = 2 * np.degrees(np.arctan(0.5 * max(width / self.aspect, UPPER_BODY_HEIGHT) / distance))
+        target = np.array([0.0, self._height - 0.02, 0.1])
+        self.camera = Camera(eye=tuple(target + (0.0, 0.12, distance)), target=tuple(target), fov_y=float(fov))
+
+    def frame(self, body: np.ndarray, face: np.ndarray, partner_body: np.ndarray,
+              partner_face: np.ndarray) -> tuple[list[Mesh], Camera]:
+        meshes = self.self_avatar.meshes(body, face, self._placements[0])
+        meshes += self.partner_avatar.meshes(partner_body, partner_face, self._placements[1])
+        return meshes, self.camera

@@ -1,0 +1,118 @@
+"""Videos of motion: one avatar, the dyad (self and partner), or several takes side by side."""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+import numpy as np
+
+from gesticulate.render import checks
+from gesticulate.render.avatar import Avatar, MannequinAvatar
+from gesticulate.render.encode import DEFAULT_SAMPLE_RATE, VideoWriter
+from gesticulate.render.frame import default_avatar
+from gesticulate.render.gl import GLRenderer
+from gesticulate.render.scene import DyadicScene, SingleScene, facing_yaw
+
+Progress = Callable[[int, int], None]  # (frames done, frames in all)
+PARTNER_SHIRT = (0.55, 0.30, 0.25)
+
+
+def render_video(
+    path: str | os.PathLike,
+    body: np.ndarray,
+    face: np.ndarray | None,
+    audio: np.ndarray | None = None,
+    *,
+    partner: tuple[np.ndarray, np.ndarray | None] | None = None,
+    size: int | tuple[int, int] = 512,
+    fps: float = 30,
+    sample_rate: int = DEFAULT_SAMPLE_RATE,
+    progress: Progress | None = None,
+    avatar: Avatar | None = None,
+    partner_avatar: Avatar | None = None,
+) -> Path:
+    """Write an MP4 of body (T, 315) + face (T, 52) motion with `audio` (N, C) muxed in.
+
+    With `partner` = (body, face) of the other person, both are shown facing each other. The
+    audio is fitted to T / fps seconds so video and audio end together.
+    """
+    body = checks.body_clip(body)
+    frames = len(body)
+    face = checks.face_clip(face, frames)
+    audio = checks.audio_clip(audio)
+    width, height = checks.image_size(size)
+    avatar = avatar or default_avatar()
+    if partner is not None:
+        partner_body = checks.body_clip(partner[0], "partner body")
+        if len(partner_body) != frames:
+            raise ValueError(f"partner body has {len(partner_body)} frames but the body has {frames}; they must match")
+        partner_face = checks.face_clip(partner[1], frames, "partner face")
+        dyad = DyadicScene(avatar, partner_avatar or MannequinAvatar(PARTNER_SHIRT, key="partner"),
+                           body, partner_body, aspect=width / height)
+        frame_at = lambda t: dyad.frame(body[t], face[t], partner_body[t], partner_face[t])  # noqa: E731
+    else:
+        single = SingleScene(avatar, facing_yaw(body), width / height)
+        frame_at = lambda t: single.frame(body[t], face[t])  # noqa: E731
+
+    with GLRenderer((width, height)) as renderer, VideoWriter(path, (width, height), fps, audio, sample_rate,
+                                                               frames) as out:
+        for t in range(frames):
+            meshes, camera = frame_at(t)
+            out.write(renderer.draw(meshes, camera))
+            if progress is not None:
+                progress(t + 1, frames)
+    return Path(path)
+
+
+def _label(panel: np.ndarray, text: str) -> np.ndarray:
+    from PIL import Image, ImageDraw
+
+    image = Image.fromarray(panel)
+    draw = ImageDraw.Draw(image)
+    draw.rectangle([4, 4, 10 + 7 * len(text), 20], fill=(255, 255, 255))
+    draw.text((8, 6), text, fill=(20, 20, 20))
+    return np.asarray(image)
+
+
+def render_takes(
+    path: str | os.PathLike,
+    takes: Sequence[tuple[np.ndarray, np.ndarray | None]],
+    audio: np.ndarray | None = None,
+    *,
+    size: int | tuple[int, int] = 512,
+    fps: float = 30,
+    sample_rate: int = DEFAULT_SAMPLE_RATE,
+    labels: Sequence[str] | None = None,
+    progress: Progress | None = None,
+    avatar: Avatar | None = None,
+) -> Path:
+    """Several takes (body (T, 315), face (T, 52)) of the same clip side by side, one panel of
+    `size` each, with the clip's audio. `labels` (one per take) are drawn in a corner."""
+    if len(takes) == 0:
+        raise ValueError("render_takes needs at least one (body, face) take")
+    if labels is not None and len(labels) != len(takes):
+        raise ValueError(f"{len(labels)} labels for {len(takes)} takes")
+    bodies = [checks.body_clip(b, f"take {i} body") for i, (b, _) in enumerate(takes)]
+    frames = len(bodies[0])
+    if any(len(b) != frames for b in bodies):
+        raise ValueError(f"all takes must have the same number of frames, got {[len(b) for b in bodies]}")
+    faces = [checks.face_clip(f, frames, f"take {i} face") for i, (_, f) in enumerate(takes)]
+    audio = checks.audio_clip(audio)
+    width, height = checks.image_size(size)
+    avatar = avatar or default_avatar()
+    scenes = [SingleScene(avatar, facing_yaw(b), width / height) for b in bodies]
+
+    with GLRenderer((width, height)) as renderer, VideoWriter(
+        path, (width * len(takes), height), fps, audio, sample_rate, frames
+    ) as out:
+        for t in range(frames):
+            panels = []
+            for i, scene in enumerate(scenes):
+                panel = renderer.draw(*scene.frame(bodies[i][t], faces[i][t]))
+                panels.append(_label(panel, labels[i]) if labels is not None else panel)
+            out.write(np.concatenate(panels, axis=1))
+            if progress is not None:
+                progress(t + 1, frames)
+    return Path(path)

@@ -1,0 +1,1 @@
+"""Training on Lightning: one module per model of the paper, checkpoint/resume, logs, EMA."""

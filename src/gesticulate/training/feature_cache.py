@@ -1,0 +1,50 @@
+"""Audio features of a corpus, computed once per scene and cached beside it (not once per step)."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import asdict
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from gesticulate.audio.features import LogMelConfig, log_mel
+from gesticulate.data.corpus import Corpus
+from gesticulate.io import atomic_save_npy
+from gesticulate.progress import ProgressFn
+
+CHUNK_FRAMES = 30 * 60  # a minute at a time keeps memory flat for long scenes
+
+
+def cache_dir(corpus: Corpus, config: LogMelConfig) -> Path:
+    key = hashlib.sha1(json.dumps(asdict(config), sort_keys=True).encode()).hexdigest()[:10]
+    return corpus.directory / "cache" / f"logmel-{key}"
+
+
+def scene_features(corpus: Corpus, name: str, config: LogMelConfig = LogMelConfig()) -> np.ndarray:
+    """(T * r, 2, n_mels) float16 log-mel features of one scene, from the cache or computed now."""
+    path = cache_dir(corpus, config) / f"{name}.npy"
+    if path.is_file():
+        return np.load(path, mmap_mode="r")
+    frames, chunks = corpus.frames(name), []
+    with torch.no_grad():
+        for start in range(0, frames, CHUNK_FRAMES):
+            stop = min(frames, start + CHUNK_FRAMES)
+            # the STFT window reaches a little past a chunk: take a frame of context either side
+            lo, hi = max(0, start - 1), min(frames, stop + 1)
+            feats = log_mel(corpus.audio(name, lo, hi), config).numpy()
+            r = config.frames_per_motion_frame
+            chunks.append(feats[(start - lo) * r : (stop - lo) * r])
+    atomic_save_npy(path, np.concatenate(chunks).astype(np.float16))
+    return np.load(path, mmap_mode="r")
+
+
+def cache_corpus(corpus: Corpus, config: LogMelConfig = LogMelConfig(), progress: ProgressFn | None = None) -> Path:
+    """Compute and cache the features of every scene (a no-op for scenes already cached)."""
+    for i, name in enumerate(corpus.names):
+        scene_features(corpus, name, config)
+        if progress:
+            progress(i + 1, len(corpus.names))
+    return cache_dir(corpus, config)

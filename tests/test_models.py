@@ -1,0 +1,435 @@
+"""Fast checks of the paper's networks at tiny sizes (CPU, well under a minute)."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import pytest
+import torch
+
+from gesticulate.audio.features import LogMelConfig, log_mel
+from gesticulate.models import (
+    AudioEncoderConfig,
+    BodyDiffusion,
+    BodyDiffusionConfig,
+    FaceDiffusion,
+    FaceDiffusionConfig,
+    FiLMTransformerConfig,
+    GuidePoseVQ,
+    GuideTransformer,
+    GuideTransformerConfig,
+    LipRegressor,
+    LipRegressorConfig,
+    MelAudioEncoder,
+    RVQConfig,
+    count_parameters,
+    extract_guide_poses,
+    guided_denoiser,
+    load_model,
+    nucleus_sample,
+    preset,
+    sample,
+    save_model,
+    with_ablation,
+)
+from gesticulate.models.config import config_from_dict, config_to_dict
+from gesticulate.models.guidance import combine
+from gesticulate.models.losses import masked_mse, velocity_loss
+
+N_MELS, R, FACE, BODY, KP = 16, 4, 7, 11, 5
+LENGTHS = (37, 90)
+
+
+def audio_cfg(**kw) -> AudioEncoderConfig:
+    return AudioEncoderConfig(n_mels=N_MELS, frames_per_motion_frame=R, dim=16, conv_blocks=1, depth=1, heads=2,
+                              ff_dim=32, dropout=0.0, **kw)
+
+
+def net_cfg(**kw) -> FiLMTransformerConfig:
+    return FiLMTransformerConfig(**{**dict(dim=32, depth=2, heads=4, ff_dim=64, dropout=0.0), **kw})
+
+
+def lip_cfg() -> LipRegressorConfig:
+    return LipRegressorConfig(num_keypoints=KP, audio=audio_cfg(), dim=16, depth=1, heads=2, ff_dim=32, dropout=0.0)
+
+
+def face_cfg(**kw) -> FaceDiffusionConfig:
+    return FaceDiffusionConfig(face_dim=FACE, audio=audio_cfg(), lip=lip_cfg(), denoiser=net_cfg(cond_encoder_depth=1), **kw)
+
+
+def body_cfg(**kw) -> BodyDiffusionConfig:
+    return BodyDiffusionConfig(body_dim=BODY, audio=audio_cfg(), denoiser=net_cfg(), **kw)
+
+
+def rvq_cfg() -> RVQConfig:
+    return RVQConfig(pose_dim=BODY, latent_dim=8, hidden_dim=16, num_quantizers=4, codebook_size=32)
+
+
+def guide_cfg() -> GuideTransformerConfig:
+    return GuideTransformerConfig(codebook_size=32, num_quantizers=4, audio=audio_cfg(), dim=16, depth=2, heads=2,
+                                  ff_dim=32, dropout=0.0)
+
+
+def feats(b: int, t: int, seed: int = 0) -> torch.Tensor:
+    return torch.randn(b, t * R, 2, N_MELS, generator=torch.Generator().manual_seed(seed)) * 2 - 5
+
+
+def lengths_mask(lengths: list[int], t: int) -> torch.Tensor:
+    return torch.arange(t)[None] < torch.tensor(lengths)[:, None]
+
+
+@pytest.fixture(autouse=True)
+def _seed():
+    torch.manual_seed(0)
+
+
+# --- audio -----------------------------------------------------------------------------------
+
+def test_log_mel_is_aligned_to_motion_frames():
+    cfg = LogMelConfig()
+    wave = torch.zeros(37 * 1600 - 100, 2)  # a partial last frame is padded
+    wave[10 * 1600 + 2 * 400 + 200, 0] = 1.0  # a click in feature frame 42 of the self channel
+    f = log_mel(wave, cfg)
+    assert f.shape == (37 * 4, 2, cfg.n_mels)
+    energy = f[:, 0].mean(-1)
+    assert energy.argmax().item() == 42
+    assert torch.all(f[:, 1] == f[:, 1].min())  # the silent partner stays at the floor
+    assert torch.equal(f, log_mel(wave.numpy(), cfg))  # deterministic, numpy accepted
+    assert log_mel(torch.zeros(3, 1600 * 5, 2)).shape == (3, 20, 2, cfg.n_mels)
+
+
+@pytest.mark.parametrize("t", LENGTHS)
+def test_audio_encoder_any_length_and_channel_roles(t):
+    enc = MelAudioEncoder(audio_cfg()).eval()
+    x = feats(2, t)
+    y = enc(x)
+    assert y.shape == (2, t, 16)
+    assert enc(x, num_frames=t + 3).shape == (2, t + 3, 16)
+    swapped = enc(x.flip(2))  # self and partner exchanged
+    assert not torch.allclose(y, swapped, atol=1e-4)
+
+
+# --- lip regressor and diffusion networks ----------------------------------------------------
+
+@pytest.mark.parametrize("t", LENGTHS)
+def test_lip_regressor_shapes(t):
+    lip = LipRegressor(lip_cfg())
+    out = lip(feats(2, t))
+    assert out.keypoints.shape == (2, t, KP, 3) and out.features.shape == (2, t, 16)
+    loss = lip.training_loss(feats(2, t), torch.randn(2, t, KP, 3), lengths_mask([t, t - 5], t))["loss"]
+    loss.backward()
+    assert torch.isfinite(loss)
+
+
+@pytest.mark.parametrize("t", LENGTHS)
+@pytest.mark.parametrize("ablation", ["full", "w/o L", "uncond"])
+def test_face_diffusion_shapes(t, ablation):
+    face = FaceDiffusion(with_ablation(face_cfg(), ablation))
+    x, steps = torch.randn(2, t, FACE), torch.tensor([3, 900])
+    assert face(x, steps, feats(2, t)).shape == (2, t, FACE)
+    out = face.training_loss(x, feats(2, t), lengths_mask([t, t - 9], t), torch.rand(2, t) > 0.2)
+    out["loss"].backward()
+    assert torch.isfinite(out["loss"])
+
+
+def test_face_lip_regressor_is_frozen():
+    lip = LipRegressor(lip_cfg())
+    face = FaceDiffusion(face_cfg(), lip_regressor=lip).train()
+    assert not face.lip_regressor.training and not any(p.requires_grad for p in face.lip_regressor.parameters())
+    face.training_loss(torch.randn(2, 37, FACE), feats(2, 37))["loss"].backward()
+    assert all(p.grad is None for p in face.lip_regressor.parameters())
+    assert count_parameters(face) < count_parameters(face, trainable_only=False)
+
+
+@pytest.mark.parametrize("t", LENGTHS)
+@pytest.mark.parametrize("ablation", ["full", "w/o P", "w/o A", "uncond"])
+def test_body_diffusion_shapes(t, ablation):
+    body = BodyDiffusion(with_ablation(body_cfg(), ablation))
+    motion = torch.randn(2, t, BODY)
+    guide, _ = extract_guide_poses(motion)
+    assert guide.shape == (2, -(-t // 30), BODY)
+    assert body(motion, torch.tensor([0, 999]), feats(2, t), guide).shape == (2, t, BODY)
+    out = body.training_loss(motion, feats(2, t), lengths_mask([t, t - 20], t))
+    out["loss"].backward()
+    assert set(out) == {"loss", "mse", "velocity"} and torch.isfinite(out["loss"])
+
+
+# --- classifier-free guidance ----------------------------------------------------------------
+
+def test_guidance_scale_one_is_conditional_zero_is_unconditional():
+    body = BodyDiffusion(body_cfg()).eval()
+    for p in body.denoiser.output_proj.parameters():  # leave the zero init so outputs differ
+        torch.nn.init.normal_(p, std=0.5)
+    t = 45
+    audio, guide = feats(2, t), torch.randn(2, 2, BODY)
+    x, steps = torch.randn(2, t, BODY), torch.tensor([500, 500])
+    drop = torch.ones(2, dtype=torch.bool)
+    with torch.no_grad():
+        cond = body.encode_condition(audio, guide, t)
+        uncond = body.encode_condition(audio, guide, t, cond_drop=drop, guide_drop=drop)
+        x_c = body.denoiser(x, steps, cond)
+        x_u = body.denoiser(x, steps, uncond)
+        assert not torch.allclose(x_c, x_u, atol=1e-4)
+        torch.testing.assert_close(guided_denoiser(body.denoiser, cond, uncond, 1.0)(x, steps), x_c)
+        torch.testing.assert_close(guided_denoiser(body.denoiser, cond, uncond, 0.0)(x, steps), x_u)
+        # the batched (cond + uncond in one forward) path, with a per-sample scale
+        for s in (torch.tensor([1.0, 1.0]), torch.tensor([0.0, 0.0]), torch.tensor([2.5, -1.0])):
+            got = guided_denoiser(body.denoiser, cond, uncond, s)(x, steps)
+            torch.testing.assert_close(got, combine(x_c, x_u, s), atol=1e-5, rtol=1e-5)
+
+
+def test_cond_drop_uses_the_null_vector():
+    face = FaceDiffusion(face_cfg()).eval()
+    t = 40
+    drop = torch.tensor([True, False])
+    with torch.no_grad():
+        c1 = face.encode_condition(feats(2, t, seed=1), t, cond_drop=drop)
+        c2 = face.encode_condition(feats(2, t, seed=2), t, cond_drop=drop)
+    null = face.denoiser.null_cond
+    assert torch.equal(c1.memory[0], null.expand(t, -1)) and torch.equal(c1.pooled[0], face.denoiser.null_pooled)
+    assert torch.equal(c1.memory[0], c2.memory[0])  # dropped: the audio does not matter
+    assert not torch.allclose(c1.memory[1], c2.memory[1])
+    # any length: the null is a vector broadcast over time, not a fixed-length table
+    assert face.denoiser.null_cond.shape == (32,)
+
+
+# --- diffusion sampling ----------------------------------------------------------------------
+
+@pytest.mark.parametrize("sampler", ["ddim", "dpmsolver++"])
+def test_sampling_is_finite_shaped_and_seeded(sampler):
+    face = FaceDiffusion(face_cfg())
+    for p in face.denoiser.output_proj.parameters():
+        torch.nn.init.normal_(p, std=0.1)
+    audio, t = feats(2, 37), 37
+    run = lambda seed, **kw: face.sample(audio, t, guidance_scale=3.0, sampler=sampler, steps=5,  # noqa: E731
+                                         generator=torch.Generator().manual_seed(seed), **kw)
+    a, b, c = run(0), run(0), run(1)
+    assert a.shape == (2, t, FACE) and torch.isfinite(a).all()
+    assert torch.equal(a, b) and not torch.allclose(a, c)
+    known = torch.randn(2, t, FACE)
+    known_mask = torch.zeros(2, t, dtype=torch.bool)
+    known_mask[:, :10] = True
+    d = run(0, known=known, known_mask=known_mask)
+    torch.testing.assert_close(d[:, :10], known[:, :10])
+    assert torch.isfinite(d).all()
+
+
+def test_sample_function_with_a_plain_denoiser():
+    target = torch.full((1, 12, 3), 0.7)
+    out = sample(lambda x, t: target.expand_as(x), (2, 12, 3), steps=5, generator=torch.Generator().manual_seed(0))
+    torch.testing.assert_close(out, target.expand(2, 12, 3))  # x0 prediction: the result is the x0
+
+
+# --- losses ----------------------------------------------------------------------------------
+
+def test_masked_losses_ignore_masked_frames():
+    pred, target = torch.randn(2, 20, 3), torch.randn(2, 20, 3)
+    mask = lengths_mask([20, 12], 20)
+    other = target.clone()
+    other[1, 12:] = float("nan")
+    assert torch.equal(masked_mse(pred, target, mask), masked_mse(pred, other, mask))
+    assert torch.equal(velocity_loss(pred, target, mask), velocity_loss(pred, other, mask))
+
+
+def test_face_loss_ignores_padding_and_missing_faces():
+    face = FaceDiffusion(face_cfg())
+    for p in face.denoiser.output_proj.parameters():
+        torch.nn.init.normal_(p, std=0.1)
+    t = 50
+    x, audio = torch.randn(2, t, FACE), feats(2, t)
+    mask = lengths_mask([t, 30], t)
+    valid = torch.ones(2, t, dtype=torch.bool)
+    valid[0, 5:9] = False
+    y = x.clone()
+    y[1, 30:] = 100.0  # padding
+    y[0, 5:9] = float("nan")  # missing face
+    loss = lambda m: face.training_loss(m, audio, mask, valid, generator=torch.Generator().manual_seed(3))["loss"]  # noqa: E731
+    torch.testing.assert_close(loss(x), loss(y), rtol=0, atol=1e-6)
+
+
+def test_body_loss_ignores_padding():
+    body = BodyDiffusion(body_cfg())
+    for p in body.denoiser.output_proj.parameters():
+        torch.nn.init.normal_(p, std=0.1)
+    t = 75
+    x, audio = torch.randn(2, t, BODY), feats(2, t)
+    mask = lengths_mask([t, 40], t)
+    y = x.clone()
+    y[1, 40:] = 50.0  # padded frames, including the guide pose at frame 60
+    loss = lambda m: body.training_loss(m, audio, mask, generator=torch.Generator().manual_seed(3))["loss"]  # noqa: E731
+    torch.testing.assert_close(loss(x), loss(y), rtol=0, atol=1e-5)
+
+
+def test_tiny_face_model_overfits_one_example():
+    face = FaceDiffusion(dataclasses.replace(face_cfg(), cond_drop_prob=0.0))
+    t = 30
+    x, audio = torch.sin(torch.linspace(0, 6, t))[None, :, None].expand(1, t, FACE).clone(), feats(1, t)
+    opt = torch.optim.Adam([p for p in face.parameters() if p.requires_grad], lr=3e-3)
+
+    def eval_loss() -> float:
+        with torch.no_grad():
+            return sum(face.training_loss(x, audio, generator=torch.Generator().manual_seed(s))["mse"].item() for s in range(8)) / 8
+
+    before = eval_loss()
+    for step in range(60):
+        opt.zero_grad()
+        face.training_loss(x.expand(4, -1, -1), audio.expand(4, -1, -1, -1))["loss"].backward()
+        opt.step()
+    after = eval_loss()
+    assert after < 0.5 * before, (before, after)
+
+
+# --- residual VQ-VAE -------------------------------------------------------------------------
+
+def test_rvq_round_trip_and_training_reduces_reconstruction():
+    vq = GuidePoseVQ(rvq_cfg())
+    data = torch.randn(8, 20, BODY, generator=torch.Generator().manual_seed(0)).cumsum(1) * 0.3
+    tokens = vq.encode(data)
+    assert tokens.shape == (8, 20, 4) and tokens.min() >= 0 and tokens.max() < 32
+    assert vq.decode(tokens).shape == (8, 20, BODY)
+    opt = torch.optim.Adam(vq.parameters(), lr=3e-3)
+    vq.train()
+    first = None
+    for _ in range(40):
+        out = vq.training_loss(data, torch.ones(8, 20, dtype=torch.bool))
+        first = out["reconstruction"].item() if first is None else first
+        opt.zero_grad()
+        out["loss"].backward()
+        opt.step()
+    vq.eval()
+    with torch.no_grad():
+        last = vq.training_loss(data)["reconstruction"].item()
+    assert last < 0.8 * first, (first, last)
+    # causal: the tokens of the first keyframes do not depend on later ones
+    later = data.clone()
+    later[:, 10:] += 5.0
+    assert torch.equal(vq.encode(data)[:, :10], vq.encode(later)[:, :10])
+
+
+# --- guide transformer -----------------------------------------------------------------------
+
+@pytest.mark.parametrize("t", LENGTHS)
+def test_guide_kv_cache_matches_full_forward(t):
+    guide = GuideTransformer(guide_cfg()).eval()
+    k = -(-t // 30)
+    audio = feats(2, t)
+    codes = torch.randint(0, 32, (2, k * 4))
+    with torch.no_grad():
+        full = guide(codes[:, :-1], audio)  # (B, S, C)
+        assert full.shape == (2, k * 4, 32)
+        state = guide.init_state(audio)
+        rows = [guide.step(state)]  # start token only
+        rows.append(guide.step(state, codes[:, :3]))  # a prefix in one go
+        for j in range(3, k * 4 - 1):
+            rows.append(guide.step(state, codes[:, j:j + 1]))
+        cached = torch.cat(rows, dim=1)
+    torch.testing.assert_close(cached, full, atol=1e-5, rtol=1e-5)
+
+
+def test_guide_training_loss_and_any_length():
+    guide = GuideTransformer(guide_cfg())
+    for t in LENGTHS:
+        k = -(-t // 30)
+        out = guide.training_loss(torch.randint(0, 32, (2, k, 4)), feats(2, t), mask=lengths_mask([t, t - 31], t))
+        out["loss"].backward()
+        assert torch.isfinite(out["loss"])
+
+
+def test_nucleus_sampling():
+    logits = torch.randn(64, 50)
+    assert torch.equal(nucleus_sample(logits, top_p=1e-9), logits.argmax(-1))
+    assert torch.equal(nucleus_sample(logits, temperature=0.0), logits.argmax(-1))
+    g = torch.Generator().manual_seed(0)
+    draws = torch.stack([nucleus_sample(logits, top_p=0.5, generator=g) for _ in range(20)])
+    probs = logits.softmax(-1)
+    sorted_p, order = probs.sort(-1, descending=True)
+    allowed = (sorted_p.cumsum(-1) - sorted_p) < 0.5
+    for row in range(64):
+        assert set(draws[:, row].tolist()) <= set(order[row][allowed[row]].tolist())
+
+
+def test_guide_sampling_tokens_prefix_and_seed():
+    guide = GuideTransformer(guide_cfg())
+    audio, t = feats(2, 90), 90
+    g = lambda: torch.Generator().manual_seed(5)  # noqa: E731
+    a = guide.sample(audio, top_p=0.9, generator=g())
+    assert a.shape == (2, 3, 4) and a.min() >= 0 and a.max() < 32
+    assert torch.equal(a, guide.sample(audio, top_p=0.9, generator=g()))
+    greedy = guide.sample(audio, top_p=0.0)
+    # greedy sampling equals argmax of the full forward at every step
+    with torch.no_grad():
+        logits = guide.eval()(greedy.flatten(1)[:, :-1], audio)
+    assert torch.equal(logits.argmax(-1), greedy.flatten(1))
+    prefix = a[:, :1]
+    b = guide.sample(audio, prefix=prefix, top_p=0.9, generator=g(), guidance_scale=2.0)
+    assert b.shape == (2, 3, 4) and torch.equal(b[:, :1], prefix)
+    assert guide.sample(audio, 5, top_p=0.9).shape == (2, 5, 4)
+
+
+# --- configs and checkpoints -----------------------------------------------------------------
+
+def test_presets_and_config_round_trip():
+    for name in ("small", "paper"):
+        p = preset(name, body_dim=315, face_dim=52, num_lip_keypoints=24)
+        assert p.body.body_dim == 315 and p.face.face_dim == 52 and p.lip.num_keypoints == 24
+        for cfg in (p.lip, p.face, p.rvq, p.guide, p.body):
+            assert config_from_dict(type(cfg), config_to_dict(cfg)) == cfg
+    paper = preset("paper", body_dim=104, face_dim=256, num_lip_keypoints=338)
+    assert (paper.face.denoiser.dim, paper.face.denoiser.depth, paper.face.denoiser.heads) == (512, 8, 8)
+    assert (paper.body.denoiser.dim, paper.body.denoiser.depth, paper.body.denoiser.heads) == (256, 6, 8)
+    assert (paper.guide.dim, paper.guide.depth) == (64, 6)
+    assert (paper.rvq.num_quantizers, paper.rvq.codebook_size, paper.rvq.latent_dim) == (4, 1024, 64)
+    assert not with_ablation(body_cfg(), "w/o P").use_guide_poses
+    with pytest.raises(ValueError):
+        with_ablation(face_cfg(), "w/o P")
+
+
+def test_save_load_round_trip(tmp_path):
+    t = 37
+    audio = feats(2, t)
+    x, steps = torch.randn(2, t, FACE), torch.tensor([10, 700])
+    motion = torch.randn(2, t, BODY)
+    guide_poses, _ = extract_guide_poses(motion)
+    vq = GuidePoseVQ(rvq_cfg())
+    vq.training_loss(torch.randn(4, 20, BODY))  # initialise the codebooks
+    cases = [
+        (LipRegressor(lip_cfg()), lambda m: m(audio).keypoints),
+        (FaceDiffusion(face_cfg()), lambda m: m(x, steps, audio)),
+        (BodyDiffusion(body_cfg()), lambda m: m(motion, steps, audio, guide_poses)),
+        (vq, lambda m: m.decode(m.encode(guide_poses))),
+        (GuideTransformer(guide_cfg()), lambda m: m(torch.randint(0, 32, (2, 7), generator=torch.Generator().manual_seed(0)), audio)),
+    ]
+    for i, (model, run) in enumerate(cases):
+        for p in model.parameters():  # make every weight matter, zero-initialised ones included
+            p.data.add_(torch.randn_like(p) * 0.01)
+        model.eval()
+        save_model(tmp_path / str(i), model)
+        loaded = load_model(tmp_path / str(i))
+        assert type(loaded) is type(model) and loaded.config == model.config
+        with torch.no_grad():
+            assert torch.equal(run(model), run(loaded))
+
+
+def test_set_feature_stats_reaches_every_encoder():
+    from gesticulate.models import set_feature_stats
+
+    face = FaceDiffusion(face_cfg())
+    assert set_feature_stats(face, torch.full((N_MELS,), -4.0), torch.full((N_MELS,), 3.0)) == 2
+    assert torch.all(face.lip_regressor.audio_encoder.feature_mean == -4.0)
+
+
+@pytest.mark.skipif(not torch.cuda.is_available(), reason="needs a GPU")
+def test_models_run_on_gpu_with_a_cpu_generator():
+    dev = torch.device("cuda")
+    g = torch.Generator().manual_seed(0)
+    audio = feats(2, 45).to(dev)
+    body = BodyDiffusion(body_cfg()).to(dev)
+    motion = torch.randn(2, 45, BODY, device=dev)
+    body.training_loss(motion, audio, generator=g)["loss"].backward()
+    guide_poses, _ = extract_guide_poses(motion)
+    assert body.sample(audio, 45, guide_poses, guidance_scale=2.0, steps=3, generator=g, sampler="dpmsolver++").device.type == "cuda"
+    guide = GuideTransformer(guide_cfg()).to(dev)
+    guide.training_loss(torch.randint(0, 32, (2, 2, 4), device=dev), audio, generator=g)["loss"].backward()
+    assert guide.sample(audio, top_p=0.9, generator=g, guidance_scale=1.5).device.type == "cuda"
+    vq = GuidePoseVQ(rvq_cfg()).to(dev)
+    vq.training_loss(torch.randn(4, 20, BODY, device=dev))["loss"].backward()
