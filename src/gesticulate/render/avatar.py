@@ -27,19 +27,21 @@ class Avatar(Protocol):
         between frames, so the renderer can keep their buffers."""
         ...
 
-    def anchor(self, body: np.ndarray) -> np.ndarray:
-        """(3,) world point the camera frames (the chest, before any placement)."""
+    def anchor(self, body: np.ndarray, part: str = "chest") -> np.ndarray:
+        """(3,) world point a camera frames, before any placement: "chest" (the default view
+        follows it) or "head" (close-ups)."""
         ...
 
 
 # Clothing by the joint that moves a vertex most: a shirt, bare hands (so fingers read
 # against the shirt), trousers and shoes.
 SHIRT = (0.27, 0.38, 0.55)
+HANDS = (0.85, 0.66, 0.55)
 TROUSERS = (0.20, 0.21, 0.25)
 SHOES = (0.12, 0.10, 0.09)
 _HAND_PREFIXES = ("L_Wrist", "R_Wrist", "L_Hand", "R_Hand", "L_Index", "R_Index", "L_Middle", "R_Middle",
                   "L_Ring", "R_Ring", "L_Pinky", "R_Pinky", "L_Thumb", "R_Thumb")
-_LEG_JOINTS = ("L_Hip", "R_Hip", "L_Knee", "R_Knee")
+_LEG_JOINTS = ("Pelvis", "L_Hip", "R_Hip", "L_Knee", "R_Knee")
 _FOOT_JOINTS = ("L_Ankle", "R_Ankle", "L_Foot", "R_Foot")
 
 
@@ -55,41 +57,42 @@ class MannequinAvatar:
     skinned between the Neck and Head joints and reaches into the torso.
     """
 
-    def __init__(self, shirt: tuple[float, float, float] = SHIRT, key: str = "mannequin") -> None:
+    def __init__(self, shirt: tuple[float, float, float] = SHIRT, key: str = "mannequin",
+                 head_detail: rig_face.HeadDetail = "coarse") -> None:
+        """`head_detail`: "coarse" (a third of the triangles) looks the same while the head is
+        small on screen, as in the default views; close-ups want "full"."""
         self.key = key
+        self.head_detail = head_detail
         model = mannequin()
         weights = model._weights
         self._skin = skinner()
-        parts = dict(zip(weights.skin_part_names, weights.skin_part_vertex_starts))
-        counts = dict(zip(weights.skin_part_names, weights.skin_part_vertex_counts))
-        face_starts = dict(zip(weights.skin_part_names, weights.skin_part_face_starts))
-        face_counts = dict(zip(weights.skin_part_names, weights.skin_part_face_counts))
+        names = weights.skin_part_names
+        starts = dict(zip(names, weights.skin_part_vertex_starts, strict=True))
+        counts = dict(zip(names, weights.skin_part_vertex_counts, strict=True))
+        face_starts = dict(zip(names, weights.skin_part_face_starts, strict=True))
+        face_counts = dict(zip(names, weights.skin_part_face_counts, strict=True))
         faces = np.asarray(model.faces)
         keep = np.ones(len(faces), bool)
         keep[face_starts["head"]: face_starts["head"] + face_counts["head"]] = False
         self._faces = faces[keep].astype(np.int32)
         self._colors = self._body_colors(model, shirt)
 
-        rest = rig_pose.rest_pose()
-        rest_vertices, rest_transforms = self._skin(rest)
-        head_piece = rest_vertices[parts["head"]: parts["head"] + counts["head"]]
+        rest_vertices, _, rest_transforms = self._skin.skin(rig_pose.rest_pose(), normals=False)
+        head_piece = rest_vertices[starts["head"]: starts["head"] + counts["head"]]
         self._head, self._neck = joint_index("Head"), joint_index("Neck")
         head_rest = rest_transforms[self._head]
         # our head is centred on x = 0 of its own frame; the mannequin's head piece sets where that is
         center = 0.5 * (head_piece.min(0) + head_piece.max(0))
         self._mount = np.array([center[0] - head_rest[0, 3], 0.0, 0.0])
-        neck_rest = rest_transforms[self._neck]
         # Neck-from-head at rest, so the lower neck can follow the Neck joint instead
-        self._neck_from_head = np.linalg.inv(neck_rest) @ head_rest
+        self._neck_from_head = np.linalg.inv(rest_transforms[self._neck]) @ head_rest
 
-        rig = rig_face.face_rig()
-        g = rig.geometry
-        self._head_faces, self._head_colors = g.faces, g.colors
+        g = rig_face.face_rig().geometry
         follow_head = np.ones(g.n_vertices)
         skin = g.parts["skin"]
         follow_head[skin] = _smoothstep(-0.165, -0.075, g.vertices[skin, 1])
-        self._neck_blend = follow_head
-        self._neck_ids = np.flatnonzero(follow_head < 1.0)
+        self._neck_blend = follow_head[rig_face.head_vertex_ids(head_detail)]
+        self._neck_ids = np.flatnonzero(self._neck_blend < 1.0)
 
     @staticmethod
     def _body_colors(model, shirt) -> np.ndarray:
@@ -98,22 +101,29 @@ class MannequinAvatar:
         dominant = joints[np.arange(len(joints)), np.argmax(weights, axis=1)]
         names = np.asarray(JOINT_NAMES)[dominant]
         colors = np.tile(np.asarray(shirt, np.float32), (len(names), 1))
-        hand = np.array([n.startswith(_HAND_PREFIXES) for n in names])
-        colors[hand] = (0.85, 0.66, 0.55)
+        colors[np.array([n.startswith(_HAND_PREFIXES) for n in names])] = HANDS
         colors[np.isin(names, _LEG_JOINTS)] = TROUSERS
-        colors[np.isin(names, ("Pelvis",))] = TROUSERS
         colors[np.isin(names, _FOOT_JOINTS)] = SHOES
         return colors
 
-    def anchor(self, body: np.ndarray) -> np.ndarray:
-        return np.asarray(body, np.float64)[rig_pose.POSE_LAYOUT.translation] + (0.0, -0.02, 0.0)
+    def anchor(self, body: np.ndarray, part: str = "chest") -> np.ndarray:
+        body = np.asarray(body, np.float64)
+        if part == "chest":  # root translation only, so the camera does not sway with the spine
+            return body[rig_pose.POSE_LAYOUT.translation] + (0.0, -0.02, 0.0)
+        if part == "head":
+            head = rig_pose.forward_kinematics(body)[self._head]
+            return head[:3, :3] @ (self._mount + (0.0, 0.035, 0.03)) + head[:3, 3]
+        raise ValueError(f"unknown anchor {part!r}; use 'chest' or 'head'")
 
     def head_vertices(self, face: np.ndarray, transforms: np.ndarray) -> np.ndarray:
         """Our head in world space given the (54, 4, 4) joint transforms of the frame."""
-        local = rig_face.head_mesh(face)[0].astype(np.float64) + self._mount
+        return self._place_head(rig_face.head_mesh(face, self.head_detail)[0], transforms)
+
+    def _place_head(self, local: np.ndarray, transforms: np.ndarray) -> np.ndarray:
+        local = local.astype(np.float64) + self._mount
         head = transforms[self._head]
         world = local @ head[:3, :3].T + head[:3, 3]
-        if len(self._neck_ids):
+        if len(self._neck_ids):  # the lower neck follows the Neck joint, blending into the head
             via_neck = transforms[self._neck] @ self._neck_from_head
             ids = self._neck_ids
             lower = local[ids] @ via_neck[:3, :3].T + via_neck[:3, 3]
@@ -122,12 +132,13 @@ class MannequinAvatar:
         return world.astype(np.float32)
 
     def meshes(self, body: np.ndarray, face: np.ndarray, placement: np.ndarray | None = None) -> list[Mesh]:
-        vertices, transforms = self._skin(np.asarray(body))
+        vertices, normals, transforms = self._skin.skin(np.asarray(body))
         if placement is not None:
             vertices = (vertices @ placement[:3, :3].T + placement[:3, 3]).astype(np.float32)
+            normals = (normals @ placement[:3, :3].T).astype(np.float32)
             transforms = placement @ transforms
-        head = self.head_vertices(face, transforms)
+        local, head_faces, head_colors = rig_face.head_mesh(face, self.head_detail)
         return [
-            Mesh(f"{self.key}/body", vertices, self._faces, self._colors),
-            Mesh(f"{self.key}/head", head, self._head_faces, self._head_colors),
+            Mesh(f"{self.key}/body", vertices, self._faces, self._colors, normals),
+            Mesh(f"{self.key}/head-{self.head_detail}", self._place_head(local, transforms), head_faces, head_colors),
         ]

@@ -39,15 +39,19 @@ def face_frame(face: np.ndarray | None) -> np.ndarray:
         return np.zeros(FACE_DIM, np.float32)
     face = np.asarray(face, np.float32)
     if face.shape != (FACE_DIM,):
-        raise ValueError(f"face must be one frame of {FACE_DIM} ARKit coefficients, shape ({FACE_DIM},), got {face.shape}")
+        raise ValueError(f"face must be one frame of {FACE_DIM} ARKit coefficients, shape ({FACE_DIM},), "
+                         f"got {face.shape}")
     return face
 
 
 def audio_clip(audio: np.ndarray | None) -> np.ndarray | None:
-    """(N, C) or (N,) samples -> (N, C) float32."""
+    """(N, C) or (N,) samples, float in [-1, 1] or integer PCM -> (N, C) float32."""
     if audio is None:
         return None
-    audio = np.asarray(audio, np.float32)
+    audio = np.asarray(audio)
+    if np.issubdtype(audio.dtype, np.integer):
+        audio = audio / float(np.iinfo(audio.dtype).max + 1)
+    audio = audio.astype(np.float32)
     if audio.ndim == 1:
         audio = audio[:, None]
     if audio.ndim != 2 or audio.shape[1] > 8 or len(audio) == 0:

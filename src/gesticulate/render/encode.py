@@ -41,7 +41,7 @@ class VideoWriter:
         self._wav: str | None = None
         self.written = 0
 
-    def __enter__(self) -> "VideoWriter":
+    def __enter__(self) -> VideoWriter:
         import imageio_ffmpeg
 
         self.path.parent.mkdir(parents=True, exist_ok=True)
@@ -60,7 +60,7 @@ class VideoWriter:
             str(self.path), self.size, fps=self.fps, codec="libx264", pix_fmt_out="yuv420p",
             quality=self._quality, macro_block_size=2, audio_path=audio_path,
             audio_codec="aac" if audio_path else None,
-            output_params=["-movflags", "+faststart"],
+            output_params=["-movflags", "+faststart"], ffmpeg_log_level="error",
         )
         self._writer.send(None)
         return self

@@ -18,9 +18,9 @@ def shared_renderer(size: tuple[int, int]) -> GLRenderer:
     return GLRenderer(size)
 
 
-@lru_cache(maxsize=1)
-def default_avatar() -> MannequinAvatar:
-    return MannequinAvatar()
+@lru_cache(maxsize=2)
+def default_avatar(head_detail: str = "coarse") -> MannequinAvatar:
+    return MannequinAvatar(head_detail=head_detail)
 
 
 def render_frame(body: np.ndarray, face: np.ndarray | None = None, size: int | tuple[int, int] = 512, *,
@@ -30,6 +30,7 @@ def render_frame(body: np.ndarray, face: np.ndarray | None = None, size: int | t
     body = checks.body_frame(body)
     face = checks.face_frame(face)
     width, height = checks.image_size(size)
-    scene = SingleScene(avatar or default_avatar(), facing_yaw(body), width / height, close_up)
+    avatar = avatar or default_avatar("full" if close_up else "coarse")
+    scene = SingleScene(avatar, facing_yaw(body), width / height, close_up)
     meshes, camera = scene.frame(body, face)
     return shared_renderer((width, height)).draw(meshes, camera)

@@ -100,8 +100,8 @@ class _Buffers:
             [(self.geometry, "3f 3f", "in_position", "in_normal"), (self.colors, "3f", "in_color")],
             index_buffer=self.indices,
         )
+        self.n_faces = len(mesh.faces)
         self.normals = NormalEstimator(mesh.faces, n)
-        self.faces_id = (id(mesh.faces), len(mesh.faces))
 
     def release(self) -> None:
         for item in (self.vao, self.geometry, self.colors, self.indices):
@@ -134,9 +134,7 @@ class GLRenderer:
 
     def _buffers_for(self, mesh: Mesh) -> _Buffers:
         buffers = self._buffers.get(mesh.key)
-        if buffers is not None and (
-            buffers.n_vertices != len(mesh.vertices) or buffers.faces_id != (id(mesh.faces), len(mesh.faces))
-        ):
+        if buffers is not None and (buffers.n_vertices, buffers.n_faces) != (len(mesh.vertices), len(mesh.faces)):
             buffers.release()
             buffers = None
         if buffers is None:
@@ -165,8 +163,11 @@ class GLRenderer:
             vertices = np.asarray(mesh.vertices, np.float32)
             normals = buffers.normals(vertices) if mesh.normals is None else np.asarray(mesh.normals, np.float32)
             buffers.geometry.write(np.ascontiguousarray(np.concatenate([vertices, normals], axis=1)).tobytes())
+            if mesh.cull_back:
+                self.ctx.enable(self.ctx.CULL_FACE)
+            else:
+                self.ctx.disable(self.ctx.CULL_FACE)
             buffers.vao.render()
-
         self.ctx.copy_framebuffer(self._resolved, self._msaa)
         raw = self._resolved.read(components=3, alignment=1)
         return np.frombuffer(raw, np.uint8).reshape(height, width, 3)[::-1].copy()
@@ -177,7 +178,7 @@ class GLRenderer:
         self._buffers.clear()
         self.ctx.release()
 
-    def __enter__(self) -> "GLRenderer":
+    def __enter__(self) -> GLRenderer:
         return self
 
     def __exit__(self, *exc) -> None:

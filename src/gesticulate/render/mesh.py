@@ -13,7 +13,9 @@ class Mesh:
     """One drawable mesh in world coordinates (metres).
 
     `key` names the topology and colours: meshes with the same key share GPU buffers from frame
-    to frame, so only the vertex positions travel each frame. Colours are sRGB in [0, 1].
+    to frame, so only positions and normals travel each frame. Faces and colours are uploaded
+    when a key is first drawn (or its vertex or face count changes): use a new key when they
+    change. Colours are sRGB in [0, 1].
     """
 
     key: str
@@ -21,6 +23,7 @@ class Mesh:
     faces: np.ndarray  # (F, 3) int32
     colors: np.ndarray  # (V, 3) float32
     normals: np.ndarray | None = None  # (V, 3), computed by the renderer when None
+    cull_back: bool = True  # triangles wind counter-clockwise seen from outside
 
 
 class NormalEstimator:

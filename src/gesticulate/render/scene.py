@@ -18,7 +18,7 @@ from gesticulate.rig import pose as rig_pose
 
 UPPER_BODY_HEIGHT = 1.08  # metres of avatar the default view shows: hips to above the head
 CAMERA_DISTANCE = 2.6
-SEAT_DISTANCE = 1.35  # between the two people of a dyad
+SEAT_DISTANCE = 1.3  # between the two people of a dyad
 
 
 def facing_yaw(body: np.ndarray) -> float:
@@ -44,7 +44,7 @@ def front_camera(target: np.ndarray, yaw: float, height: float = UPPER_BODY_HEIG
 
 def head_camera(head_position: np.ndarray, yaw: float, height: float = 0.30) -> Camera:
     """A close-up of the head (for stills of expressions)."""
-    return front_camera(np.asarray(head_position, float) + (0.0, -0.01, 0.0), yaw, height, distance=1.2)
+    return front_camera(np.asarray(head_position, float) + (0.0, -0.015, 0.0), yaw, height, distance=1.2)
 
 
 @dataclass
@@ -59,9 +59,7 @@ class SingleScene:
     def frame(self, body: np.ndarray, face: np.ndarray) -> tuple[list[Mesh], Camera]:
         meshes = self.avatar.meshes(body, face)
         if self.close_up:
-            head = meshes[-1].vertices
-            center = 0.5 * (head.min(0) + head.max(0))
-            return meshes, head_camera(center, self.yaw)
+            return meshes, head_camera(self.avatar.anchor(body, "head"), self.yaw)
         return meshes, front_camera(self.avatar.anchor(body), self.yaw, aspect=self.aspect)
 
 
@@ -74,14 +72,16 @@ def _placement(translation: np.ndarray, yaw: float) -> np.ndarray:
 
 @dataclass
 class DyadicScene:
-    """Two people facing each other, turned a little towards a camera that sees both faces."""
+    """Two people facing each other, each turned towards the camera so both faces show in
+    three-quarter view. Square frames show them from the knees up; wide ones (e.g. 16:9) from
+    the hips up, with the faces larger."""
 
     self_avatar: Avatar
     partner_avatar: Avatar
     self_body: np.ndarray  # (T, 315), used once to centre and orient each person
     partner_body: np.ndarray
     aspect: float = 1.0
-    turn: float = np.radians(50.0)  # how far each turns from the camera towards the other
+    turn: float = np.radians(50.0)  # each turns this far from the camera towards the other
 
     def __post_init__(self) -> None:
         half = SEAT_DISTANCE / 2
@@ -92,12 +92,13 @@ class DyadicScene:
             recentre = _placement(-np.array([center[0], 0.0, center[2]]), 0.0)
             seat = _placement(np.array([x, 0.0, 0.0]), yaw)
             self._placements.append(seat @ _placement(np.zeros(3), -facing_yaw(body)) @ recentre)
-        self._height = float(np.asarray(self.self_body)[..., 1].mean())
-        width = SEAT_DISTANCE + 0.9
-        distance = 3.0
-        fov = 2 * np.degrees(np.arctan(0.5 * max(width / self.aspect, UPPER_BODY_HEIGHT) / distance))
-        target = np.array([0.0, self._height - 0.02, 0.1])
-        self.camera = Camera(eye=tuple(target + (0.0, 0.12, distance)), target=tuple(target), fov_y=float(fov))
+        distance = 3.4
+        width = SEAT_DISTANCE + 0.85
+        height = max(width / self.aspect, UPPER_BODY_HEIGHT)
+        top = 0.52  # just above the heads
+        target = np.array([0.0, top - 0.5 * height, 0.0])
+        fov = 2 * np.degrees(np.arctan(0.5 * height / distance))
+        self.camera = Camera(eye=tuple(target + (0.0, 0.15, distance)), target=tuple(target), fov_y=float(fov))
 
     def frame(self, body: np.ndarray, face: np.ndarray, partner_body: np.ndarray,
               partner_face: np.ndarray) -> tuple[list[Mesh], Camera]:

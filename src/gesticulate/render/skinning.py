@@ -12,6 +12,7 @@ from functools import lru_cache
 import numpy as np
 from scipy import sparse
 
+from gesticulate.render.mesh import vertex_normals
 from gesticulate.rig import pose as rig_pose
 from gesticulate.rig.skeleton import mannequin
 
@@ -37,6 +38,7 @@ class Skinner:
         )
         self._rest = rest
         self._bind = bind
+        self._rest_normals = vertex_normals(rest, np.asarray(model.faces)).astype(np.float64)
 
     @property
     def fast(self) -> bool:
@@ -44,9 +46,23 @@ class Skinner:
 
     def __call__(self, body: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Pose vectors (..., 315) -> (vertices (..., V, 3) float32, joint transforms (..., 54, 4, 4))."""
+        vertices, _, transforms = self.skin(body, normals=False)
+        return vertices, transforms
+
+    def skin(self, body: np.ndarray, normals: bool = True) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
+        """Pose vectors (..., 315) -> (vertices (..., V, 3) float32, normals (..., V, 3) float32 or
+        None, joint transforms (..., 54, 4, 4)). Normals are the rest normals turned by each
+        vertex's blended rotation (the usual skinning approximation; much cheaper than
+        recomputing them from the triangles)."""
         transforms = rig_pose.forward_kinematics(body)
         if self._weights is None:
-            return rig_pose.skin(body).astype(np.float32), transforms
+            vertices = rig_pose.skin(body).astype(np.float32)
+            n = None
+            if normals:
+                faces = np.asarray(mannequin().faces)
+                flat = vertices.reshape(-1, *vertices.shape[-2:])
+                n = np.stack([vertex_normals(v, faces) for v in flat]).reshape(vertices.shape)
+            return vertices, n, transforms
         lead = transforms.shape[:-3]
         rotation = transforms[..., :3, :3]
         translation = transforms[..., :3, 3] - np.einsum("...jab,jb->...ja", rotation, self._bind)
@@ -55,7 +71,12 @@ class Skinner:
         blended = (self._weights @ per_joint.reshape(per_joint.shape[0], -1)).reshape(-1, per_joint.shape[1], 3, 4)
         blended = np.moveaxis(blended, 1, 0)  # (N, V, 3, 4)
         vertices = np.einsum("nvab,vb->nva", blended[..., :3], self._rest) + blended[..., 3]
-        return vertices.reshape(*lead, -1, 3).astype(np.float32), transforms
+        vertices = vertices.reshape(*lead, -1, 3).astype(np.float32)
+        if not normals:
+            return vertices, None, transforms
+        turned = np.einsum("nvab,vb->nva", blended[..., :3], self._rest_normals)
+        turned /= np.maximum(np.linalg.norm(turned, axis=-1, keepdims=True), 1e-12)
+        return vertices, turned.reshape(*lead, -1, 3).astype(np.float32), transforms
 
 
 @lru_cache(maxsize=1)

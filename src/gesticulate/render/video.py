@@ -32,11 +32,13 @@ def render_video(
     progress: Progress | None = None,
     avatar: Avatar | None = None,
     partner_avatar: Avatar | None = None,
+    antialias: int = 4,
 ) -> Path:
     """Write an MP4 of body (T, 315) + face (T, 52) motion with `audio` (N, C) muxed in.
 
     With `partner` = (body, face) of the other person, both are shown facing each other. The
-    audio is fitted to T / fps seconds so video and audio end together.
+    audio is fitted to T / fps seconds so video and audio end together. `antialias` is the MSAA
+    sample count (0 draws faster, with jagged edges).
     """
     body = checks.body_clip(body)
     frames = len(body)
@@ -56,11 +58,10 @@ def render_video(
         single = SingleScene(avatar, facing_yaw(body), width / height)
         frame_at = lambda t: single.frame(body[t], face[t])  # noqa: E731
 
-    with GLRenderer((width, height)) as renderer, VideoWriter(path, (width, height), fps, audio, sample_rate,
-                                                               frames) as out:
+    with GLRenderer((width, height), antialias) as renderer, VideoWriter(path, (width, height), fps, audio,
+                                                                          sample_rate, frames) as out:
         for t in range(frames):
-            meshes, camera = frame_at(t)
-            out.write(renderer.draw(meshes, camera))
+            out.write(renderer.draw(*frame_at(t)))
             if progress is not None:
                 progress(t + 1, frames)
     return Path(path)
@@ -87,6 +88,7 @@ def render_takes(
     labels: Sequence[str] | None = None,
     progress: Progress | None = None,
     avatar: Avatar | None = None,
+    antialias: int = 4,
 ) -> Path:
     """Several takes (body (T, 315), face (T, 52)) of the same clip side by side, one panel of
     `size` each, with the clip's audio. `labels` (one per take) are drawn in a corner."""
@@ -104,7 +106,7 @@ def render_takes(
     avatar = avatar or default_avatar()
     scenes = [SingleScene(avatar, facing_yaw(b), width / height) for b in bodies]
 
-    with GLRenderer((width, height)) as renderer, VideoWriter(
+    with GLRenderer((width, height), antialias) as renderer, VideoWriter(
         path, (width * len(takes), height), fps, audio, sample_rate, frames
     ) as out:
         for t in range(frames):

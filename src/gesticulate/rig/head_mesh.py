@@ -41,7 +41,7 @@ EYE_CENTER = np.array([0.032, 0.045, 0.072])
 EYE_RADIUS = 0.0125
 UPPER_LID_RADIUS = EYE_RADIUS + 0.0011
 LOWER_LID_RADIUS = EYE_RADIUS + 0.0009
-MOUTH_Y = -0.033  # height of the lip line
+MOUTH_Y = -0.030  # height of the lip line
 MOUTH_HALF_WIDTH = 0.025
 UPPER_LIP_HEIGHT = 0.0085
 LOWER_LIP_HEIGHT = 0.0105
@@ -96,16 +96,16 @@ def head_sdf(p: tuple[np.ndarray, np.ndarray, np.ndarray]) -> np.ndarray:
     ax = np.abs(x)
     mirrored = (ax, y, z)
     # the jaw narrows towards the chin
-    taper = 0.72 + 0.28 * np.clip((y + 0.075) / 0.085, 0.0, 1.0)
+    taper = 0.74 + 0.26 * np.clip((y + 0.075) / 0.09, 0.0, 1.0)
     d = _ellipsoid(p, (0.0, 0.047, -0.010), (0.079, 0.106, 0.100))  # cranium
-    d = _smooth_union(d, _ellipsoid((x / taper, y, z), (0.0, -0.018, 0.028), (0.061, 0.063, 0.071)), 0.025)  # jaw
-    d = _smooth_union(d, _ellipsoid(p, (0.0, -0.067, 0.075), (0.022, 0.017, 0.022)), 0.012)  # chin
-    d = _smooth_union(d, _ellipsoid(p, (0.0, -0.030, 0.073), (0.034, 0.028, 0.034)), 0.012)  # muzzle
-    d = _smooth_union(d, _ellipsoid(mirrored, (0.046, 0.020, 0.058), (0.026, 0.019, 0.028)), 0.015)  # cheekbones
+    d = _smooth_union(d, _ellipsoid((x / taper, y, z), (0.0, -0.012, 0.026), (0.057, 0.062, 0.070)), 0.03)  # jaw
+    d = _smooth_union(d, _ellipsoid(p, (0.0, -0.062, 0.073), (0.021, 0.015, 0.022)), 0.014)  # chin
+    d = _smooth_union(d, _ellipsoid(p, (0.0, -0.027, 0.072), (0.031, 0.027, 0.034)), 0.016)  # muzzle
+    d = _smooth_union(d, _ellipsoid(mirrored, (0.045, 0.022, 0.056), (0.026, 0.018, 0.028)), 0.022)  # cheekbones
     d = _smooth_union(d, _ellipsoid(p, (0.0, 0.069, 0.070), (0.060, 0.015, 0.024)), 0.012)  # brow ridge
-    nose = _capsule(p, (0.0, 0.050, 0.092), (0.0, 0.008, 0.111), 0.0062, 0.0078)
-    nose = _smooth_union(nose, _ellipsoid(p, (0.0, 0.003, 0.1095), (0.0095, 0.0085, 0.0095)), 0.006)
-    nose = _smooth_union(nose, _ellipsoid(mirrored, (0.0105, -0.001, 0.099), (0.0078, 0.0068, 0.0078)), 0.005)
+    nose = _capsule(p, (0.0, 0.050, 0.092), (0.0, 0.010, 0.110), 0.0062, 0.0078)
+    nose = _smooth_union(nose, _ellipsoid(p, (0.0, 0.005, 0.1085), (0.0095, 0.0085, 0.0095)), 0.006)
+    nose = _smooth_union(nose, _ellipsoid(mirrored, (0.0105, 0.001, 0.098), (0.0078, 0.0068, 0.0078)), 0.005)
     d = _smooth_union(d, nose, 0.009)
     d = _smooth_union(d, _capsule(p, (0.0, -0.03, -0.012), (0.0, -0.17, -0.012), 0.052, 0.054), 0.02)  # neck
     socket = _ellipsoid(mirrored, EYE_CENTER + (0.0, 0.0, 0.003), (0.0185, 0.0135, 0.0135))
@@ -152,14 +152,25 @@ class _Builder:
         self.parts: dict[str, slice] = {}
         self.count = 0
 
-    def add(self, name: str, vertices: np.ndarray, faces: np.ndarray, colors: np.ndarray) -> slice:
+    def add(self, name: str, vertices: np.ndarray, faces: np.ndarray, colors: np.ndarray,
+            center: np.ndarray | None = None) -> slice:
+        """Add a part, its triangles turned to face away from `center` (default: its centroid)
+        overall, so the renderer can cull back faces."""
         n = len(vertices)
+        faces = _orient_outward(np.asarray(vertices, np.float64), np.asarray(faces), center)
         self.vertices.append(np.asarray(vertices, np.float64))
         self.faces.append(np.asarray(faces, np.int64) + self.count)
         self.colors.append(np.broadcast_to(np.asarray(colors, np.float32), (n, 3)))
         self.parts[name] = slice(self.count, self.count + n)
         self.count += n
         return self.parts[name]
+
+
+def _orient_outward(vertices: np.ndarray, faces: np.ndarray, center: np.ndarray | None) -> np.ndarray:
+    center = vertices.mean(0) if center is None else center
+    a, b, c = (vertices[faces[:, i]] - center for i in range(3))
+    signed_volume = np.einsum("fi,fi->", a, np.cross(b, c))  # > 0 when triangles wind outwards
+    return faces if signed_volume >= 0 else faces[:, ::-1]
 
 
 def _grid_faces(rows: int, cols: int, closed: bool) -> np.ndarray:
@@ -234,116 +245,124 @@ def _directions(axis, left, up, a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.cos(r)[..., None] * axis + s[..., None] * (a[..., None] * left + b[..., None] * up)
 
 
-def _skin(builder: _Builder) -> dict[str, np.ndarray]:
+@dataclass(frozen=True)
+class _MouthGrid:
+    """Skin rows around the mouth: lips (inner contour first), then skin out to the back pole."""
+
+    points: np.ndarray  # (rows, AZIMUTHS, 3)
+    directions: np.ndarray  # (rows, AZIMUTHS, 3) unit rays from RAY_CENTER
+    lip_param: np.ndarray  # (rows, AZIMUTHS): 0 inner contour .. 1 vermilion border, then 2, 3, ...
+    beyond: np.ndarray  # (rows, AZIMUTHS): about how many metres past the vermilion border
+    phi: np.ndarray  # (AZIMUTHS,) azimuth around the mouth, 0 = the avatar's left corner, pi/2 = up
+
+
+def _mouth_grid() -> _MouthGrid:
     axis, left, up, dist = _mouth_frame()
     phi = np.linspace(0.0, 2 * np.pi, AZIMUTHS, endpoint=False)
     sin_phi, cos_phi = np.sin(phi), np.cos(phi)
+    # lips: elliptic loops (angular half-axes) from the closed inner contour to the vermilion border
     ax0 = MOUTH_HALF_WIDTH / dist
     ax1 = ax0 + 0.0012 / dist
     ay0 = 0.00001 / dist
-    cupid = 1.0 - 0.16 * np.exp(-(((phi - np.pi / 2) / 0.10) ** 2))
+    cupid = 1.0 - 0.16 * np.exp(-(((phi - np.pi / 2) / 0.10) ** 2))  # the dip of the cupid's bow
     ay1 = np.where(sin_phi >= 0, UPPER_LIP_HEIGHT * cupid, LOWER_LIP_HEIGHT) / dist
-
-    # lips: inner contour (lam = 0) to vermilion border (lam = 1)
     lam = np.linspace(0.0, 1.0, LIP_LOOPS)[:, None]
     a_lip = (ax0 + lam * (ax1 - ax0)) * cos_phi
     b_lip = (ay0 + lam * (ay1 - ay0)) * sin_phi
-    # skin: from the vermilion border out to the back of the head, loops turning circular
+    # skin: loops growing from the vermilion border to the back of the head, turning circular
     s = (np.arange(1, SKIN_LOOPS + 1) / SKIN_LOOPS)[:, None]
     a1, b1 = ax1 * cos_phi, ay1 * sin_phi
     r1, psi1 = np.hypot(a1, b1), np.arctan2(b1, a1)
     psi1 = np.where(psi1 < 0, psi1 + 2 * np.pi, psi1)
-    blend = _smoothstep(0.0, 0.3, s)
-    psi = psi1 + (phi - psi1) * blend
+    psi = psi1 + (phi - psi1) * _smoothstep(0.0, 0.3, s)
     rho = r1 + (np.pi - 0.002 - r1) * s**1.25
-    a_skin, b_skin = rho * np.cos(psi), rho * np.sin(psi)
+    a = np.concatenate([a_lip, rho * np.cos(psi)])
+    b = np.concatenate([b_lip, rho * np.sin(psi)])
 
-    a = np.concatenate([a_lip, a_skin])
-    b = np.concatenate([b_lip, b_skin])
-    dirs = _directions(axis, left, up, a, b).reshape(-1, 3)
-    radius = cast_rays(RAY_CENTER, dirs)
-    points = RAY_CENTER + dirs * radius[:, None]
-    rows = LIP_LOOPS + SKIN_LOOPS
-    points = points.reshape(rows, AZIMUTHS, 3)
+    directions = _directions(axis, left, up, a, b)
+    radius = cast_rays(RAY_CENTER, directions.reshape(-1, 3)).reshape(a.shape)
     lip_param = np.concatenate([lam[:, 0], 1.0 + np.arange(1, SKIN_LOOPS + 1)])[:, None] * np.ones(AZIMUTHS)
-    angular = np.hypot(a, b)  # angle from the mouth axis
+    beyond = np.maximum(np.hypot(a, b) - r1, 0.0) * dist
+    points = RAY_CENTER + directions * radius[..., None]
+    return _MouthGrid(points, directions, lip_param, beyond, phi)
 
-    # lips bulge forward, less at the corners; the bulge fades over a few mm of skin
-    corner_fade = 1.0 - 0.75 * np.abs(cos_phi) ** 8
-    beyond = np.maximum(angular - r1, 0.0) * dist  # metres past the vermilion border (approx.)
-    profile = np.where(lip_param <= 1.0, 0.45 + 0.55 * np.sin(np.pi * np.clip(lip_param, 0, 1)) ** 0.7,
-                       0.45 * np.exp(-((beyond / 0.004) ** 2)))
-    points += (LIP_BULGE * profile * corner_fade)[..., None] * dirs.reshape(rows, AZIMUTHS, 3)
 
-    # hair: the cap above a hairline, pushed out a little so it reads as volume
-    x, y, z = points[..., 0], points[..., 1], points[..., 2]
-    hairline = 0.094 - 0.135 * _smoothstep(0.055, -0.075, z)
-    hairline = np.maximum(hairline, np.where(np.abs(x) > 0.055, 0.062 * _smoothstep(-0.045, -0.01, z), -1.0))
-    hair = _smoothstep(-0.004, 0.012, y - hairline) * (lip_param > 8)
-    points += (0.005 * _smoothstep(0.0, 1.0, hair))[..., None] * dirs.reshape(rows, AZIMUTHS, 3)
+def _shape_lips_and_hair(grid: _MouthGrid) -> np.ndarray:
+    """Push the lips forward (less at the corners) and the hair out; returns the hair weight."""
+    profile = np.where(grid.lip_param <= 1.0, 0.45 + 0.55 * np.sin(np.pi * np.clip(grid.lip_param, 0, 1)) ** 0.7,
+                       0.45 * np.exp(-((grid.beyond / 0.004) ** 2)))
+    corner_fade = 1.0 - 0.75 * np.abs(np.cos(grid.phi)) ** 8
+    grid.points[:] += (LIP_BULGE * profile * corner_fade)[..., None] * grid.directions
 
-    # mouth bag: from the inner contour back into the head, opening up inside
-    inner = points[0]
+    x, y, z = grid.points[..., 0], grid.points[..., 1], grid.points[..., 2]
+    hairline = 0.088 - 0.13 * _smoothstep(0.05, -0.075, z)
+    side = np.abs(x) > 0.05  # sideburns down to the top of the ears, then round behind them
+    hairline = np.minimum(hairline, np.where(side, 0.088 - 0.045 * _smoothstep(0.06, 0.03, z), 1.0))
+    hairline = np.maximum(hairline, np.where(side, 0.055 * _smoothstep(-0.045, -0.015, z), -1.0))
+    hair = _smoothstep(-0.004, 0.012, y - hairline) * (grid.lip_param > 8)
+    grid.points[:] += (0.005 * _smoothstep(0.0, 1.0, hair))[..., None] * grid.directions
+    return hair
+
+
+def _mouth_bag(inner: np.ndarray, phi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Rows from the inner lip contour back into the head, opening up inside; and its back point."""
     depth = np.array([0.0018, 0.004, 0.009, 0.017, 0.027, 0.037, 0.045])
     spread = np.array([0.0012, 0.003, 0.008, 0.013, 0.016, 0.015, 0.010])
     squeeze = np.array([0.99, 0.97, 0.94, 0.88, 0.78, 0.62, 0.42])
-    sign = np.tanh(8 * sin_phi)
-    mouth_center = inner.mean(0)
+    up = np.tanh(8 * np.sin(phi))
+    center = inner.mean(0)
     bag = np.empty((BAG_LOOPS, AZIMUTHS, 3))
-    for i in range(BAG_LOOPS):
-        bag[i, :, 0] = mouth_center[0] + (inner[:, 0] - mouth_center[0]) * squeeze[i]
-        bag[i, :, 1] = inner[:, 1] + spread[i] * sign
-        bag[i, :, 2] = inner[:, 2] - depth[i]
-    back = mouth_center + (0.0, 0.0, -depth[-1] - 0.006)
+    bag[..., 0] = center[0] + (inner[:, 0] - center[0]) * squeeze[:, None]
+    bag[..., 1] = inner[:, 1] + spread[:, None] * up
+    bag[..., 2] = inner[:, 2] - depth[:, None]
+    return bag, center + (0.0, 0.0, -depth[-1] - 0.006)
 
-    grid = np.concatenate([bag[::-1], points])  # rows: bag (deepest first), lips, skin
-    n_rows = len(grid)
+
+def _skin(builder: _Builder) -> dict[str, np.ndarray]:
+    """The skin part (bag rows, lip rows, skin rows, then the bag's back point and the back
+    pole) and its per-vertex fields."""
+    grid = _mouth_grid()
+    hair = _shape_lips_and_hair(grid)
+    bag, back = _mouth_bag(grid.points[0], grid.phi)
+    rows = np.concatenate([bag[::-1], grid.points])  # deepest bag row first
+    n_rows = len(rows)
+    axis = _mouth_frame()[0]
     pole = RAY_CENTER - axis * cast_rays(RAY_CENTER, -axis[None])[0]
-    vertices = np.concatenate([grid.reshape(-1, 3), [back], [pole]])
-    faces = [_grid_faces(n_rows, AZIMUTHS, closed=True)]
-    faces.append(_fan(len(vertices) - 2, np.arange(AZIMUTHS)))
-    faces.append(_fan(len(vertices) - 1, (n_rows - 1) * AZIMUTHS + np.arange(AZIMUTHS), flip=True))
-    faces = np.concatenate(faces)
-    # orient outwards: the grid winds one way; flip all if the first lip quad faces inwards
-    v = vertices
-    f0 = faces[(BAG_LOOPS + 2) * AZIMUTHS + AZIMUTHS // 4]
-    if np.cross(v[f0[1]] - v[f0[0]], v[f0[2]] - v[f0[0]]) @ (v[f0[0]] - RAY_CENTER) < 0:
-        faces = faces[:, ::-1]
+    vertices = np.concatenate([rows.reshape(-1, 3), [back], [pole]])
+    faces = np.concatenate([
+        _grid_faces(n_rows, AZIMUTHS, closed=True),
+        _fan(len(vertices) - 2, np.arange(AZIMUTHS)),
+        _fan(len(vertices) - 1, (n_rows - 1) * AZIMUTHS + np.arange(AZIMUTHS), flip=True),
+    ])
 
-    # colours
-    bag_param = -np.arange(BAG_LOOPS, 0, -1)[:, None] * np.ones(AZIMUTHS)
-    param = np.concatenate([bag_param, lip_param])
     colors = np.empty((n_rows, AZIMUTHS, 3))
-    colors[:] = SKIN
     colors[BAG_LOOPS:] = (1 - hair[..., None]) * np.array(SKIN) + hair[..., None] * np.array(HAIR)
     colors[BAG_LOOPS:BAG_LOOPS + LIP_LOOPS] = LIP
-    colors[BAG_LOOPS - 1] = np.array(LIP) * 0.8
-    deep = np.clip((np.arange(BAG_LOOPS - 1)[::-1] + 1) / (BAG_LOOPS - 1), 0, 1)[:, None, None]
+    colors[BAG_LOOPS - 1] = np.array(LIP) * 0.8  # the wet inner side of the lips
+    deep = ((np.arange(BAG_LOOPS - 1)[::-1] + 1) / (BAG_LOOPS - 1))[:, None, None]
     colors[: BAG_LOOPS - 1] = (1 - deep) * np.array(MOUTH_INSIDE) + deep * np.array(THROAT)
-    all_colors = np.concatenate([colors.reshape(-1, 3), [THROAT], [HAIR]])
-    builder.add("skin", vertices, faces, all_colors)
+    builder.add("skin", vertices, faces, np.concatenate([colors.reshape(-1, 3), [THROAT], [HAIR]]), RAY_CENTER)
 
-    # fields on the grid
-    full_phi = np.broadcast_to(phi, (n_rows, AZIMUTHS))
-    ang = np.concatenate([np.zeros((BAG_LOOPS, AZIMUTHS)), angular])
-    beyond_all = np.concatenate([np.zeros((BAG_LOOPS, AZIMUTHS)), beyond])
-    sharpness = 2.5 + 9.5 * np.exp(-beyond_all / 0.012)
-    upper = 0.5 + 0.5 * np.tanh(sharpness * np.sin(full_phi)) / np.tanh(sharpness)
-    gz = vertices[:-2].reshape(n_rows, AZIMUTHS, 3)
-    jaw = (1.0 - upper) * _smoothstep(JAW_PIVOT[2] - 0.005, JAW_PIVOT[2] + 0.035, gz[..., 2])
-    jaw *= 1.0 - _smoothstep(-0.088, -0.112, gz[..., 1]) * (gz[..., 2] < 0.06)
-    lip = np.where(param <= 1.0, 1.0, np.exp(-((beyond_all / 0.006) ** 2)))
-    outer_minus_inner = points[LIP_LOOPS - 1] - points[0]
-    del ang
-    return {
+    # fields: which side of the mouth line (sharp at the lips, soft out on the cheeks), how much
+    # of the jaw rotation (none behind the jaw hinge or down the neck), how much "lip"
+    no_bag = np.zeros((BAG_LOOPS, AZIMUTHS))
+    beyond = np.concatenate([no_bag, grid.beyond])
+    param = np.concatenate([-np.arange(BAG_LOOPS, 0, -1)[:, None] + no_bag, grid.lip_param])
+    sharpness = 2.5 + 9.5 * np.exp(-beyond / 0.012)
+    upper = 0.5 + 0.5 * np.tanh(sharpness * np.sin(grid.phi)) / np.tanh(sharpness)
+    jaw = (1.0 - upper) * _smoothstep(JAW_PIVOT[2] - 0.005, JAW_PIVOT[2] + 0.035, rows[..., 2])
+    jaw *= 1.0 - _smoothstep(-0.08, -0.13, rows[..., 1])
+    lip = np.where(param <= 1.0, 1.0, np.exp(-((beyond / 0.006) ** 2)))
+    vermilion = grid.points[LIP_LOOPS - 1] - grid.points[0]
+    return {  # the two extra vertices: the bag's back point, the back pole
         "upper": np.concatenate([upper.ravel(), [0.5, 0.5]]),
-        "jaw": np.concatenate([jaw.ravel(), [1.0 - 0.5, 0.0]]),
+        "jaw": np.concatenate([jaw.ravel(), [0.5, 0.0]]),
         "lip": np.concatenate([lip.ravel(), [1.0, 0.0]]),
         "lip_param": np.concatenate([param.ravel(), [-BAG_LOOPS - 1, 1e3]]),
-        "vermilion": np.concatenate([np.tile(outer_minus_inner, (n_rows, 1)), np.zeros((2, 3))]),
+        "vermilion": np.concatenate([np.tile(vermilion, (n_rows, 1)), np.zeros((2, 3))]),
         "inner_contour": BAG_LOOPS * AZIMUTHS + np.arange(AZIMUTHS),
         "outer_contour": (BAG_LOOPS + LIP_LOOPS - 1) * AZIMUTHS + np.arange(AZIMUTHS),
-        "mouth_center": mouth_center,
+        "mouth_center": grid.points[0].mean(0),
     }
 
 
@@ -363,13 +382,13 @@ def _brow(builder: _Builder, side: int) -> None:
     half_height = 0.0034 * (1 - u) + 0.0017 * u
     tangent = np.gradient(np.stack([x, y, z], -1), axis=0)
     tangent /= np.linalg.norm(tangent, axis=1, keepdims=True)
-    normal = np.stack([x, y - 0.02, z + 0.02], -1) - np.array([0.0, 0.0, 0.0])
-    normal = np.array([0.0, 0.0, 1.0]) * 0.7 + normal / np.linalg.norm(normal, axis=1, keepdims=True) * 0.3
+    radial = np.stack([x, y - 0.02, z + 0.02], -1)  # roughly the skin normal on the brow ridge
+    normal = 0.7 * np.array([0.0, 0.0, 1.0]) + 0.3 * radial / np.linalg.norm(radial, axis=1, keepdims=True)
     normal /= np.linalg.norm(normal, axis=1, keepdims=True)
     vertical = np.cross(normal, tangent) * side
     base = np.stack([x, y, z], -1) + normal * 0.0006
     corners = [(-1, -0.2), (1, -0.2), (1, 1.0), (-1, 1.0)]  # (vertical, outward) in half-sizes
-    ring = np.stack([base + vertical * (cv * half_height)[:, None] + normal * (co * 0.0016) for cv, co in corners], 1)
+    ring = np.stack([base + vertical * (v * half_height)[:, None] + normal * (o * 0.0016) for v, o in corners], 1)
     vertices = ring.reshape(-1, 3)
     faces = _grid_faces(len(u), 4, closed=True)
     n = len(vertices)
@@ -384,8 +403,6 @@ def _ear(builder: _Builder, side: int) -> None:
     rot = np.array([[1, 0, 0], [0, np.cos(tilt), -np.sin(tilt)], [0, np.sin(tilt), np.cos(tilt)]])
     # pole along x (outwards), flattened
     vertices = vertices[:, [2, 0, 1]] * (side * 0.0085, 0.028, 0.017)
-    if side < 0:
-        faces = faces[:, ::-1]
     vertices = vertices @ rot.T + (side * 0.077, 0.030, -0.008)
     builder.add("ear_left" if side > 0 else "ear_right", vertices, faces, EAR)
 
@@ -403,12 +420,11 @@ def _teeth(builder: _Builder, center: np.ndarray, lower: bool) -> None:
     rows = []
     for dy, inset in ((0.0, 0.0), (sign * height, 0.0), (sign * height, 0.0025), (0.0, 0.0025)):
         scale = (arc_radius - inset) / arc_radius
-        rows.append(np.stack([xs * scale, np.full_like(xs, edge_y + dy), front_z - arc_radius + (zs - front_z + arc_radius) * scale], -1))
+        z = front_z - arc_radius + (zs - front_z + arc_radius) * scale
+        rows.append(np.stack([xs * scale, np.full_like(xs, edge_y + dy), z], -1))
     ring = np.stack(rows, 1)  # (columns, 4, 3)
     vertices = ring.reshape(-1, 3)
     faces = _grid_faces(len(angle), 4, closed=True)
-    if lower:
-        faces = faces[:, ::-1]
     builder.add("teeth_lower" if lower else "teeth_upper", vertices, faces, TEETH)
 
 
@@ -422,7 +438,7 @@ def eyeball_mesh() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """A unit-free eyeball around +z (its gaze): vertices (radius EYE_RADIUS), faces, colours.
     Rings are doubled at the pupil and iris edges so the colours change sharply."""
     deg = np.radians
-    rings = np.array([0, 6, 12, 12, 18, 24, 28, 28, 31, 31, 40, 60, 80, 100, 130, 155, 180], float)
+    rings = np.array([0, 6, 13, 13, 20, 27, 31, 31, 34, 34, 42, 60, 80, 100, 130, 155, 180], float)
     ring_colors = [PUPIL, PUPIL, PUPIL, IRIS, IRIS, IRIS, IRIS, LIMBUS, LIMBUS, SCLERA] + [SCLERA] * 7
     vertices, faces = _polar_sphere(deg(rings), 24, EYE_RADIUS)
     colors = np.concatenate([[ring_colors[0]], np.repeat(ring_colors[1:-1], 24, axis=0), [ring_colors[-1]]])
@@ -462,7 +478,7 @@ def canthus_elevation(side: int) -> np.ndarray:
     return np.radians(-2.0 + 3.5 * outward)
 
 
-NEUTRAL_UPPER_LID = np.radians(33.0)
+NEUTRAL_UPPER_LID = np.radians(36.0)
 NEUTRAL_LOWER_LID = np.radians(-27.0)
 
 
@@ -475,15 +491,41 @@ def _eyelids(builder: _Builder, side: int) -> None:
         edge = lid_edge_profile(NEUTRAL_UPPER_LID if upper else NEUTRAL_LOWER_LID, azimuth, canthus)
         vertices = eyelid_vertices(edge, center, upper)
         faces = _grid_faces(rows, LID_COLUMNS, closed=False)
-        if upper == (side > 0):
-            faces = faces[:, ::-1]
         row_color = np.array([LASH, LASH] + [LID] * (rows - 2), np.float32)
         if not upper:
             row_color[0] = np.array(LID) * 0.7
             row_color[1] = np.array(LASH) * 0.5 + np.array(LID) * 0.5
         colors = np.repeat(row_color, LID_COLUMNS, axis=0)
         name = f"lid_{'upper' if upper else 'lower'}_{'left' if side > 0 else 'right'}"
-        builder.add(name, vertices, faces, colors)
+        builder.add(name, vertices, faces, colors, center)
+
+
+def coarse_subset(g: HeadGeometry, step: int = 2) -> tuple[np.ndarray, np.ndarray]:
+    """A lighter head for small on-screen sizes: the skin keeps every `step`-th azimuth and skin
+    loop (all lip and mouth-bag loops, so the lip keypoints stay), every other part is whole.
+    -> (ids of the kept vertices in the full head, faces indexing the kept vertices)."""
+    if AZIMUTHS % (step * CONTOUR_POINTS):
+        raise ValueError(f"step {step} would drop lip keypoints")
+    skin = g.parts["skin"]
+    n_rows = BAG_LOOPS + LIP_LOOPS + SKIN_LOOPS
+    skin_rows = np.arange(BAG_LOOPS + LIP_LOOPS, n_rows)
+    kept_skin = skin_rows[(skin_rows - BAG_LOOPS - LIP_LOOPS + 1) % step == 0]
+    rows = np.concatenate([np.arange(BAG_LOOPS + LIP_LOOPS), kept_skin])
+    if rows[-1] != n_rows - 1:
+        rows = np.append(rows, n_rows - 1)
+    columns = np.arange(0, AZIMUTHS, step)
+    grid = (rows[:, None] * AZIMUTHS + columns).ravel()
+    ids = np.concatenate([grid, [skin.stop - 2, skin.stop - 1]])  # + the bag's back point, the pole
+    n, cols = len(ids), len(columns)
+    faces = np.concatenate([
+        _grid_faces(len(rows), cols, closed=True),
+        _fan(n - 2, np.arange(cols)),
+        _fan(n - 1, (len(rows) - 1) * cols + np.arange(cols), flip=True),
+    ])
+    faces = _orient_outward(g.vertices[ids], faces, RAY_CENTER)
+    others = g.faces[g.faces.min(axis=1) >= skin.stop]  # skin comes first
+    ids = np.concatenate([ids, np.arange(skin.stop, g.n_vertices)])
+    return ids, np.concatenate([faces, others - skin.stop + n]).astype(np.int32)
 
 
 @lru_cache(maxsize=1)

@@ -15,7 +15,7 @@ from gesticulate.data.layout import SAMPLE_RATE
 from gesticulate.synth.phones import SILENCE, Phone
 
 
-@dataclass
+@dataclass(eq=False)
 class Utterance:
     text: str
     audio: np.ndarray  # (n,) float32 at SAMPLE_RATE

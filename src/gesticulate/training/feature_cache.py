@@ -48,3 +48,21 @@ def cache_corpus(corpus: Corpus, config: LogMelConfig = LogMelConfig(), progress
         if progress:
             progress(i + 1, len(corpus.names))
     return cache_dir(corpus, config)
+
+
+def corpus_feature_stats(corpus: Corpus, names: list[str],
+                         config: LogMelConfig = LogMelConfig()) -> tuple[np.ndarray, np.ndarray]:
+    """Per-mel mean and std of the cached features of `names` (the train split), channels pooled.
+
+    The same numbers as audio.features.feature_stats on all the frames at once, reduced scene by
+    scene so an hours-long corpus never sits in memory as float64.
+    """
+    n, total, squares = 0, np.zeros(config.n_mels), np.zeros(config.n_mels)
+    for name in names:
+        x = np.asarray(scene_features(corpus, name, config), dtype=np.float64).reshape(-1, config.n_mels)
+        n, total, squares = n + len(x), total + x.sum(0), squares + (x**2).sum(0)
+    if n < 2:
+        raise ValueError(f"{corpus.directory}: no audio features to compute statistics on")
+    mean = total / n
+    var = np.maximum(squares - n * mean**2, 0.0) / (n - 1)  # unbiased, like torch.std
+    return mean.astype(np.float32), np.maximum(np.sqrt(var), 1e-3).astype(np.float32)

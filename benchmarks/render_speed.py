@@ -1,0 +1,102 @@
+"""Rendering speed: frames per second at 512x512 for one avatar and for the dyad, and where the
+time goes (skinning, face mesh, normals, GL draw + readback, H.264 encoding).
+
+    python benchmarks/render_speed.py [--frames 90] [--size 512]
+"""
+
+from __future__ import annotations
+
+import argparse
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from gesticulate.render import MannequinAvatar, render_video
+from gesticulate.render.demo_poses import gesture_pose, resting_pose
+from gesticulate.render.encode import VideoWriter
+from gesticulate.render.gl import GLRenderer
+from gesticulate.render.mesh import NormalEstimator
+from gesticulate.render.scene import SingleScene
+from gesticulate.rig import face as rig_face
+from gesticulate.rig.blendshapes import FACE_DIM, blendshape_index
+
+
+def motion(frames: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A clip that moves: arms between rest and a gesture, jaw and blinks going, with audio."""
+    t = np.linspace(0.0, 1.0, frames)[:, None]
+    w = 0.5 - 0.5 * np.cos(2 * np.pi * 2 * t)
+    body = ((1 - w) * resting_pose() + w * gesture_pose("open")).astype(np.float32)
+    face = np.zeros((frames, FACE_DIM), np.float32)
+    face[:, blendshape_index("jawOpen")] = 0.5 + 0.5 * np.sin(np.arange(frames) / 2.0)
+    face[::40, blendshape_index("eyeBlinkLeft")] = 1.0
+    audio = (0.05 * np.random.default_rng(0).standard_normal((frames * 1600, 2))).astype(np.float32)
+    return body, face, audio
+
+
+def _per_frame_ms(run, items) -> float:
+    start = time.perf_counter()
+    out = [run(item) for item in items]
+    return 1000 * (time.perf_counter() - start) / len(items), out
+
+
+def stage_times(body: np.ndarray, face: np.ndarray, size: int) -> dict[str, float]:
+    """Milliseconds per frame of each stage of the single-avatar pipeline, each stage run on its
+    own over the whole clip (in render_video the encoder works alongside, in its own process)."""
+    avatar = MannequinAvatar()
+    scene = SingleScene(avatar, 0.0)
+    frames = range(len(body))
+    times = {}
+    times["skinning (body + normals)"], _ = _per_frame_ms(lambda t: avatar._skin.skin(body[t]), frames)
+    meshes_ms, scenes = _per_frame_ms(lambda t: scene.frame(body[t], face[t]), frames)
+    times["face head mesh"] = meshes_ms - times["skinning (body + normals)"]
+    head = scenes[0][0][1]
+    estimator = NormalEstimator(head.faces, len(head.vertices))
+
+    def head_normals(item):
+        item[0][1].normals = estimator(item[0][1].vertices)
+
+    times["head normals"], _ = _per_frame_ms(head_normals, scenes)
+    with GLRenderer((size, size)) as renderer:
+        renderer.draw(*scenes[0])  # compile shaders, allocate buffers
+        times["GL draw + readback"], images = _per_frame_ms(lambda item: renderer.draw(*item), scenes)
+    with tempfile.TemporaryDirectory() as tmp:
+        start = time.perf_counter()
+        with VideoWriter(Path(tmp) / "encode.mp4", (size, size), 30) as out:
+            for image in images:
+                out.write(image)
+        times["H.264 encode"] = 1000 * (time.perf_counter() - start) / len(images)  # until ffmpeg is done
+    return times
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--frames", type=int, default=90)
+    parser.add_argument("--size", type=int, default=512)
+    args = parser.parse_args()
+    body, face, audio = motion(args.frames)
+    rig_face.face_rig()  # build the head once, outside the timings
+    MannequinAvatar()
+
+    print(f"{args.frames} frames at {args.size}x{args.size}")
+    with tempfile.TemporaryDirectory() as tmp:
+        runs = (("single avatar", None, 4), ("dyadic scene", (body[::-1].copy(), face), 4),
+                ("single, no MSAA", None, 0))
+        for name, partner, antialias in runs:
+            start = time.perf_counter()
+            render_video(Path(tmp) / "clip.mp4", body, face, audio, partner=partner, size=args.size,
+                         antialias=antialias)
+            elapsed = time.perf_counter() - start
+            print(f"  render_video, {name:15s}: {args.frames / elapsed:6.1f} frames/s ({elapsed:.1f} s, with audio)")
+
+    print("  per frame, single avatar:")
+    for stage, ms in stage_times(body, face, args.size).items():
+        print(f"    {stage:26s} {ms:6.1f} ms")
+    start = time.perf_counter()
+    rig_face.lip_keypoints(np.tile(face, (100, 1)))
+    print(f"  lip_keypoints: {100 * args.frames / (time.perf_counter() - start):,.0f} frames/s")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,15 @@
+"""Default generation settings, apart from the models so the CLI can show them without importing torch."""
+
+# the official README's guidance scales (face 10, body 2) and generate.py's top-p
+GUIDANCE_FACE = 10.0
+GUIDANCE_BODY = 2.0
+TOP_P = 0.94
+# DPM-Solver++(2M) in 20 steps lands as close to a 1000-step solve of the sampling ODE as DDIM does
+# in 50 (RMS 0.10 of the data's spread on a Gaussian mixture with an exact denoiser; 10 steps double
+# the error, 50 cost 2.5x for 0.04): benchmarks/generate_speed.py --solvers
+STEPS = 20
+SAMPLER = "dpmsolver++"
+SAMPLERS = ("ddim", "dpmsolver++")  # = models.diffusion.SAMPLERS
+WINDOW = 600  # 20 s: the training window
+OVERLAP = 90  # 3 guide keyframes shared by consecutive windows
+FADE = 30  # of which the last second crossfades; the first two are in-painted

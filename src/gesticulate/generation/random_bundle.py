@@ -1,0 +1,73 @@
+"""A bundle of tiny, randomly initialised models: exercises the pipeline without trained weights.
+
+For tests, benchmarks of the machinery (windowing, memory) and smoke runs: its motion is noise.
+The zero-initialised output layers and FiLM gates of our networks are filled with random values,
+otherwise every sample would be the mean pose and samples could not differ.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from gesticulate.data.stats import STATS_FILE, Stats
+from gesticulate.models import BodyDiffusion, FaceDiffusion, GuidePoseVQ, GuideTransformer, LipRegressor, preset, save_model
+from gesticulate.rig.metadata import MANNEQUIN, RigMetadata
+
+
+def tiny_configs(body_dim: int, face_dim: int, num_lip_keypoints: int = 24, dim: int = 32, depth: int = 1) -> dict:
+    """The `small` preset shrunk to width `dim` and `depth` layers: lip, face, body, vq, guide configs."""
+    p = preset("small", body_dim=body_dim, face_dim=face_dim, num_lip_keypoints=num_lip_keypoints)
+    r = dataclasses.replace
+    small = dict(dim=dim, depth=depth, heads=2, ff_dim=2 * dim, dropout=0.0)
+    audio = r(p.face.audio, conv_blocks=1, **small)
+    lip = r(p.lip, audio=audio, **small)
+    return {
+        "lip": lip,
+        "face": r(p.face, audio=audio, lip=lip, denoiser=r(p.face.denoiser, cond_encoder_depth=0, **small)),
+        "body": r(p.body, audio=audio, denoiser=r(p.body.denoiser, **small)),
+        "vq": r(p.rvq, hidden_dim=dim, latent_dim=16, codebook_size=64, kmeans_init=False),
+        "guide": r(p.guide, audio=audio, codebook_size=64, **small),
+    }
+
+
+def preset_configs(name: str, body_dim: int, face_dim: int, num_lip_keypoints: int = 24) -> dict:
+    """A preset's configs as they are ("small", "paper"): a random bundle with the real sizes times the real cost."""
+    p = preset(name, body_dim=body_dim, face_dim=face_dim, num_lip_keypoints=num_lip_keypoints)
+    return {"lip": p.lip, "face": p.face, "body": p.body, "vq": dataclasses.replace(p.rvq, kmeans_init=False), "guide": p.guide}
+
+
+def write_random_bundle(directory: str | Path, *, body_dim: int = MANNEQUIN.body_dim, face_dim: int = MANNEQUIN.face_dim,
+                        rig: RigMetadata | None = MANNEQUIN, seed: int = 0, size: str = "tiny", dim: int = 32,
+                        depth: int = 1) -> Path:
+    """Write DIR/{lip,face,body,vq,guide}/, data_stats.npz and (unless rig is None) rig.json.
+
+    size "tiny": tiny_configs(dim, depth); or a preset name ("small", "paper") at its full size.
+    """
+    directory = Path(directory)
+    torch.manual_seed(seed)
+    cfg = tiny_configs(body_dim, face_dim, dim=dim, depth=depth) if size == "tiny" else preset_configs(size, body_dim, face_dim)
+    lip = LipRegressor(cfg["lip"])
+    models = {"lip": lip, "face": FaceDiffusion(cfg["face"], lip), "body": BodyDiffusion(cfg["body"]),
+              "vq": GuidePoseVQ(cfg["vq"]), "guide": GuideTransformer(cfg["guide"])}
+    with torch.no_grad():
+        for model in models.values():
+            for p in model.parameters():
+                if p.dim() > 0 and not p.any():
+                    p.normal_(0.0, 0.2)
+            for name, buf in model.named_buffers():  # codebooks without k-means init start at zero
+                if name.endswith("_codebook.embed") and not buf.any():
+                    buf.normal_()
+    for name, model in models.items():
+        save_model(directory / name, model)
+    rng = np.random.default_rng(seed)
+    Stats(pose_mean=rng.standard_normal(body_dim).astype(np.float32),
+          pose_std=(0.5 + rng.random(body_dim)).astype(np.float32),
+          code_mean=rng.random(face_dim).astype(np.float32), code_std=(0.1 + 0.1 * rng.random(face_dim)).astype(np.float32),
+          audio_mean=np.zeros(2, np.float32), audio_std_flat=np.full(1, 0.05, np.float32)).save(directory / STATS_FILE)
+    if rig is not None:
+        rig.save(directory)
+    return directory

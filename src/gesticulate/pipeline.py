@@ -1,0 +1,249 @@
+"""Conversation audio -> several takes of face and body motion, with the paper's models (Fig. 3).
+
+    audio -> log-mel features (once per window, shared by every model)
+          -> guide transformer: 1 fps guide-pose tokens, nucleus (top-p) sampling
+          -> RVQ-VAE decode -> guide poses
+          -> body diffusion (audio + guide poses, classifier-free guidance)
+          -> face diffusion (audio + the frozen lip regressor inside it)
+          -> de-normalise with the training corpus' statistics
+
+Any length: clips longer than the 20 s the models were trained on run as overlapping windows
+(generation/windows.py) whose guide tokens continue from the previous window and whose diffusion
+samples in-paint the previous window's overlap, then crossfade; results go into preallocated
+(S, T, D) arrays, so memory grows only with the motion itself. The S samples of a clip run as
+one batch: they differ through their own noise and their own nucleus draws.
+"""
+
+from __future__ import annotations
+
+import time
+from collections import defaultdict
+from collections.abc import Callable
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from gesticulate.audio.load import SAMPLES_PER_FRAME
+from gesticulate.generation.audio_input import AudioInput, conversation
+from gesticulate.generation.bundle import Bundle, load_bundle
+from gesticulate.generation.defaults import FADE, GUIDANCE_BODY, GUIDANCE_FACE, OVERLAP, SAMPLER, STEPS, TOP_P, WINDOW
+from gesticulate.generation.features import InputSpec, WindowInputs
+from gesticulate.generation.guide_track import GuideTrack
+from gesticulate.generation.windows import Window, blend, known_frames, plan_windows
+from gesticulate.models import SAMPLERS, num_guide_poses
+from gesticulate.motion import Motion
+from gesticulate.progress import ProgressFn
+from gesticulate.rig.metadata import RigMetadata
+
+__all__ = ["GUIDANCE_BODY", "GUIDANCE_FACE", "SAMPLER", "STEPS", "TOP_P", "Pipeline", "SamplingSettings"]
+
+
+def _face_spec(bundle: Bundle) -> InputSpec | None:
+    face = bundle.face
+    if face.audio_encoder is not None:
+        return InputSpec.of(face.config.audio)
+    if face.lip_regressor is not None:
+        return InputSpec.of(face.config.lip.audio)
+    return None
+
+
+@dataclass(frozen=True)
+class SamplingSettings:
+    """The knobs of one generation run; saved with the motion (Motion.settings)."""
+
+    samples: int = 1
+    guidance_face: float = GUIDANCE_FACE
+    guidance_body: float = GUIDANCE_BODY
+    guidance_guide: float = 1.0
+    top_p: float = TOP_P
+    temperature: float = 1.0
+    steps: int = STEPS
+    sampler: str = SAMPLER
+    seed: int = 0
+
+    def __post_init__(self) -> None:
+        if self.samples < 1 or self.steps < 1:
+            raise ValueError(f"samples ({self.samples}) and steps ({self.steps}) must be at least 1")
+        if self.sampler not in SAMPLERS:
+            raise ValueError(f"unknown sampler {self.sampler!r}; choose from {', '.join(SAMPLERS)}")
+        if not 0.0 <= self.top_p <= 1.0 or self.temperature < 0:
+            raise ValueError(f"need 0 <= top_p <= 1 and temperature >= 0, got {self.top_p}, {self.temperature}")
+
+
+@dataclass
+class _Clip:
+    """Everything one clip accumulates over its windows: the joined outputs, normalised, and the guide tokens."""
+
+    body: np.ndarray  # (S, T, body_dim)
+    face: np.ndarray  # (S, T, face_dim)
+    guide: np.ndarray | None  # (S, K, body_dim) guide poses
+    track: GuideTrack | None
+
+
+class Pipeline:
+    """The five trained models of a bundle, composed; call it on audio to get a Motion."""
+
+    def __init__(self, bundle: Bundle, device: torch.device | str = "cpu", *, window: int = WINDOW,
+                 overlap: int = OVERLAP, fade: int = FADE):
+        self.bundle, self.device = bundle, torch.device(device)
+        self.window, self.overlap, self.fade = window, overlap, fade
+        self.stride = bundle.body.config.guide_stride
+        plan_windows(1, window, overlap, fade, self.stride)  # validate the window settings now
+        self.specs = {
+            "guide": InputSpec.of(bundle.guide.config.audio) if bundle.guide is not None else None,
+            "body": InputSpec.of(bundle.body.config.audio) if bundle.body.audio_encoder is not None else None,
+            "face": _face_spec(bundle),
+        }
+
+    @classmethod
+    def from_pretrained(cls, directory: str | Path, device: torch.device | str = "cpu", **kwargs) -> "Pipeline":
+        """Load a bundle directory (raises generation.BundleError naming what is missing or wrong)."""
+        return cls(load_bundle(directory, device), device, **kwargs)
+
+    @property
+    def rig(self) -> RigMetadata:
+        return self.bundle.rig
+
+    @property
+    def fps(self) -> int:
+        return self.bundle.rig.fps
+
+    def load_audio(self, audio: AudioInput, partner: AudioInput | None = None) -> np.ndarray:
+        """The (N, 2) 48 kHz conversation the pipeline would generate for (raises AudioError)."""
+        return conversation(audio, partner)
+
+    @torch.inference_mode()
+    def __call__(self, audio: AudioInput, *, samples: int = 1, guidance_face: float = GUIDANCE_FACE,
+                 guidance_body: float = GUIDANCE_BODY, guidance_guide: float = 1.0, top_p: float = TOP_P,
+                 temperature: float = 1.0, steps: int = STEPS, sampler: str = SAMPLER, seed: int = 0,
+                 partner: AudioInput | None = None, progress: ProgressFn | None = None) -> Motion:
+        """Motion (S = `samples` takes) for `audio`: a file, or an (N, 2) / (N,) array at 48 kHz.
+
+        guidance_*: classifier-free guidance scales (1 = conditional model alone; guide: on the
+        token logits, off by default as in the paper); top_p / temperature: nucleus sampling of
+        the guide poses, the main diversity knob; steps / sampler: the diffusion solver.
+        """
+        opts = SamplingSettings(samples, guidance_face, guidance_body, guidance_guide, top_p, temperature, steps,
+                                sampler, seed)
+        t_start = time.perf_counter()
+        timings: dict[str, float] = defaultdict(float)
+        clock = _Clock(timings, self.device)
+        with clock("audio"):
+            wave = conversation(audio, partner)
+        frames = len(wave) // SAMPLES_PER_FRAME  # whole frames: conversation() pads the last one
+        windows = plan_windows(frames, self.window, self.overlap, self.fade, self.stride)
+        clip = self._new_clip(samples, frames)
+        gen = torch.Generator(device=self.device).manual_seed(seed)
+        stages = 3 if clip.track is not None else 2
+        for i, win in enumerate(windows):
+            self._window(clip, WindowInputs(wave, win.start, win.stop, samples, self.device), win, opts, gen, clock,
+                         lambda done: _report(progress, i * stages + done, len(windows) * stages))
+        with clock("denormalise"):
+            st = self.bundle.stats
+            _denormalise(clip.body, st.pose_mean, st.pose_std)
+            _denormalise(clip.face, st.code_mean, st.code_std)
+            if clip.guide is not None:
+                _denormalise(clip.guide, st.pose_mean, st.pose_std)
+        timings["total"] = time.perf_counter() - t_start
+        settings = {**asdict(opts), "window": self.window, "overlap": self.overlap, "fade": self.fade,
+                    "windows": len(windows), "frames": frames, "bundle": str(self.bundle.directory),
+                    "audio": _describe(audio), "partner": _describe(partner)}
+        return Motion(face=clip.face, body=clip.body, fps=self.fps, rig=self.rig, settings=settings,
+                      guide_poses=clip.guide, timings=dict(timings))
+
+    def _new_clip(self, samples: int, frames: int) -> _Clip:
+        b = self.bundle
+        track = guide = None
+        if b.guide is not None:
+            keyframes = num_guide_poses(frames, self.stride)
+            track = GuideTrack(samples, keyframes, b.guide.config.num_quantizers, self.device)
+            guide = np.zeros((samples, keyframes, b.body_dim), np.float32)
+        return _Clip(np.zeros((samples, frames, b.body_dim), np.float32),
+                     np.zeros((samples, frames, b.face_dim), np.float32), guide, track)
+
+    def _window(self, clip: _Clip, inputs: WindowInputs, win: Window, opts: SamplingSettings, gen: torch.Generator,
+                clock: "_Clock", report: Callable[[int], None]) -> None:
+        """Guide poses, then body, then face for one window, joined into the clip's buffers."""
+        b, stages = self.bundle, 3 if clip.track is not None else 2
+        diffusion = dict(sampler=opts.sampler, steps=opts.steps, generator=gen, batch_size=opts.samples)
+        with clock("features"):
+            for spec in {s for s in self.specs.values() if s is not None}:
+                inputs(spec)
+        guide_poses = None
+        if clip.track is not None:
+            with clock("guide"):
+                guide_poses = self._guide_poses(clip.track, inputs, win, opts, gen)
+                first = win.start // self.stride
+                clip.guide[:, first : first + guide_poses.shape[1]] = guide_poses.cpu().numpy()
+            report(1)
+        with clock("body"):
+            body = b.body.sample(self._input(inputs, "body"), win.frames, guide_poses, guidance_scale=opts.guidance_body,
+                                 **diffusion, **_known(clip.body, win, self.device))
+            blend(clip.body, body.float().cpu().numpy(), win)
+        report(stages - 1)
+        with clock("face"):
+            face = b.face.sample(self._input(inputs, "face"), win.frames, guidance_scale=opts.guidance_face,
+                                 **diffusion, **_known(clip.face, win, self.device))
+            blend(clip.face, face.float().cpu().numpy(), win)
+        report(stages)
+
+    def _input(self, inputs: WindowInputs, model: str) -> torch.Tensor | None:
+        spec = self.specs[model]
+        return None if spec is None else inputs(spec)
+
+    def _guide_poses(self, track: GuideTrack, inputs: WindowInputs, win: Window, opts: SamplingSettings,
+                     gen: torch.Generator) -> torch.Tensor:
+        """Sample this window's guide tokens, continuing the overlap's, and decode them to guide poses."""
+        first, count = win.start // self.stride, num_guide_poses(win.frames, self.stride)
+        tokens = self.bundle.guide.sample(self._input(inputs, "guide"), count, num_frames=win.frames, top_p=opts.top_p,
+                                          temperature=opts.temperature, generator=gen,
+                                          prefix=track.prefix(first, count), guidance_scale=opts.guidance_guide)
+        track.write(first, tokens)
+        return track.poses(self.bundle.vq, first, count)
+
+
+class _Clock:
+    """Adds the wall time of `with clock(stage):` blocks to timings[stage] (waiting for the GPU first)."""
+
+    def __init__(self, timings: dict[str, float], device: torch.device):
+        self.timings, self.device, self.stage, self.t0 = timings, device, "", 0.0
+
+    def __call__(self, stage: str) -> "_Clock":
+        self.stage = stage
+        return self
+
+    def __enter__(self) -> None:
+        self.t0 = time.perf_counter()
+
+    def __exit__(self, *exc) -> None:
+        if self.device.type == "cuda":
+            torch.cuda.synchronize(self.device)
+        self.timings[self.stage] += time.perf_counter() - self.t0
+
+
+def _known(buffer: np.ndarray, win: Window, device: torch.device) -> dict[str, torch.Tensor]:
+    known = known_frames(buffer, win)
+    if known is None:
+        return {}
+    return {"known": torch.from_numpy(known[0]).to(device), "known_mask": torch.from_numpy(known[1]).to(device)}
+
+
+def _denormalise(x: np.ndarray, mean: np.ndarray, std: np.ndarray, chunk: int = 4096) -> np.ndarray:
+    """In place, a chunk of frames at a time (no full-size temporaries for long clips)."""
+    for s in range(x.shape[0]):
+        for a in range(0, x.shape[1], chunk):
+            piece = x[s, a : a + chunk]
+            piece *= std
+            piece += mean
+    return x
+
+
+def _describe(audio: AudioInput | None) -> str | None:
+    return None if audio is None else "<array>" if isinstance(audio, np.ndarray) else str(audio)
+
+
+def _report(progress: ProgressFn | None, done: int, total: int) -> None:
+    if progress is not None:
+        progress(done, total)

@@ -1,0 +1,162 @@
+"""`synthesize_corpus`: a synthetic dyadic corpus in the official layout, plus rig.json.
+
+Each scene is made by a fresh Python process (`synth.worker`), as many at a time as there are
+cores. Fresh, because espeak-ng's synthesiser carries state from one utterance to the next inside
+a process (its voice "flutter" runs on), so a scene's audio would otherwise depend on what the
+same process spoke before; in a fresh process the same seed gives the same bytes, however the
+scenes are spread over the workers. (A subprocess rather than multiprocessing, which would
+re-import the caller's main module and inherit whatever the parent process had set up.)
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor, as_completed
+from dataclasses import asdict
+from pathlib import Path
+
+import numpy as np
+
+from gesticulate.data.layout import FPS, N_TEST, N_VAL, split_scenes
+from gesticulate.io import atomic_write_text
+from gesticulate.rig.metadata import MANNEQUIN
+from gesticulate.synth.scene import SceneSpec
+from gesticulate.synth.voices import HELD_OUT_VOICES, TRAIN_VOICES
+
+INFO_FILE = "synth.json"
+_VOICES = 3  # SeedSequence key of the voice casting
+DEMO_SELF = "piper/joe"  # the neural voice, the most natural of the engines
+DEMO_PARTNERS = ("flite/slt", "flite/awb", "espeak/en-us+f2")
+
+
+def scene_name(index: int, count: int) -> str:
+    """scene01, scene02, ... zero-padded so that names sort in order."""
+    return f"scene{index + 1:0{max(2, len(str(count)))}d}"
+
+
+def splits(names: list[str]) -> dict[str, str]:
+    """Scene -> split; a corpus too small for the official split is all training scenes."""
+    if len(names) < N_TEST + N_VAL + 1:
+        return {n: "train" for n in names}
+    return {n: split for split, members in split_scenes(names).items() for n in members}
+
+
+def cast(names: list[str], split_of: dict[str, str], seed: int) -> dict[str, tuple[str, str]]:
+    """(self voice, partner voice) of each scene. The self of a test scene speaks with a held-out
+    voice (in turn), their partner with any other voice; other scenes use training voices only."""
+    rng = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(_VOICES,)))
+    out: dict[str, tuple[str, str]] = {}
+    held = 0
+    for name in names:
+        if split_of[name] == "test":
+            me = HELD_OUT_VOICES[held % len(HELD_OUT_VOICES)]
+            held += 1
+            pool = [v for v in TRAIN_VOICES + HELD_OUT_VOICES if v != me]
+            out[name] = (me, pool[int(rng.integers(len(pool)))])
+        else:
+            a, b = rng.choice(len(TRAIN_VOICES), size=2, replace=False)
+            out[name] = (TRAIN_VOICES[a], TRAIN_VOICES[b])
+    return out
+
+
+def corpus_specs(scenes: int, minutes: float, seed: int, takes: int = 1) -> list[SceneSpec]:
+    """What each scene of a corpus will be (names, split, voices, length, takes)."""
+    if scenes < 1:
+        raise ValueError(f"scenes must be at least 1, got {scenes}")
+    frames = int(round(minutes * 60 * FPS))
+    if frames < FPS:
+        raise ValueError(f"a scene must last at least a second, got {minutes} minutes")
+    if takes < 1:
+        raise ValueError(f"takes must be at least 1 (take 0 is the scene itself), got {takes}")
+    names = [scene_name(i, scenes) for i in range(scenes)]
+    split_of = splits(names)
+    voices = cast(names, split_of, seed)
+    return [
+        SceneSpec(name, i, seed, frames, split_of[name], *voices[name], takes if split_of[name] == "test" else 1)
+        for i, name in enumerate(names)
+    ]
+
+
+def run_scene(spec: SceneSpec, out: Path) -> dict:
+    """Make one scene in a fresh interpreter; its description comes back on stdout."""
+    cmd = [sys.executable, "-m", "gesticulate.synth.worker", json.dumps(asdict(spec)), str(out)]
+    env = dict(os.environ, OMP_NUM_THREADS="1")  # one core a scene
+    done = subprocess.run(cmd, capture_output=True, text=True, env=env)
+    if done.returncode != 0:
+        raise RuntimeError(f"synthesising {spec.name} failed:\n{done.stderr.strip()}")
+    return json.loads(done.stdout.strip().splitlines()[-1])
+
+
+def default_workers() -> int:
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # not on Linux
+        return max(1, os.cpu_count() or 1)
+
+
+def synthesize_corpus(
+    out_dir: str | Path,
+    scenes: int,
+    minutes: float,
+    seed: int,
+    takes: int = 1,
+    progress: Callable[[int, int], None] | None = None,
+    workers: int | None = None,
+) -> list[str]:
+    """Write a synthetic corpus of `scenes` conversations of `minutes` each; returns the scene names.
+
+    Test scenes (the official split's last 4) get `takes - 1` extra motion takes of the same audio.
+    """
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    specs = corpus_specs(scenes, minutes, seed, takes)
+    workers = min(workers or default_workers(), len(specs))
+    info: dict[str, dict] = {}
+    if progress:
+        progress(0, len(specs))
+    with ThreadPoolExecutor(max_workers=workers) as pool:
+        jobs = {pool.submit(run_scene, spec, out): spec.name for spec in specs}
+        for done, job in enumerate(as_completed(jobs), start=1):
+            info[jobs[job]] = job.result()
+            if progress:
+                progress(done, len(specs))
+    MANNEQUIN.save(out)
+    summary = {
+        "generator": "gesticulate.synth",
+        "seed": seed,
+        "minutes_per_scene": minutes,
+        "takes": takes,
+        "held_out_voices": list(HELD_OUT_VOICES),
+        "scenes": {name: info[name] for name in sorted(info)},
+    }
+    atomic_write_text(out / INFO_FILE, json.dumps(summary, indent=2) + "\n")
+    return [spec.name for spec in specs]
+
+
+def synthesize_conversation(
+    out_dir: str | Path,
+    seconds: float = 20.0,
+    seed: int = 0,
+    progress: Callable[[int, int], None] | None = None,
+) -> str:
+    """One short conversation (a one-scene corpus, partner motion included) for demos; returns its
+    scene name. The self speaks with piper's voice, the partner with a voice picked by `seed`."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    frames = int(round(seconds * FPS))
+    if frames < FPS:
+        raise ValueError(f"a conversation must last at least a second, got {seconds} s")
+    spec = SceneSpec(scene_name(0, 1), 0, seed, frames, "train", DEMO_SELF, DEMO_PARTNERS[seed % len(DEMO_PARTNERS)])
+    if progress:
+        progress(0, 1)
+    info = run_scene(spec, out)
+    MANNEQUIN.save(out)
+    summary = {"generator": "gesticulate.synth", "seed": seed, "seconds": seconds, "scenes": {spec.name: info}}
+    atomic_write_text(out / INFO_FILE, json.dumps(summary, indent=2) + "\n")
+    if progress:
+        progress(1, 1)
+    return spec.name

@@ -1,0 +1,89 @@
+"""Two sanity figures of a corpus, measured from its files alone (any corpus in our layout):
+
+(a) does the self's mouth follow the self's own voice? Pearson correlation of a mouth-opening
+    signal with the loudness envelope of channel 0, over all frames with a tracked face;
+(b) does the self move less while listening? Mean joint speed while only the partner speaks,
+    over mean joint speed while the self speaks.
+
+Who speaks when comes from the audio too: an energy threshold on each channel.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import soundfile as sf
+from scipy.ndimage import maximum_filter1d, uniform_filter1d
+
+from gesticulate.data.layout import FPS, SAMPLES_PER_FRAME, scene_names, scene_paths
+from gesticulate.rig.blendshapes import blendshape_index
+from gesticulate.rig.pose import joint_positions
+from gesticulate.synth.timing import frame_rms
+
+SPEECH_BELOW_PEAK_DB = 18.0  # a frame is speech when within this many dB of the channel's loud frames
+LOUD_PERCENTILE = 95.0  # "the loud frames": robust while a person talks at least 5 % of the time
+HANGOVER = 0.2  # s: gaps this short inside speech still count as speech
+ENVELOPE_SMOOTHING = 5  # frames of moving average on the loudness envelope
+
+
+@dataclass(frozen=True)
+class SanityFigures:
+    mouth_loudness_correlation: float  # (a), over the whole corpus
+    listener_speaker_motion_ratio: float  # (b), over the whole corpus
+    scenes: int
+    frames: int
+
+
+def speaking(channel: np.ndarray) -> np.ndarray:
+    """(frames,) bool: speech on this channel, by an energy threshold with a short hangover."""
+    rms = frame_rms(channel, len(channel) // SAMPLES_PER_FRAME)
+    db = 20 * np.log10(rms + 1e-10)
+    active = db > np.percentile(db, LOUD_PERCENTILE) - SPEECH_BELOW_PEAK_DB
+    return maximum_filter1d(active.astype(np.uint8), size=int(HANGOVER * FPS) * 2 + 1) > 0
+
+
+def mouth_opening(face: np.ndarray) -> np.ndarray:
+    """How far the lips are apart: the jaw, less the lip closure, plus the lips' own opening."""
+    g = lambda name: face[:, blendshape_index(name)]  # noqa: E731
+    lips = 0.25 * (g("mouthLowerDownLeft") + g("mouthLowerDownRight") + g("mouthUpperUpLeft") + g("mouthUpperUpRight"))
+    return g("jawOpen") - g("mouthClose") + lips
+
+
+def joint_speed(body: np.ndarray) -> np.ndarray:
+    """(frames,) mean speed of the joints, m/s (the first frame repeats the second)."""
+    pos = joint_positions(body)
+    v = np.linalg.norm(np.diff(pos, axis=0), axis=-1).mean(axis=-1) * FPS
+    return np.concatenate([v[:1], v]) if len(v) else np.zeros(len(body))
+
+
+def sanity_figures(corpus: str | Path, scenes: list[str] | None = None) -> SanityFigures:
+    """Figures (a) and (b) over the scenes of a corpus directory (all scenes by default)."""
+    corpus = Path(corpus)
+    names = scenes if scenes is not None else scene_names(corpus)
+    mouth, env = [], []
+    listen_speed, talk_speed = [], []
+    frames = 0
+    for name in names:
+        paths = scene_paths(corpus, name)
+        audio, _ = sf.read(paths["audio"], dtype="float32", always_2d=True)
+        face = np.load(paths["face"])
+        body = np.load(paths["body"])
+        missing = np.load(paths["missing"])
+        t = len(face)
+        tracked = np.ones(t, bool)
+        tracked[missing[(missing >= 0) & (missing < t)]] = False
+        loud = uniform_filter1d(frame_rms(audio[:, 0], t), ENVELOPE_SMOOTHING)
+        mouth.append(mouth_opening(face)[tracked])
+        env.append(loud[tracked])
+        self_talk, partner_talk = speaking(audio[:, 0])[:t], speaking(audio[:, 1])[:t]
+        speed = joint_speed(body)
+        listen_speed.append(speed[partner_talk & ~self_talk])
+        talk_speed.append(speed[self_talk])
+        frames += t
+    m, e = np.concatenate(mouth), np.concatenate(env)
+    corr = float(np.corrcoef(m, e)[0, 1]) if m.std() > 0 and e.std() > 0 else float("nan")
+    listen, talk = np.concatenate(listen_speed), np.concatenate(talk_speed)
+    ratio = float(listen.mean() / talk.mean()) if len(listen) and len(talk) and talk.mean() > 0 else float("nan")
+    return SanityFigures(corr, ratio, len(names), frames)

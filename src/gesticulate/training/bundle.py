@@ -1,0 +1,110 @@
+"""The output directory of training: a pipeline bundle once all five models are in it.
+
+    OUT/rig.json             what the motion vectors mean (the corpus' rig, or its bare dims)
+    OUT/data_stats.npz       motion normalisation stats the models were trained with
+    OUT/feature_stats.npz    log-mel feature stats (also inside every model's audio encoders)
+    OUT/<kind>/              config.json + model.safetensors (EMA weights for face and body),
+                             training.json (what finished: steps, recipe, timings, last losses)
+    OUT/<kind>/run/          Lightning checkpoints (run/checkpoints/last.ckpt) and CSV logs
+    OUT/<kind>-<ablation>/   ablation models beside the full ones, e.g. OUT/body-wo-P
+
+Every model in a bundle must come from the same data: the shared files are written once and a
+later run on different data is refused instead of silently mixing normalisations.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+
+import numpy as np
+
+from gesticulate.data.corpus import Corpus
+from gesticulate.data.stats import STATS_FILE
+from gesticulate.io import atomic_write, atomic_write_text
+from gesticulate.rig.metadata import RIG_FILE, RigMetadata
+
+FEATURE_STATS_FILE = "feature_stats.npz"
+TRAINING_FILE = "training.json"
+RUN_DIR = "run"
+
+
+class TrainingError(RuntimeError):
+    """Training cannot start (or go on); the message says why and what to run instead."""
+
+
+def ablation_slug(ablation: str) -> str:
+    """"w/o P" -> "wo-P", "uncond" -> "uncond": a directory-name form of an ablation."""
+    return re.sub(r"[^A-Za-z0-9]+", "-", ablation.replace("w/o", "wo")).strip("-")
+
+
+def model_dir(out_dir: str | Path, kind: str, ablation: str = "full") -> Path:
+    return Path(out_dir) / (kind if ablation == "full" else f"{kind}-{ablation_slug(ablation)}")
+
+
+def finished_steps(directory: Path) -> int | None:
+    """Steps of the finished, exported model in `directory`, or None when there is none."""
+    marker = directory / TRAINING_FILE
+    if not (marker.is_file() and (directory / "config.json").is_file() and (directory / "model.safetensors").is_file()):
+        return None
+    try:
+        return int(json.loads(marker.read_text())["steps"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
+
+
+def write_training_record(directory: Path, record: dict) -> Path:
+    return atomic_write_text(directory / TRAINING_FILE, json.dumps(record, indent=2, default=str) + "\n")
+
+
+def _refuse(out_dir: Path, name: str, why: str) -> None:
+    raise TrainingError(
+        f"{out_dir / name}: {why}; the models already in {out_dir} were trained on other data. "
+        f"Train into a new --out directory (or delete {out_dir} to start over)."
+    )
+
+
+def _save_npz(path: Path, arrays: dict[str, np.ndarray]) -> None:
+    atomic_write(path, lambda p: np.savez(open(p, "wb"), **arrays))
+
+
+def _write_or_check_arrays(out_dir: Path, name: str, arrays: dict[str, np.ndarray]) -> None:
+    path = out_dir / name
+    if path.is_file():
+        with np.load(path, allow_pickle=False) as old:
+            same = set(old.files) == set(arrays) and all(
+                old[k].shape == np.shape(v) and np.allclose(old[k], v, rtol=1e-5, atol=1e-6) for k, v in arrays.items())
+        if not same:
+            _refuse(out_dir, name, "differs from the one of this corpus")
+        return
+    _save_npz(path, arrays)
+
+
+def corpus_rig(corpus: Corpus) -> RigMetadata:
+    """The corpus' rig, or a bare description of its vectors (the official layout has no rig.json)."""
+    if corpus.rig is not None:
+        return corpus.rig
+    return RigMetadata(name="unknown", fps=corpus.fps, body_dim=corpus.body_dim, face_dim=corpus.face_dim)
+
+
+def write_bundle_files(out_dir: str | Path, corpus: Corpus) -> None:
+    """rig.json and data_stats.npz, or check that the ones already there are this corpus'."""
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    rig = corpus_rig(corpus)
+    if (out_dir / RIG_FILE).is_file():
+        old = RigMetadata.load(out_dir)
+        if (old.name, old.body_dim, old.face_dim) != (rig.name, rig.body_dim, rig.face_dim):
+            _refuse(out_dir, RIG_FILE, f"is for rig {old.name} ({old.body_dim}/{old.face_dim} dims), "
+                                       f"this corpus is {rig.name} ({rig.body_dim}/{rig.face_dim})")
+    else:
+        rig.save(out_dir)
+    _write_or_check_arrays(out_dir, STATS_FILE, corpus.stats.as_dict())
+
+
+def write_feature_stats(out_dir: str | Path, mean: np.ndarray, std: np.ndarray) -> None:
+    """feature_stats.npz (the log-mel stats inside every model), or check the one already there."""
+    _write_or_check_arrays(Path(out_dir), FEATURE_STATS_FILE, {"mean": np.asarray(mean, np.float32),
+                                                               "std": np.asarray(std, np.float32)})
+

@@ -1,0 +1,83 @@
+"""Lightning callbacks of our training runs: EMA with warm-up, step timing, a checkpoint at the end."""
+
+from __future__ import annotations
+
+import statistics
+import time
+from pathlib import Path
+
+import lightning as L
+import torch
+from lightning.pytorch.callbacks import Callback, WeightAveraging
+
+
+def ema_decay_at(num_averaged: int, decay: float) -> float:
+    """EMA decay after `num_averaged` updates: (1 + n) / (10 + n), capped at `decay`.
+
+    A fixed 0.9999 would keep a short run's EMA at the initial weights; the warm-up lets the
+    average follow early training and reach the full decay after a few thousand steps.
+    """
+    return min(decay, (1.0 + num_averaged) / (10.0 + num_averaged))
+
+
+class WarmupEMA(WeightAveraging):
+    """EMA of the weights (not the buffers: those are copied), swapped in for validation and at the end.
+
+    Lightning's WeightAveraging stores the average in the checkpoint's state_dict and the live
+    weights beside it, so a resumed run continues both.
+    """
+
+    def __init__(self, decay: float = 0.9999) -> None:
+        self.decay = decay
+
+        @torch.no_grad()
+        def avg_fn(averaged: torch.Tensor, current: torch.Tensor, num_averaged: torch.Tensor) -> torch.Tensor:
+            d = ema_decay_at(int(num_averaged), decay)
+            return d * averaged + (1.0 - d) * current
+
+        super().__init__(use_buffers=False, avg_fn=avg_fn)
+        self.applied = False
+
+    def on_train_end(self, trainer, pl_module) -> None:
+        super().on_train_end(trainer, pl_module)
+        self.applied = True
+
+    def apply_average(self, pl_module) -> None:
+        """Put the average into `pl_module` if training did not (a resumed run that had nothing left to do)."""
+        if not self.applied and self._average_model is not None:
+            self._copy_average_to_current(pl_module)
+            self.applied = True
+
+
+class StepTimer(Callback):
+    """Median wall time from one training step's end to the next (data loading included); the
+    median leaves out the steps that also validated or wrote a checkpoint."""
+
+    def __init__(self) -> None:
+        self._last: float | None = None
+        self._times: list[float] = []
+
+    def on_train_batch_start(self, trainer, pl_module, batch, batch_idx) -> None:
+        if self._last is None:  # the first step of a run also loads the first batch: start here
+            self._last = time.perf_counter()
+
+    def on_train_batch_end(self, trainer, pl_module, outputs, batch, batch_idx) -> None:
+        now = time.perf_counter()
+        self._times.append(now - self._last)
+        self._last = now
+
+    @property
+    def seconds_per_step(self) -> float | None:
+        return statistics.median(self._times) if self._times else None
+
+
+class FinalCheckpoint(Callback):
+    """Write last.ckpt at the final step too (the periodic checkpoint may have stopped short of it),
+    before the EMA swaps its average in, so a later, longer run resumes exactly where this one ended."""
+
+    def __init__(self, path: Path) -> None:
+        self.path = Path(path)
+
+    def on_train_batch_end(self, trainer: L.Trainer, pl_module, outputs, batch, batch_idx) -> None:
+        if trainer.max_steps > 0 and trainer.global_step >= trainer.max_steps:
+            trainer.save_checkpoint(self.path, weights_only=False)

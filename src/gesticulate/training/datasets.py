@@ -1,0 +1,137 @@
+"""What each model trains on: the corpus' training windows plus the inputs beside the motion.
+
+The windows are `data.windows.TrainingWindows` (random 400-599 frames padded to 600, or always
+600 for the VQ and the guide). Next to the motion an item gets the cached log-mel features cut to
+the same frames (4 feature frames per motion frame), so no step ever touches the raw audio, and,
+for the lip regressor, the normalised lip-keypoint targets. Padding is silence: the features of
+zero audio (the log floor), which is what zero-padding the waveform, as the official loader does,
+turns into.
+
+Every epoch draws fresh windows (EpochSampler), and each DDP rank draws its own share of them.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+import torch.distributed as dist
+from torch.utils.data import DataLoader, Sampler
+
+from gesticulate.audio.features import LogMelConfig
+from gesticulate.data.corpus import Corpus
+from gesticulate.data.windows import TrainingWindows, WindowConfig, pad_to, window_item
+from gesticulate.training.feature_cache import scene_features
+from gesticulate.training.lip_targets import LipKeypointStats, scene_lip_keypoints
+
+
+@dataclass(frozen=True)
+class WindowInputs:
+    """Which inputs an item carries beside the motion."""
+
+    features: LogMelConfig | None = None  # log-mel features (the mel audio encoders' input)
+    waveform: bool = False  # z-normalised 48 kHz audio (a pretrained speech encoder's input)
+    lip: LipKeypointStats | None = None  # normalised lip-keypoint targets (the lip regressor's)
+
+
+def silence_level(config: LogMelConfig) -> float:
+    """The log-mel value of zero audio."""
+    return float(np.log10(config.floor))
+
+
+class ModelWindows(TrainingWindows):
+    """TrainingWindows whose items also hold `features` (F*4, 2, n_mels) and/or `lip_keypoints` (F, K, 3)."""
+
+    def __init__(self, corpus: Corpus, split: str, window: WindowConfig, inputs: WindowInputs, seed: int = 0,
+                 length: int | None = None) -> None:
+        window = WindowConfig(window.min_frames, window.max_frames, window.keyframe_step, window.padding,
+                              with_audio=inputs.waveform)
+        super().__init__(corpus, split, window, seed, length)
+        self.inputs = inputs
+        self._features: dict[str, np.ndarray] = {}  # memory maps, opened lazily in each worker
+        self.lips = {}
+        if inputs.lip is not None:
+            self.lips = {n: inputs.lip.normalise(scene_lip_keypoints(corpus, n)) for n in self.names}
+        if inputs.features is not None:
+            for n in self.names:  # compute any missing cache now, not inside a worker
+                scene_features(corpus, n, inputs.features)
+
+    def __getstate__(self) -> dict:
+        state = dict(self.__dict__)
+        state["_features"] = {}  # never pickle a memory map's contents into a worker
+        return state
+
+    def locate(self, index: int) -> tuple[str, int, int]:
+        """(scene, start frame, frames) of item `index`: the same draw as TrainingWindows.__getitem__."""
+        rng = np.random.default_rng((self.seed, self.epoch, index))
+        frame = (index * self.config.max_frames + int(rng.integers(self.config.max_frames))) % self.cumulative[-1]
+        name = self.names[int(np.searchsorted(self.cumulative, frame, side="right"))]
+        start, n = self._draw(rng, name)
+        return name, start, n
+
+    def scene_features(self, name: str) -> np.ndarray:
+        if name not in self._features:
+            self._features[name] = scene_features(self.corpus, name, self.inputs.features)
+        return self._features[name]
+
+    def __getitem__(self, index: int) -> dict[str, torch.Tensor]:
+        name, start, n = self.locate(index)
+        item = window_item(self.corpus, name, self.bodies[name], self.faces[name], self.face_valid[name], start, n,
+                           self.config)
+        frames = self.config.max_frames
+        if self.inputs.features is not None:
+            cfg = self.inputs.features
+            r = cfg.frames_per_motion_frame
+            cut = np.asarray(self.scene_features(name)[start * r : (start + n) * r], dtype=np.float32)
+            feats = np.full((frames * r, *cut.shape[1:]), silence_level(cfg), dtype=np.float32)
+            feats[: len(cut)] = cut
+            item["features"] = torch.from_numpy(feats)
+        if self.inputs.lip is not None:
+            item["lip_keypoints"] = torch.from_numpy(pad_to(self.lips[name][start : start + n], frames))
+        return item
+
+
+def _rank_and_world() -> tuple[int, int]:
+    if dist.is_available() and dist.is_initialized():
+        return dist.get_rank(), dist.get_world_size()
+    return 0, 1
+
+
+class EpochSampler(Sampler[int]):
+    """`num_samples` window indices per epoch, new ones every epoch, split across DDP ranks.
+
+    Item i of epoch e is window index e * num_samples + i, so each epoch draws different windows
+    (TrainingWindows seeds a window by its index). Lightning calls set_epoch, resumed runs too.
+    """
+
+    def __init__(self, num_samples: int, seed: int = 0) -> None:
+        self.num_samples, self.seed, self.epoch = num_samples, seed, 0
+
+    def set_epoch(self, epoch: int) -> None:
+        self.epoch = epoch
+
+    def __len__(self) -> int:
+        return self.num_samples // _rank_and_world()[1]
+
+    def __iter__(self):
+        rank, world = _rank_and_world()
+        order = np.random.default_rng((self.seed, self.epoch)).permutation(self.num_samples)
+        mine = order[rank::world][: self.num_samples // world]
+        return iter((self.epoch * self.num_samples + mine).tolist())
+
+
+def train_loader(dataset: ModelWindows, batch_size: int, *, num_workers: int = 0, seed: int = 0,
+                 min_batches_per_epoch: int = 16) -> DataLoader:
+    """Shuffled fresh windows; an epoch is at least `min_batches_per_epoch` batches (tiny corpora)."""
+    num_samples = max(len(dataset), batch_size * min_batches_per_epoch)
+    num_samples = math.ceil(num_samples / batch_size) * batch_size
+    return DataLoader(dataset, batch_size=batch_size, sampler=EpochSampler(num_samples, seed), drop_last=True,
+                      num_workers=num_workers, persistent_workers=num_workers > 0)
+
+
+def val_loader(dataset: ModelWindows, batch_size: int, *, num_workers: int = 0) -> DataLoader:
+    """The same windows every time, so validation losses of different steps compare."""
+    return DataLoader(dataset, batch_size=batch_size, shuffle=False, drop_last=False, num_workers=num_workers,
+                      persistent_workers=num_workers > 0)

@@ -1,0 +1,126 @@
+"""One LightningModule per model of the paper: how a batch becomes the model's loss terms.
+
+The networks own their losses (`training_loss`); a module only picks the batch entries, logs
+every term (train/<term>, val/<term>) and builds AdamW with the recipe's warm-up + schedule.
+"""
+
+from __future__ import annotations
+
+import lightning as L
+import torch
+from torch import Tensor, nn
+
+from gesticulate.models import BodyDiffusion, FaceDiffusion, GuidePoseVQ, GuideTransformer, LipRegressor
+from gesticulate.training.recipes import Recipe, lr_factor
+
+Batch = dict[str, Tensor]
+
+
+def audio_input(model: nn.Module) -> str | None:
+    """The batch entry a model reads its audio from: "features" (log-mel), "audio" (waveform) or None."""
+    parts = (getattr(model, "audio_encoder", None), getattr(model, "lip_regressor", None))
+    encoders = [m for m in parts if m is not None]
+    if not encoders:
+        return None
+    return "features" if encoders[0].input_kind == "log_mel" else "audio"
+
+
+class TrainingModule(L.LightningModule):
+    """A network plus its recipe; subclasses implement `losses(batch)`."""
+
+    def __init__(self, model: nn.Module, recipe: Recipe) -> None:
+        super().__init__()
+        self.model = model
+        self.recipe = recipe
+        self.audio_key = audio_input(model)
+
+    def audio(self, batch: Batch) -> Tensor | None:
+        return None if self.audio_key is None else batch[self.audio_key]
+
+    def losses(self, batch: Batch) -> dict[str, Tensor]:
+        raise NotImplementedError
+
+    def _log_terms(self, prefix: str, terms: dict[str, Tensor], batch_size: int, on_step: bool) -> None:
+        for name, value in terms.items():
+            self.log(f"{prefix}/{name}", value.detach().float(), prog_bar=name == "loss", on_step=on_step,
+                     on_epoch=not on_step, batch_size=batch_size, sync_dist=not on_step)
+
+    def training_step(self, batch: Batch, batch_idx: int) -> Tensor:
+        terms = self.losses(batch)
+        self._log_terms("train", terms, len(batch["mask"]), on_step=True)
+        return terms["loss"]
+
+    def validation_step(self, batch: Batch, batch_idx: int) -> None:
+        self._log_terms("val", self.losses(batch), len(batch["mask"]), on_step=False)
+
+    def configure_optimizers(self):
+        r = self.recipe
+        params = [p for p in self.parameters() if p.requires_grad]
+        optimizer = torch.optim.AdamW(params, lr=r.lr, betas=r.betas, weight_decay=r.weight_decay)
+        scheduler = torch.optim.lr_scheduler.LambdaLR(optimizer, lambda step: lr_factor(step, r))
+        return {"optimizer": optimizer, "lr_scheduler": {"scheduler": scheduler, "interval": "step"}}
+
+
+class LipModule(TrainingModule):
+    """Audio -> lip keypoints, over frames that are inside the window and have a face."""
+
+    model: LipRegressor
+
+    def losses(self, batch: Batch) -> dict[str, Tensor]:
+        mask = batch["mask"] & batch["face_valid"]
+        return self.model.training_loss(self.audio(batch), batch["lip_keypoints"], mask)
+
+
+class FaceModule(TrainingModule):
+    model: FaceDiffusion
+
+    def losses(self, batch: Batch) -> dict[str, Tensor]:
+        return self.model.training_loss(batch["face"], self.audio(batch), batch["mask"], batch["face_valid"])
+
+
+class BodyModule(TrainingModule):
+    """Body diffusion; the guide poses are the ground-truth 1 fps keyframes, as in the paper."""
+
+    model: BodyDiffusion
+
+    def losses(self, batch: Batch) -> dict[str, Tensor]:
+        guide = batch["keyframes"] if self.model.config.use_guide_poses else None
+        return self.model.training_loss(batch["body"], self.audio(batch), batch["mask"], guide)
+
+
+class VQModule(TrainingModule):
+    """RVQ-VAE over the 1 fps keyframes of always-full 600-frame windows."""
+
+    model: GuidePoseVQ
+
+    def losses(self, batch: Batch) -> dict[str, Tensor]:
+        keys = batch["keyframes"]
+        mask = torch.arange(keys.shape[1], device=keys.device)[None] < batch["keyframe_length"][:, None]
+        return self.model.training_loss(keys, None if bool(mask.all()) else mask)
+
+
+class GuideModule(TrainingModule):
+    """Guide transformer on the tokens the frozen, trained VQ gives the window's keyframes."""
+
+    model: GuideTransformer
+
+    def __init__(self, model: GuideTransformer, recipe: Recipe, vq: GuidePoseVQ) -> None:
+        super().__init__(model, recipe)
+        self.vq = vq.requires_grad_(False).eval()
+
+    def train(self, mode: bool = True) -> "GuideModule":
+        super().train(mode)
+        self.vq.eval()  # its EMA codebooks must not move
+        return self
+
+    def losses(self, batch: Batch) -> dict[str, Tensor]:
+        keys = batch["keyframes"]
+        tokens = self.vq.encode(keys)
+        frames = batch["mask"].shape[1]
+        keyframe_mask = torch.arange(keys.shape[1], device=keys.device)[None] < batch["keyframe_length"][:, None]
+        return self.model.training_loss(tokens, self.audio(batch), frames, batch["mask"], keyframe_mask)
+
+
+MODULES: dict[str, type[TrainingModule]] = {
+    "lip": LipModule, "face": FaceModule, "vq": VQModule, "guide": GuideModule, "body": BodyModule,
+}

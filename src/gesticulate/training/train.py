@@ -1,0 +1,361 @@
+"""Train one model of the paper, or all five in order, into a pipeline bundle directory.
+
+    train_model("lip", "data/synth", "out/bundle")      # then "face" (needs OUT/lip), "vq",
+    train_model("guide", ...)                           # "guide" (needs OUT/vq), "body"
+    train_all("data/synth", "out/bundle")               # the five in that order
+
+Running the same call again resumes from the last checkpoint; a finished model is skipped
+(unless force=True, which retrains it from scratch); asking a finished model for more steps
+continues its run. Ablations train beside the full model (OUT/body-wo-P, ...).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import logging
+import shutil
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+
+import torch
+from lightning.pytorch.callbacks import Callback
+from lightning.pytorch.utilities.rank_zero import rank_zero_only
+from torch import nn
+
+from gesticulate.audio.features import LogMelConfig
+from gesticulate.data.corpus import Corpus
+from gesticulate.data.layout import CorpusError
+from gesticulate.data.windows import WindowConfig
+from gesticulate.models import (
+    ABLATIONS,
+    BodyDiffusion,
+    FaceDiffusion,
+    GuidePoseVQ,
+    GuideTransformer,
+    LipRegressor,
+    ModelPreset,
+    count_parameters,
+    load_model,
+    preset as model_preset,
+    save_model,
+    set_feature_stats,
+    with_ablation,
+)
+from gesticulate.models.config import config_to_dict
+from gesticulate.training.bundle import (
+    RUN_DIR,
+    TRAINING_FILE,
+    TrainingError,
+    finished_steps,
+    model_dir,
+    write_bundle_files,
+    write_feature_stats,
+    write_training_record,
+)
+from gesticulate.training.datasets import ModelWindows, WindowInputs, train_loader, val_loader
+from gesticulate.training.feature_cache import corpus_feature_stats, scene_features
+from gesticulate.training.lip_targets import (
+    LIP_STATS_FILE,
+    LipKeypointStats,
+    has_lip_keypoints,
+    lip_keypoint_stats,
+    no_lip_keypoints_reason,
+    num_lip_keypoints,
+    scene_lip_keypoints,
+)
+from gesticulate.training.modules import MODULES, GuideModule, TrainingModule, audio_input
+from gesticulate.training.recipes import KINDS, RECIPES, Recipe, recipe as default_recipe
+from gesticulate.training.trainer import TrainSettings, fit
+
+log = logging.getLogger("gesticulate.training")
+
+ORDER = KINDS  # lip, face, vq, guide, body: each needs only models before it
+RUN_CONFIG_FILE = "model.json"
+FEATURES = LogMelConfig()
+
+
+@dataclass
+class TrainResult:
+    kind: str
+    ablation: str
+    directory: Path  # the exported model
+    steps: int
+    batch_size: int
+    skipped: bool = False  # it was finished already: nothing trained
+    seconds_per_step: float | None = None
+    metrics: dict[str, float] = field(default_factory=dict)
+
+
+def _command(kind: str, data_dir: Path, out_dir: Path) -> str:
+    return f"gesticulate train {kind} --data {data_dir} --out {out_dir}"
+
+
+def _resolve_ablation(kind: str, ablation: str, corpus: Corpus) -> str:
+    """The ablation actually trained; a face on a corpus without lip keypoints can only be "w/o L"."""
+    if ablation not in ABLATIONS:
+        raise TrainingError(f"unknown ablation {ablation!r}; choose from {', '.join(map(repr, ABLATIONS))}")
+    allowed = {"face": ("full", "w/o L", "w/o A", "uncond"), "body": ("full", "w/o P", "w/o A", "uncond")}
+    if ablation not in allowed.get(kind, ("full",)):
+        raise TrainingError(f"ablation {ablation!r} does not apply to the {kind} model; "
+                            f"it takes {', '.join(map(repr, allowed.get(kind, ('full',))))}")
+    if kind == "lip" and not has_lip_keypoints(corpus):
+        raise TrainingError(
+            f"{no_lip_keypoints_reason(corpus)}, so the lip regressor cannot be trained on it. Train the face "
+            "model without it instead: `gesticulate train face` does so (the paper's \"w/o L\") on such a corpus.")
+    if kind == "face" and not has_lip_keypoints(corpus):
+        if ablation == "full":
+            log.warning("%s; the face model is trained WITHOUT a lip regressor (the paper's \"w/o L\" ablation), "
+                        "as the face model of this bundle.", no_lip_keypoints_reason(corpus))
+            return "w/o L"
+        if ablation == "w/o A":
+            raise TrainingError(f"{no_lip_keypoints_reason(corpus)}: a face model \"w/o A\" (lip regressor only) "
+                                "cannot be trained on it; \"uncond\" can.")
+    return ablation
+
+
+def _recipe(kind: str, preset: str, base: Recipe | None, steps: int | None, steps_scale: float,
+            batch_size: int | None) -> Recipe:
+    r = base if base is not None else default_recipe(kind, preset)
+    if steps_scale != 1.0:
+        r = r.scaled(steps_scale)
+    if steps is not None:
+        r = r.with_steps(steps)
+    if batch_size is not None:
+        if batch_size < 1:
+            raise TrainingError(f"batch size must be >= 1, got {batch_size}")
+        r = replace(r, batch_size=batch_size)
+    return r
+
+
+def _fingerprint(directory: Path) -> str:
+    """Identity of an exported model's weights (a retrained dependency makes its dependants stale)."""
+    digest = hashlib.sha256()
+    with open(directory / "model.safetensors", "rb") as f:
+        for chunk in iter(lambda: f.read(1 << 20), b""):
+            digest.update(chunk)
+    return digest.hexdigest()[:16]
+
+
+def _dependencies(kind: str, ablation: str, out_dir: Path) -> dict[str, str | None]:
+    """The bundle models `kind` trains on top of, with their current fingerprints (None: not there)."""
+    needs = {"face": ["lip"] if ablation in ("full", "w/o A") else [], "guide": ["vq"]}.get(kind, [])
+    out = {}
+    for dep in needs:
+        directory = model_dir(out_dir, dep)
+        out[dep] = _fingerprint(directory) if finished_steps(directory) is not None else None
+    return out
+
+
+def _recorded_dependencies(directory: Path) -> dict:
+    try:
+        return json.loads((directory / TRAINING_FILE).read_text()).get("depends_on", {})
+    except (OSError, ValueError):
+        return {}
+
+
+def _dependency(out_dir: Path, data_dir: Path, kind: str, needed_by: str, cls: type[nn.Module]) -> nn.Module:
+    """A finished model of the bundle that `needed_by` trains on top of."""
+    directory = model_dir(out_dir, kind)
+    if finished_steps(directory) is None:
+        raise TrainingError(f"the {needed_by} model needs the trained {kind} model in {directory}, which is not there "
+                            f"(or not finished); run `{_command(kind, data_dir, out_dir)}` first")
+    model = load_model(directory)
+    if not isinstance(model, cls):
+        raise TrainingError(f"{directory} holds a {type(model).__name__}, not a {cls.__name__}")
+    return model
+
+
+def _build(kind: str, configs: ModelPreset, ablation: str, out_dir: Path, data_dir: Path,
+           corpus: Corpus) -> tuple[nn.Module, GuidePoseVQ | None]:
+    """The fresh network to train, and the frozen VQ for the guide."""
+    if kind == "lip":
+        return LipRegressor(configs.lip), None
+    if kind == "face":
+        cfg = with_ablation(configs.face, ablation)
+        lip = _dependency(out_dir, data_dir, "lip", "face", LipRegressor) if cfg.use_lip_regressor else None
+        return FaceDiffusion(cfg, lip_regressor=lip), None
+    if kind == "vq":
+        return GuidePoseVQ(configs.rvq), None
+    if kind == "guide":
+        vq = _dependency(out_dir, data_dir, "vq", "guide", GuidePoseVQ)
+        if vq.config.pose_dim != corpus.body_dim:
+            raise TrainingError(f"{model_dir(out_dir, 'vq')} is for {vq.config.pose_dim}-d poses, "
+                                f"the corpus has {corpus.body_dim}")
+        cfg = replace(configs.guide, codebook_size=vq.config.codebook_size, num_quantizers=vq.config.num_quantizers)
+        return GuideTransformer(cfg), vq
+    return BodyDiffusion(with_ablation(configs.body, ablation)), None
+
+
+def _check_run_config(run_dir: Path, model: nn.Module, depends_on: dict) -> None:
+    """A resumed run must rebuild the network it checkpointed, on the same frozen models; the first start
+    records both."""
+    from gesticulate.io import atomic_write_text
+
+    current = {"model": type(model).__name__, "config": config_to_dict(model.config), "depends_on": depends_on}
+    path = run_dir / RUN_CONFIG_FILE
+    if path.is_file():
+        if json.loads(path.read_text()) != json.loads(json.dumps(current)):
+            raise TrainingError(f"{run_dir} was started with a different model config (another preset, ablation or "
+                                f"size) or on other {' / '.join(depends_on) or 'frozen'} weights; rerun with "
+                                "--no-resume to start it over, or use another --out")
+    elif rank_zero_only.rank == 0:
+        atomic_write_text(path, json.dumps(current, indent=2) + "\n")
+
+
+def _lip_stats(corpus: Corpus) -> LipKeypointStats:
+    names = corpus.split["train"]
+    return lip_keypoint_stats([scene_lip_keypoints(corpus, n) for n in names], [~corpus.missing_face(n) for n in names])
+
+
+def _loaders(kind: str, model: nn.Module, corpus: Corpus, r: Recipe, lip: LipKeypointStats | None, seed: int,
+             num_workers: int, window: WindowConfig):
+    key = audio_input(model)
+    inputs = WindowInputs(features=FEATURES if key == "features" else None, waveform=key == "audio", lip=lip)
+    stride = getattr(model.config, "guide_stride", window.keyframe_step)
+    if kind != "lip" and stride != window.keyframe_step:
+        raise TrainingError(f"the {kind} model takes guide poses every {stride} frames, the windows have keyframes "
+                            f"every {window.keyframe_step}")
+    # the diffusion models see 400-599 frames padded to 600 (so they learn to stop anywhere), VQ and guide whole windows
+    window = replace(window, padding=kind not in ("vq", "guide"))
+    train = ModelWindows(corpus, "train", window, inputs, seed=seed)
+    loaders = [train_loader(train, r.batch_size, num_workers=num_workers, seed=seed)]
+    try:
+        val = ModelWindows(corpus, "val", window, inputs, seed=seed + 1, length=r.val_batches * r.batch_size)
+        loaders.append(val_loader(val, r.batch_size))
+    except CorpusError as err:
+        log.warning("no validation for the %s model: %s", kind, err)
+        loaders.append(None)
+    return loaders
+
+
+def train_model(
+    kind: str,
+    data_dir: str | Path,
+    out_dir: str | Path,
+    preset: str = "small",
+    *,
+    steps: int | None = None,
+    steps_scale: float = 1.0,
+    batch_size: int | None = None,
+    ablation: str = "full",
+    resume: bool = True,
+    force: bool = False,
+    configs: ModelPreset | None = None,
+    recipe: Recipe | None = None,
+    accelerator: str = "auto",
+    devices: int | str = "auto",
+    strategy: str = "auto",
+    precision: str = "32-true",
+    num_workers: int = 0,
+    seed: int = 0,
+    progress: bool = True,
+    callbacks: list[Callback] | None = None,
+    window: WindowConfig = WindowConfig(),
+) -> TrainResult:
+    """Train `kind` ("lip", "face", "vq", "guide", "body") on the corpus in `data_dir` into `out_dir`.
+
+    preset picks the model sizes and the recipe (`small` for CPUs, `paper` for the paper's);
+    `configs` replaces the preset's model configs (same data dims), `recipe` its hyper-parameters.
+    steps / steps_scale / batch_size adjust the recipe. resume=False starts the run over;
+    force=True retrains a finished model from scratch. devices > 1 trains with DDP; precision is
+    Lightning's ("bf16-mixed" speeds up recent GPUs). `window` sets
+    the training window lengths (the paper's: 400-600 frames, keyframes every 30).
+    """
+    if kind not in KINDS:
+        raise TrainingError(f"unknown model {kind!r}; choose from {', '.join(KINDS)}")
+    if preset not in RECIPES:
+        raise TrainingError(f"unknown preset {preset!r}; choose from {', '.join(RECIPES)}")
+    data_dir, out_dir = Path(data_dir), Path(out_dir)
+    corpus = Corpus(data_dir)
+    requested, ablation = ablation, _resolve_ablation(kind, ablation, corpus)
+    r = _recipe(kind, preset, recipe, steps, steps_scale, batch_size)
+    directory = model_dir(out_dir, kind, requested)  # a forced "w/o L" face is still this bundle's face
+    run_dir = directory / RUN_DIR
+    if rank_zero_only.rank == 0:
+        write_bundle_files(out_dir, corpus)  # refuses a bundle of other data, even when nothing is left to train
+    done = finished_steps(directory)
+    depends_on = _dependencies(kind, ablation, out_dir)
+    if done is not None and done >= r.steps and not force:
+        if _recorded_dependencies(directory) == depends_on:
+            log.info("%s: finished already (%d steps); skipped (force=True retrains it)", directory, done)
+            return TrainResult(kind, ablation, directory, done, r.batch_size, skipped=True)
+        log.warning("%s was trained on top of another %s model than the one now in %s; retraining it from scratch",
+                    directory, " / ".join(depends_on), out_dir)
+        force = True
+    if rank_zero_only.rank == 0:  # DDP: the other ranks re-run this command; only rank 0 touches files
+        if (force or not resume) and run_dir.exists():
+            shutil.rmtree(run_dir)
+        (directory / TRAINING_FILE).unlink(missing_ok=True)  # not finished until this run is
+
+    configs = configs or model_preset(preset, body_dim=corpus.body_dim, face_dim=corpus.face_dim,
+                                      num_lip_keypoints=num_lip_keypoints())
+    model, vq = _build(kind, configs, ablation, out_dir, data_dir, corpus)
+    needs_features = audio_input(model) == "features"
+    if needs_features:
+        names = corpus.split["train"] + corpus.split["val"]
+        log.info("log-mel features of %d scenes (cached in %s)", len(names), corpus.directory / "cache")
+        for name in names:
+            scene_features(corpus, name, FEATURES)
+        mean, std = corpus_feature_stats(corpus, corpus.split["train"], FEATURES)
+        set_feature_stats(model, torch.from_numpy(mean), torch.from_numpy(std))
+        if rank_zero_only.rank == 0:
+            write_feature_stats(out_dir, mean, std)
+    run_dir.mkdir(parents=True, exist_ok=True)
+    _check_run_config(run_dir, model, depends_on)
+
+    lip = _lip_stats(corpus) if kind == "lip" else None
+    train, val = _loaders(kind, model, corpus, r, lip, seed, num_workers, window)
+    module: TrainingModule = GuideModule(model, r, vq) if kind == "guide" else MODULES[kind](model, r)
+    log.info("training %s (%s, %s): %s parameters, %d steps of batch %d", kind, preset, ablation,
+             f"{count_parameters(model):,}", r.steps, r.batch_size)
+    settings = TrainSettings(
+        max_steps=r.steps, checkpoint_every=r.checkpoint_every, gradient_clip=r.gradient_clip, ema_decay=r.ema_decay,
+        val_every=r.val_every, val_batches=r.val_batches if val is not None else 0, seed=seed,
+        accelerator=accelerator, devices=devices, strategy=strategy, precision=precision, progress=progress,
+        callbacks=list(callbacks or []),
+    )
+    result = fit(module, train, run_dir, settings, val)
+    if not result.finished:
+        raise TrainingError(f"{kind} training stopped at step {result.global_step} of {r.steps}; "
+                            "run the same command again to resume")
+    metrics = {k: float(v) for k, v in result.trainer.callback_metrics.items() if v.numel() == 1}
+    if result.trainer.is_global_zero:
+        _export(directory, module.model, lip, {
+            "kind": kind, "ablation": ablation, "preset": preset, "steps": result.global_step,
+            "batch_size": r.batch_size, "devices": result.trainer.world_size, "corpus": str(data_dir.resolve()),
+            "depends_on": depends_on, "recipe": r.__dict__, "window": window.__dict__, "precision": precision,
+            "seconds_per_step": result.seconds_per_step, "metrics": metrics,
+        })
+    result.trainer.strategy.barrier("exported")
+    log.info("%s model written to %s", kind, directory)
+    return TrainResult(kind, ablation, directory, result.global_step, r.batch_size, False, result.seconds_per_step,
+                       metrics)
+
+
+def _export(directory: Path, model: nn.Module, lip: LipKeypointStats | None, record: dict) -> None:
+    """The network on the CPU in eval mode (EMA weights where kept), then the marker that it finished."""
+    model = model.to("cpu").eval()
+    save_model(directory, model)
+    if lip is not None:
+        lip.save(directory / LIP_STATS_FILE)
+    write_training_record(directory, record)
+
+
+def train_all(data_dir: str | Path, out_dir: str | Path, preset: str = "small", *, steps_scale: float = 1.0,
+              force: bool = False, **options) -> list[TrainResult]:
+    """lip, face, vq, guide, body in that order, finished ones skipped; a corpus without our rig
+    skips the lip regressor and trains the face "w/o L". `options` go to train_model."""
+    corpus = Corpus(data_dir)
+    results = []
+    for kind in ORDER:
+        if kind == "lip" and not has_lip_keypoints(corpus):
+            log.warning("%s: no lip regressor for this corpus; the face model is trained \"w/o L\"",
+                        no_lip_keypoints_reason(corpus))
+            continue
+        results.append(train_model(kind, data_dir, out_dir, preset, steps_scale=steps_scale, force=force, **options))
+    return results
+
+
+__all__ = ["ORDER", "TrainResult", "TrainingError", "train_all", "train_model"]
+

@@ -1,0 +1,268 @@
+"""The synthetic corpus generator: layout, determinism, held-out voices, and that the motion
+follows the audio (mouth with the voice, body stiller while listening)."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import shutil
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import numpy as np
+import pytest
+import soundfile as sf
+
+from gesticulate.data.layout import SAMPLE_RATE, SAMPLES_PER_FRAME, scene_names, scene_paths, split_scenes, take_paths
+from gesticulate.rig.blendshapes import FACE_DIM
+from gesticulate.rig.metadata import RigMetadata
+from gesticulate.rig.pose import POSE_DIM, joint_positions
+from gesticulate.rig.skeleton import joint_index
+from gesticulate.synth import (
+    HELD_OUT_VOICES, TRAIN_VOICES, VOICES, partner_motion, sanity_figures, synthesize_corpus,
+)
+from gesticulate.synth.corpus import INFO_FILE, corpus_specs, run_scene
+from gesticulate.synth.phones import Phone
+from gesticulate.synth.scene import SceneSpec
+
+pytestmark = pytest.mark.skipif(
+    shutil.which("flite") is None or shutil.which("espeak-ng") is None,
+    reason="the synthetic corpus needs flite and espeak-ng (apt install flite espeak-ng)",
+)
+
+SCENES, MINUTES, SEED, TAKES = 8, 0.25, 3, 2
+MOUTH_LOUDNESS_MIN = 0.5
+LISTEN_SPEAK_MAX = 0.5
+MAX_JOINT_SPEED = 6.0  # m/s: anything faster is a jump, not a gesture
+
+
+@pytest.fixture(scope="module")
+def corpus(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    out = tmp_path_factory.mktemp("synth")
+    calls: list[tuple[int, int]] = []
+    names = synthesize_corpus(out, SCENES, MINUTES, SEED, takes=TAKES, progress=lambda d, n: calls.append((d, n)))
+    assert names == scene_names(out)
+    assert calls[-1] == (SCENES, SCENES)
+    return out
+
+
+def _digest(directory: Path) -> dict[str, str]:
+    return {str(p.relative_to(directory)): hashlib.sha256(p.read_bytes()).hexdigest()
+            for p in sorted(directory.rglob("*")) if p.is_file()}
+
+
+def test_layout(corpus: Path) -> None:
+    frames = int(round(MINUTES * 60 * 30))
+    assert RigMetadata.load(corpus).is_mannequin
+    for name in scene_names(corpus):
+        paths = scene_paths(corpus, name)
+        info = sf.info(paths["audio"])
+        assert info.samplerate == SAMPLE_RATE and info.channels == 2
+        audio, _ = sf.read(paths["audio"], dtype="float32")
+        body, face = np.load(paths["body"]), np.load(paths["face"])
+        assert body.shape == (frames, POSE_DIM) and face.shape == (frames, FACE_DIM)
+        assert audio.shape == (frames * SAMPLES_PER_FRAME, 2)
+        assert np.isfinite(body).all() and np.isfinite(face).all()
+        rms = np.sqrt(np.mean(audio**2, axis=0))
+        assert (rms > 10 ** (-45 / 20)).all() and (np.abs(audio).max() < 1.0), "both people talk at sane levels"
+        p_body, p_face = partner_motion(corpus, name)
+        assert p_body.shape == body.shape and p_face.shape == face.shape and not np.allclose(p_body, body)
+
+
+def test_partner_motion_falls_back_to_a_still_pose(tmp_path: Path) -> None:
+    body, face = partner_motion(tmp_path, "scene01", 12)
+    assert body.shape == (12, POSE_DIM) and face.shape == (12, FACE_DIM)
+    assert np.allclose(body, body[0]) and not face.any()
+
+
+def test_missing_frames_and_face_range(corpus: Path) -> None:
+    for name in scene_names(corpus):
+        paths = scene_paths(corpus, name)
+        face, missing = np.load(paths["face"]), np.load(paths["missing"])
+        assert missing.dtype.kind == "i" and np.all(np.diff(missing) > 0)
+        assert ((missing >= 0) & (missing < len(face))).all()
+        tracked = np.ones(len(face), bool)
+        tracked[missing] = False
+        assert face[tracked].min() >= 0.0 and face[tracked].max() <= 1.0
+
+
+def test_dropouts_are_short_runs_of_junk() -> None:
+    from gesticulate.synth.dropouts import LENGTH, dropouts
+
+    face = np.full((30 * 60 * 20, FACE_DIM), 0.5, np.float32)  # 20 minutes
+    junk, missing = dropouts(np.random.default_rng(1), face)
+    assert len(missing) >= LENGTH[0] and len(missing) < 0.05 * len(face)
+    runs = np.split(missing, np.flatnonzero(np.diff(missing) > 1) + 1)
+    assert all(len(r) <= 2 * LENGTH[1] for r in runs)
+    keep = np.ones(len(face), bool)
+    keep[missing] = False
+    assert np.array_equal(junk[keep], face[keep]) and not np.isclose(junk[missing], 0.5).all(axis=1).any()
+
+
+def test_takes_for_test_scenes_only(corpus: Path) -> None:
+    names = scene_names(corpus)
+    test = set(split_scenes(names)["test"])
+    for name in names:
+        extra = take_paths(corpus, name, 1)
+        assert extra["body"].exists() == (name in test)
+        assert not take_paths(corpus, name, TAKES)["body"].exists()
+        if name in test:
+            body0 = np.load(scene_paths(corpus, name)["body"])
+            body1, face1 = np.load(extra["body"]), np.load(extra["face"])
+            assert body1.shape == body0.shape and face1.shape[0] == body0.shape[0]
+            assert not np.allclose(body0, body1), "another take draws other gestures"
+            assert face1.min() >= 0.0 and face1.max() <= 1.0
+
+
+def test_voices_held_out(corpus: Path) -> None:
+    engines = {v.engine for v in VOICES}
+    assert len(engines) >= 2 and set(HELD_OUT_VOICES) <= {v.name for v in VOICES}
+    assert not set(HELD_OUT_VOICES) & set(TRAIN_VOICES)
+    info = json.loads((corpus / INFO_FILE).read_text())["scenes"]
+    test = set(split_scenes(scene_names(corpus))["test"])
+    for name, scene in info.items():
+        voices = {scene["self"]["voice"], scene["partner"]["voice"]}
+        if name in test:
+            assert scene["self"]["voice"] in HELD_OUT_VOICES
+        else:
+            assert not voices & set(HELD_OUT_VOICES)
+
+
+def test_motion_follows_audio(corpus: Path) -> None:
+    figures = sanity_figures(corpus)
+    assert figures.scenes == SCENES
+    assert figures.mouth_loudness_correlation > MOUTH_LOUDNESS_MIN
+    assert figures.listener_speaker_motion_ratio < LISTEN_SPEAK_MAX
+
+
+def test_face_behaviour(corpus: Path) -> None:
+    from gesticulate.rig.blendshapes import blendshape_index as bi
+    from gesticulate.synth.sanity import mouth_opening, speaking
+
+    blinks, minutes, away_talking, away_listening, open_silent = 0, 0.0, [], [], []
+    for name in scene_names(corpus):
+        paths = scene_paths(corpus, name)
+        face, missing = np.load(paths["face"]), np.load(paths["missing"])
+        audio, _ = sf.read(paths["audio"], dtype="float32")
+        keep = np.ones(len(face), bool)
+        keep[missing] = False
+        me, other = speaking(audio[:, 0])[keep], speaking(audio[:, 1])[keep]
+        f = face[keep]
+        lid = f[:, bi("eyeBlinkLeft")]
+        blinks += int(((lid[1:] > 0.5) & (lid[:-1] <= 0.5)).sum())
+        minutes += len(f) / (30 * 60)
+        away = f[:, [bi("eyeLookOutLeft"), bi("eyeLookInLeft"), bi("eyeLookUpLeft"), bi("eyeLookDownLeft")]].max(1) > 0.15
+        away_talking.append(away[me & ~other])
+        away_listening.append(away[other & ~me])
+        open_silent.append(mouth_opening(f)[~me])
+    assert 10 <= blinks / minutes <= 30
+    assert np.concatenate(away_talking).mean() > 2 * np.concatenate(away_listening).mean()
+    assert np.concatenate(open_silent).mean() < 0.05
+
+
+def test_body_is_smooth_and_hands_stay_out_of_the_torso(corpus: Path) -> None:
+    body = np.concatenate([np.load(scene_paths(corpus, n)["body"]) for n in scene_names(corpus)[:2]])
+    pos = joint_positions(body)
+    speed = np.linalg.norm(np.diff(pos, axis=0), axis=-1) * 30
+    assert speed.max() < MAX_JOINT_SPEED
+    for side in "LR":
+        w = pos[:, joint_index(f"{side}_Wrist")]
+        inside = (np.abs(w[:, 0]) < 0.12) & (w[:, 1] > -0.4) & (w[:, 1] < 0.05) & (w[:, 2] < 0.12)
+        assert not inside.any(), "the wrist went into the torso"
+
+
+def test_deterministic(tmp_path: Path) -> None:
+    """Same seed, same bytes (piper's noise is seeded, espeak-ng runs in a fresh process)."""
+    specs = [SceneSpec("scene01", 0, 11, 150, "train", "piper/joe", "espeak/en-us+f2"),
+             SceneSpec("scene02", 1, 11, 150, "train", "flite/slt", "espeak/en-gb-scotland+m7")]
+    other = SceneSpec("scene01", 0, 12, 150, "train", "piper/joe", "espeak/en-us+f2")
+    jobs = [(spec, run) for run in ("a", "b") for spec in specs] + [(other, "c")]
+    with ThreadPoolExecutor(2) as pool:  # each runs in its own process
+        list(pool.map(lambda job: run_scene(job[0], tmp_path / job[1]), jobs))
+    digests = [_digest(tmp_path / run) for run in ("a", "b")]
+    assert digests[0] == digests[1] and len(digests[0]) == 12  # 2 scenes x (4 files + the partner's 2)
+    a, _ = sf.read(tmp_path / "a" / "scene01_audio.wav")
+    c, _ = sf.read(tmp_path / "c" / "scene01_audio.wav")
+    assert not np.array_equal(a, c)
+
+
+def test_demo_conversation(tmp_path: Path) -> None:
+    from gesticulate.synth import synthesize_conversation
+
+    name = synthesize_conversation(tmp_path, seconds=3.0, seed=1)
+    assert scene_names(tmp_path) == [name]
+    body, face = partner_motion(tmp_path, name)
+    assert body.shape == (90, POSE_DIM) and face.shape == (90, FACE_DIM)
+
+
+def test_specs_split_and_small_corpora() -> None:
+    specs = corpus_specs(8, 0.1, 0, takes=3)
+    assert [s.takes for s in specs] == [1, 1, 1, 1, 3, 3, 3, 3]
+    assert [s.split for s in specs][:4] == ["train", "train", "val", "val"]
+    small = corpus_specs(2, 0.1, 0, takes=3)
+    assert all(s.split == "train" and s.takes == 1 for s in small)
+    assert not {s.self_voice for s in small} & set(HELD_OUT_VOICES)
+    with pytest.raises(ValueError):
+        corpus_specs(0, 1.0, 0)
+
+
+def test_lip_sync_shapes() -> None:
+    from gesticulate.synth.visemes import SHAPE, mouth_shapes
+
+    phones = [Phone("aa", 0.5, 0.7), Phone("m", 0.7, 0.8), Phone("aa", 0.8, 1.0), Phone("uw", 1.0, 1.3),
+              Phone("f", 1.3, 1.4)]
+    t = np.array([0.2, 0.6, 0.75, 0.9, 1.2, 1.35, 1.9])
+    s = {name: mouth_shapes(phones, t - 0.02, 2.0)[:, k] for k, name in enumerate(SHAPE)}
+    opening = s["jaw"] * (1 - s["seal"])
+    assert opening[0] < 0.01 and opening[-1] < 0.01, "closed in silence"
+    assert opening[1] > 0.4 and opening[3] > 0.4, "open on /a/"
+    assert opening[2] < 0.1 and s["press"][2] > 0.3, "lips pressed on /m/"
+    assert s["pucker"][4] > 0.5, "rounded on /u/"
+    assert s["roll_lower"][5] > 0.3, "lower lip tucked on /f/"
+
+
+@pytest.mark.parametrize("voice_name", ["piper/joe", "flite/slt", "espeak/en-us+m3"])
+def test_engines_report_phone_timing(voice_name: str) -> None:
+    from gesticulate.synth.voices import Voicebox, draw_speaker
+
+    rng = np.random.default_rng(0)
+    utt = Voicebox(seed=0).speak(draw_speaker(voice_name, rng), "Mm-hmm. Oh really? Tell me more!", rng)
+    assert utt.audio.dtype == np.float32 and utt.duration > 0.8
+    spoken = [p for p in utt.phones if p.label != "pau"]
+    assert spoken[0].label == "m" and any(p.is_vowel for p in spoken)
+    assert all(b.start >= a.start for a, b in zip(utt.phones, utt.phones[1:]))
+    assert abs(utt.phones[-1].end - utt.duration) < 0.05
+    voiced = np.concatenate([utt.audio[int(p.start * SAMPLE_RATE):int(p.end * SAMPLE_RATE)] for p in spoken])
+    assert np.sqrt(np.mean(voiced**2)) > 3 * np.sqrt(np.mean(utt.audio[: int(0.01 * SAMPLE_RATE)] ** 2) + 1e-12)
+
+
+def test_bundled_lines() -> None:
+    from gesticulate.synth.lines import ACTS, bank
+
+    sizes = {act: len(bank(act)) for act in ACTS}
+    assert sum(sizes.values()) >= 300 and min(sizes.values()) >= 15
+    assert "Mm-hmm." in bank("backchannel")
+
+
+def test_gesture_vocabulary_keeps_hands_out_of_the_body() -> None:
+    from gesticulate.synth.controls import ARM, HAND, INDEX, neutral, to_pose
+    from gesticulate.synth.gestures import REST_POSTURES, VOCABULARY
+    from gesticulate.synth.handshapes import handshape
+
+    assert len(VOCABULARY) >= 8 and len({g.shapes for g in VOCABULARY}) >= 6
+    poses = [(p, "relaxed") for pair in REST_POSTURES.values() for p in pair[:2]]
+    poses += [(getattr(g, k), g.shapes[-1]) for g in VOCABULARY for k in ("prep", "stroke")]
+    controls = []
+    for pose, shape in poses:
+        c = neutral()
+        for side in "LR":
+            for name, value in zip(ARM, pose.vector()):
+                c[INDEX[f"{side}_{name}"]] = value
+            for name in HAND:
+                c[INDEX[f"{side}_{name}"]] = handshape(shape)[name]
+        controls.append(c)
+    pos = joint_positions(to_pose(np.array(controls)))
+    hands = [joint_index(n) for n in ("L_Wrist", "L_Elbow", "L_Index3", "L_Middle3", "L_Thumb3")]
+    p = pos[:, hands]
+    inside = (np.abs(p[..., 0]) < 0.12) & (p[..., 1] > -0.45) & (p[..., 1] < 0.05) & (p[..., 2] < 0.13)
+    assert not inside.any()

@@ -1,0 +1,368 @@
+"""Training: datasets, recipes, the five Lightning modules, bundles, resume, the CLI (tiny sizes, CPU)."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+from lightning.pytorch.callbacks import Callback
+from typer.testing import CliRunner
+
+from conftest import make_corpus
+from gesticulate.audio.features import LogMelConfig
+from gesticulate.data.corpus import Corpus
+from gesticulate.data.windows import TrainingWindows, WindowConfig
+from gesticulate.models import (
+    AudioEncoderConfig,
+    BodyDiffusion,
+    FaceDiffusion,
+    FiLMTransformerConfig,
+    GuidePoseVQ,
+    GuideTransformer,
+    LipRegressor,
+    load_model,
+    preset,
+)
+from gesticulate.rig import MANNEQUIN
+from gesticulate.training import Recipe, TrainingError, ablation_slug, model_dir, recipe, train_all, train_model
+from gesticulate.training.callbacks import ema_decay_at
+from gesticulate.training.datasets import EpochSampler, ModelWindows, WindowInputs, silence_level
+from gesticulate.training.feature_cache import cache_dir, corpus_feature_stats
+from gesticulate.training.lip_targets import LipKeypointStats
+from gesticulate.training.modules import MODULES, GuideModule
+from gesticulate.training.recipes import lr_factor
+from gesticulate.training.train import _lip_stats
+
+WINDOW = WindowConfig(min_frames=60, max_frames=90, keyframe_step=30)  # 3 s windows keep the tests fast
+RECIPE = Recipe(steps=3, batch_size=2, lr=1e-3, checkpoint_every=2, val_every=3, val_batches=1)
+FEATURES = LogMelConfig()
+
+
+def tiny_configs(body_dim: int, face_dim: int, lip_keypoints: int = 24):
+    """The small preset shrunk to a few thousand parameters, dropout off."""
+    p = preset("small", body_dim=body_dim, face_dim=face_dim, num_lip_keypoints=lip_keypoints)
+    audio = AudioEncoderConfig(dim=16, conv_blocks=1, depth=1, heads=2, ff_dim=32, dropout=0.0)
+    net = FiLMTransformerConfig(dim=32, depth=1, heads=2, ff_dim=64, dropout=0.0, cond_encoder_depth=1)
+    p.lip = dataclasses.replace(p.lip, audio=audio, dim=16, depth=1, heads=2, ff_dim=32, dropout=0.0)
+    p.face = dataclasses.replace(p.face, audio=audio, lip=p.lip, denoiser=net)
+    p.body = dataclasses.replace(p.body, audio=audio, denoiser=dataclasses.replace(net, cond_encoder_depth=0))
+    p.rvq = dataclasses.replace(p.rvq, latent_dim=8, hidden_dim=16, codebook_size=32)
+    p.guide = dataclasses.replace(p.guide, audio=audio, dim=16, depth=1, heads=2, ff_dim=32, dropout=0.0,
+                                  codebook_size=32)
+    return p
+
+
+def tiny(**kw) -> dict:
+    return dict(recipe=RECIPE, window=WINDOW, progress=False, **kw)
+
+
+@pytest.fixture(scope="module", autouse=True)
+def one_thread():
+    """Tiny models gain nothing from a second thread, and lose a lot when the CPU is shared."""
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(threads)
+
+
+@pytest.fixture(scope="module")
+def rig_corpus(tmp_path_factory) -> Path:
+    """8 scenes x 700+ frames of our rig: random motion, faces in [0, 1] so lip keypoints mean something."""
+    d = make_corpus(tmp_path_factory.mktemp("rig") / "corpus", MANNEQUIN.body_dim, MANNEQUIN.face_dim)
+    for path in d.glob("*_face_expression.npy"):
+        np.save(path, (1.0 / (1.0 + np.exp(-np.load(path)))).astype(np.float32))
+    MANNEQUIN.save(d)
+    return d
+
+
+@pytest.fixture(scope="module")
+def rig_configs():
+    return tiny_configs(MANNEQUIN.body_dim, MANNEQUIN.face_dim)
+
+
+@pytest.fixture(scope="module")
+def bundle(rig_corpus, rig_configs, tmp_path_factory) -> tuple[Path, list]:
+    """`train all` once, end to end; the tests below read what it wrote."""
+    out = tmp_path_factory.mktemp("bundle") / "out"
+    results = train_all(rig_corpus, out, configs=rig_configs, **tiny())
+    return out, results
+
+
+# --- data -------------------------------------------------------------------------------------------
+
+def test_items_carry_features_and_lip_targets_cut_to_the_window(rig_corpus):
+    corpus = Corpus(rig_corpus)
+    lip = _lip_stats(corpus)
+    windows = ModelWindows(corpus, "train", WINDOW, WindowInputs(features=FEATURES, lip=lip), seed=3)
+    plain = TrainingWindows(corpus, "train", dataclasses.replace(WINDOW, with_audio=False), seed=3)
+    for i in (0, 5, 17):
+        item, ref = windows[i], plain[i]
+        assert torch.equal(item["body"], ref["body"]) and int(item["start"]) == int(ref["start"])  # same draw
+        n, start = int(item["length"]), int(item["start"])
+        name, s, frames = windows.locate(i)
+        assert (s, frames) == (start, n)
+        assert "audio" not in item
+        assert item["features"].shape == (90 * 4, 2, 80)
+        from gesticulate.training.feature_cache import scene_features
+
+        expected = np.asarray(scene_features(corpus, name, FEATURES)[start * 4 : (start + n) * 4], np.float32)
+        assert np.array_equal(item["features"][: n * 4].numpy(), expected)
+        assert torch.all(item["features"][n * 4 :] == silence_level(FEATURES))  # padding is silence
+        kp = item["lip_keypoints"]
+        assert kp.shape == (90, 24, 3) and torch.all(kp[n:] == 0)
+        from gesticulate.training.lip_targets import scene_lip_keypoints
+
+        raw = scene_lip_keypoints(corpus, name)[start : start + n]
+        assert np.allclose(lip.denormalise(kp[:n].numpy()), raw, atol=1e-6)
+
+
+def test_lip_stats_normalise_round_trip(tmp_path):
+    pts = np.random.default_rng(0).normal(0.01, 0.002, (50, 24, 3)).astype(np.float32)
+    stats = LipKeypointStats(pts.mean(0), 0.002)
+    stats.save(tmp_path / "s.npz")
+    again = LipKeypointStats.load(tmp_path / "s.npz")
+    assert np.allclose(again.denormalise(again.normalise(pts)), pts, atol=1e-7)
+
+
+def test_feature_stats_match_the_pooled_definition(rig_corpus):
+    from gesticulate.audio.features import feature_stats
+    from gesticulate.training.feature_cache import scene_features
+
+    corpus = Corpus(rig_corpus)
+    names = corpus.split["train"]
+    mean, std = corpus_feature_stats(corpus, names, FEATURES)
+    allf = torch.cat([torch.from_numpy(np.asarray(scene_features(corpus, n), np.float32)) for n in names])
+    ref_mean, ref_std = feature_stats(allf[None])
+    assert np.allclose(mean, ref_mean.numpy(), atol=1e-3) and np.allclose(std, ref_std.numpy(), atol=1e-3)
+
+
+def test_epoch_sampler_draws_new_windows_every_epoch():
+    s = EpochSampler(8, seed=1)
+    first = list(s)
+    s.set_epoch(1)
+    second = list(s)
+    assert sorted(first) == list(range(8)) and sorted(second) == list(range(8, 16))
+    assert len(s) == 8
+
+
+# --- recipes ---------------------------------------------------------------------------------------
+
+def test_lr_schedules():
+    r = Recipe(steps=100, batch_size=1, lr=1.0, warmup_steps=9, schedule="cosine", min_lr_ratio=0.1)
+    assert lr_factor(0, r) == pytest.approx(0.1)
+    assert lr_factor(9, r) == pytest.approx(1.0)
+    assert lr_factor(100, r) == pytest.approx(0.1)
+    g = recipe("guide", "paper")
+    assert (g.lr, g.weight_decay, g.warmup_steps, g.betas) == (2e-4, 0.1, 5000, (0.9, 0.99))
+    assert lr_factor(60_000, g) == pytest.approx(0.1)
+    assert recipe("face", "paper").schedule == "constant" and recipe("body", "paper").ema_decay
+    s = recipe("guide", "paper").scaled(0.01)
+    assert (s.steps, s.warmup_steps, s.milestones) == (1000, 50, (500, 4000))
+    assert recipe("vq", "small").with_steps(50).warmup_steps <= 5
+    assert ema_decay_at(0, 0.9999) == pytest.approx(0.1) and ema_decay_at(10**7, 0.9999) == 0.9999
+
+
+def test_ablation_directories():
+    assert ablation_slug("w/o P") == "wo-P" and ablation_slug("uncond") == "uncond"
+    assert model_dir("O", "body", "w/o P") == Path("O/body-wo-P") and model_dir("O", "lip") == Path("O/lip")
+
+
+# --- modules ---------------------------------------------------------------------------------------
+
+def _batch(corpus: Corpus, kind: str, model, lip=None, n: int = 2) -> dict:
+    from gesticulate.training.modules import audio_input
+
+    window = dataclasses.replace(WINDOW, padding=kind not in ("vq", "guide"))
+    inputs = WindowInputs(features=FEATURES if audio_input(model) == "features" else None, lip=lip)
+    ds = ModelWindows(corpus, "train", window, inputs)
+    return torch.utils.data.default_collate([ds[i] for i in range(n)])
+
+
+def test_every_trainable_parameter_gets_a_gradient(rig_corpus, rig_configs):
+    """So DDP works without find_unused_parameters."""
+    corpus = Corpus(rig_corpus)
+    lip_model = LipRegressor(rig_configs.lip)
+    vq = GuidePoseVQ(rig_configs.rvq)
+    face = FaceDiffusion(rig_configs.face, lip_regressor=LipRegressor(rig_configs.lip))
+    models = {"lip": lip_model, "face": face, "vq": vq, "guide": GuideTransformer(rig_configs.guide),
+              "body": BodyDiffusion(rig_configs.body)}
+    for kind, model in models.items():
+        torch.manual_seed(0)
+        module = GuideModule(model, RECIPE, vq) if kind == "guide" else MODULES[kind](model, RECIPE)
+        module.train()
+        batch = _batch(corpus, kind, model, _lip_stats(corpus) if kind == "lip" else None)
+        module.losses(batch)["loss"].backward()
+        missing = [name for name, p in module.named_parameters() if p.requires_grad and p.grad is None]
+        assert not missing, (kind, missing[:5])
+
+
+def test_diffusion_loss_goes_down_on_a_repeated_batch(rig_corpus, rig_configs):
+    corpus = Corpus(rig_corpus)
+    model = BodyDiffusion(rig_configs.body)
+    module = MODULES["body"](model, Recipe(steps=40, batch_size=2, lr=3e-3, warmup_steps=3))
+    batch = _batch(corpus, "body", model)
+    opt = module.configure_optimizers()
+    optimizer, scheduler = opt["optimizer"], opt["lr_scheduler"]["scheduler"]
+    losses = []
+    for _ in range(40):
+        torch.manual_seed(0)  # the same noise level, noise and dropped conditions each step
+        loss = module.losses(batch)["loss"]
+        optimizer.zero_grad()
+        loss.backward()
+        optimizer.step()
+        scheduler.step()
+        losses.append(loss.item())
+    assert np.mean(losses[-5:]) < 0.6 * np.mean(losses[:5]), losses
+
+
+# --- end to end ------------------------------------------------------------------------------------
+
+def test_train_all_writes_a_complete_bundle(bundle, rig_corpus):
+    out, results = bundle
+    assert [r.kind for r in results] == ["lip", "face", "vq", "guide", "body"]
+    assert all(not r.skipped and r.steps == RECIPE.steps for r in results)
+    for name in ("rig.json", "data_stats.npz", "feature_stats.npz"):
+        assert (out / name).is_file()
+    assert json.loads((out / "rig.json").read_text())["name"] == MANNEQUIN.name
+    with np.load(out / "data_stats.npz") as stats:
+        assert np.allclose(stats["pose_mean"], Corpus(rig_corpus).stats.pose_mean)
+    for kind in ("lip", "face", "vq", "guide", "body"):
+        record = json.loads((out / kind / "training.json").read_text())
+        assert record["steps"] == RECIPE.steps and record["seconds_per_step"] > 0
+        assert (out / kind / "run" / "checkpoints" / "last.ckpt").is_file()
+        assert (out / kind / "run" / "logs" / "version_0" / "metrics.csv").is_file()
+    assert (out / "lip" / "lip_keypoint_stats.npz").is_file()
+    metrics = (out / "body" / "run" / "logs" / "version_0" / "metrics.csv").read_text().splitlines()[0]
+    assert all(term in metrics for term in ("train/loss", "train/mse", "train/velocity", "val/loss"))
+
+
+@pytest.mark.parametrize("kind", ["lip", "face", "vq", "guide", "body"])
+def test_exported_models_load_and_run(bundle, kind):
+    out, _ = bundle
+    model = load_model(out / kind)
+    with np.load(out / "feature_stats.npz") as fs:
+        mean = torch.from_numpy(fs["mean"])
+    feats = torch.randn(1, 30 * 4, 2, 80) - 5
+    if kind == "lip":
+        y = model(feats, 30).keypoints
+        assert y.shape == (1, 30, 24, 3)
+        assert torch.allclose(model.audio_encoder.feature_mean, mean)  # the corpus' feature stats went in
+    elif kind == "face":
+        assert model.lip_regressor is not None
+        y = model.sample(feats, 30, steps=2)
+        assert y.shape == (1, 30, MANNEQUIN.face_dim)
+    elif kind == "vq":
+        tokens = model.encode(torch.randn(1, 3, MANNEQUIN.body_dim))
+        y = model.decode(tokens)
+        assert tokens.shape == (1, 3, 4) and y.shape == (1, 3, MANNEQUIN.body_dim)
+    elif kind == "guide":
+        y = model.sample(feats, 1)
+        assert y.shape == (1, 1, 4) and int(y.max()) < model.config.codebook_size
+    else:
+        y = model.sample(feats, 30, torch.randn(1, 1, MANNEQUIN.body_dim), steps=2)
+        assert y.shape == (1, 30, MANNEQUIN.body_dim)
+    assert torch.isfinite(y.float()).all()
+
+
+def test_finished_models_are_not_retrained_and_features_are_cached_once(bundle, rig_corpus, rig_configs):
+    out, _ = bundle
+    corpus = Corpus(rig_corpus)
+    cached = sorted(cache_dir(corpus, FEATURES).glob("*.npy"))
+    assert len(cached) == len(corpus.split["train"] + corpus.split["val"])
+    mtimes = {p: p.stat().st_mtime_ns for p in cached}
+    weights = (out / "body" / "model.safetensors").stat().st_mtime_ns
+    again = train_all(rig_corpus, out, configs=rig_configs, **tiny())
+    assert all(r.skipped for r in again)
+    assert (out / "body" / "model.safetensors").stat().st_mtime_ns == weights
+    ablated = train_model("body", rig_corpus, out, configs=rig_configs, ablation="w/o P", **tiny())
+    assert ablated.directory == out / "body-wo-P" and not load_model(ablated.directory).config.use_guide_poses
+    assert {p: p.stat().st_mtime_ns for p in cached} == mtimes  # a second model read the cache, nothing recomputed
+
+
+class _StopAt(Callback):
+    def __init__(self, step: int) -> None:
+        self.step = step
+
+    def on_train_batch_end(self, trainer, *args) -> None:
+        if trainer.global_step >= self.step:
+            raise RuntimeError("killed")
+
+
+class _CountSteps(Callback):
+    def __init__(self) -> None:
+        self.first, self.count = None, 0
+
+    def on_train_batch_start(self, trainer, *args) -> None:
+        self.first = trainer.global_step if self.first is None else self.first
+        self.count += 1
+
+
+def test_a_killed_run_resumes_from_its_last_checkpoint(rig_corpus, rig_configs, tmp_path):
+    out = tmp_path / "out"
+    run = dict(configs=rig_configs, recipe=dataclasses.replace(RECIPE, steps=5, checkpoint_every=2), window=WINDOW,
+               progress=False)
+    with pytest.raises(RuntimeError, match="killed"):
+        train_model("body", rig_corpus, out, callbacks=[_StopAt(3)], **run)
+    ckpt = out / "body" / "run" / "checkpoints" / "last.ckpt"
+    assert torch.load(ckpt, weights_only=True)["global_step"] == 2  # the step-3 progress is lost, no more
+    assert not (out / "body" / "training.json").exists()  # not finished, not exported
+    counter = _CountSteps()
+    result = train_model("body", rig_corpus, out, callbacks=[counter], **run)
+    assert (counter.first, counter.count, result.steps) == (2, 3, 5)  # continued at step 2, ran steps 3..5
+    assert load_model(out / "body").config.body_dim == MANNEQUIN.body_dim
+    more = _CountSteps()
+    longer = train_model("body", rig_corpus, out, callbacks=[more],
+                         **{**run, "recipe": dataclasses.replace(RECIPE, steps=7, checkpoint_every=2)})
+    assert (more.first, more.count, longer.steps) == (5, 2, 7)  # asking for more steps continues the run
+    exported = load_model(out / "body").state_dict()
+    (out / "body" / "training.json").unlink()  # as if it died between its last checkpoint and the export
+    again = _CountSteps()
+    train_model("body", rig_corpus, out, callbacks=[again],
+                **{**run, "recipe": dataclasses.replace(RECIPE, steps=7, checkpoint_every=2)})
+    assert again.count == 0  # nothing left to train: the EMA weights are exported again, not the live ones
+    assert all(torch.equal(v, load_model(out / "body").state_dict()[k]) for k, v in exported.items())
+
+
+def test_dependencies_are_required_with_the_command_to_run(rig_corpus, rig_configs, tmp_path):
+    with pytest.raises(TrainingError, match="gesticulate train lip --data"):
+        train_model("face", rig_corpus, tmp_path / "a", configs=rig_configs, **tiny())
+    with pytest.raises(TrainingError, match="gesticulate train vq --data"):
+        train_model("guide", rig_corpus, tmp_path / "a", configs=rig_configs, **tiny())
+    with pytest.raises(TrainingError, match="does not apply"):
+        train_model("vq", rig_corpus, tmp_path / "a", configs=rig_configs, ablation="w/o P", **tiny())
+
+
+def test_official_corpus_trains_the_face_without_lip_regressor(official_corpus, bundle, tmp_path):
+    configs = tiny_configs(104, 256)
+    with pytest.raises(TrainingError, match="w/o L"):
+        train_model("lip", official_corpus, tmp_path / "out", configs=configs, **tiny())
+    result = train_model("face", official_corpus, tmp_path / "out", configs=configs, **tiny())
+    assert result.directory == tmp_path / "out" / "face" and result.ablation == "w/o L"
+    model = load_model(result.directory)
+    assert model.lip_regressor is None and not model.config.use_lip_regressor
+    assert model.sample(torch.randn(1, 40, 2, 80) - 5, 10, steps=2).shape == (1, 10, 256)
+    assert json.loads((tmp_path / "out" / "rig.json").read_text())["face_dim"] == 256
+    with pytest.raises(TrainingError, match="other data"):  # a bundle never mixes corpora
+        train_model("face", official_corpus, bundle[0], configs=configs, **tiny())
+
+
+def test_cli(rig_corpus, official_corpus, tmp_path):
+    from gesticulate.cli_train import train_app
+
+    runner = CliRunner()
+    out = tmp_path / "cli"
+    ok = runner.invoke(train_app, ["vq", "--data", str(rig_corpus), "--out", str(out), "--steps", "2",
+                                   "--batch-size", "2"])
+    assert ok.exit_code == 0, ok.output
+    assert isinstance(load_model(out / "vq"), GuidePoseVQ)
+    again = runner.invoke(train_app, ["vq", "--data", str(rig_corpus), "--out", str(out), "--steps", "2"])
+    assert again.exit_code == 0 and "finished already" in again.output
+    face = runner.invoke(train_app, ["face", "--data", str(rig_corpus), "--out", str(out)])
+    assert face.exit_code == 2 and "gesticulate train lip" in face.output
+    lip = runner.invoke(train_app, ["lip", "--data", str(official_corpus), "--out", str(tmp_path / "o")])
+    assert lip.exit_code == 2 and "w/o L" in lip.output
+    assert "DDP" in runner.invoke(train_app, ["--help"]).output
