@@ -79,8 +79,9 @@ def child(bundle: str, wav: str, samples: int, steps: int, threads: int | None) 
     phase = _reset_peak()
     motion = pipe(wave, samples=samples, steps=steps)
     gen_peak = _status_mib("VmHWM") if phase else None
+    peak = max(audio_peak, _peak_mib())  # clear_refs restarts ru_maxrss too
     result = {"frames": motion.num_frames, "windows": motion.settings["windows"], "loaded_mib": loaded,
-              "audio_peak_mib": audio_peak, "peak_mib": _peak_mib(), "seconds": motion.timings["total"],
+              "audio_peak_mib": audio_peak, "peak_mib": peak, "seconds": motion.timings["total"],
               "gen_rise_mib": None if gen_peak is None or before is None else gen_peak - before,
               "motion_mib": (motion.body.nbytes + motion.face.nbytes) / 2**20}
     print(json.dumps(result))
@@ -114,9 +115,9 @@ def main() -> None:
             rows.append((minutes, row))
             wav.unlink()
     print(f"bundle {args.bundle or 'tiny random'}, {args.samples} sample(s), {args.steps} steps")
-    print("peak RSS (MiB) after loading the models / after reading the audio / after generating; 'rise': how far")
+    print("peak RSS (MiB) after loading the models / after reading the audio / overall; 'rise': how far")
     print("generation alone climbs above the RSS it started from (results included); arrays: the clip's audio + motion")
-    print(f"{'minutes':>7} {'frames':>7} {'windows':>7} {'models':>7} {'audio':>7} {'generate':>9} {'rise':>6} "
+    print(f"{'minutes':>7} {'frames':>7} {'windows':>7} {'models':>7} {'audio':>7} {'overall':>9} {'rise':>6} "
           f"{'arrays':>7} {'gen s':>7}")
     for minutes, r in rows:
         rise = "n/a" if r["gen_rise_mib"] is None else f"{r['gen_rise_mib']:.0f}"
@@ -126,12 +127,14 @@ def main() -> None:
         (m0, a), (m1, b) = rows[0], rows[-1]
         diff = b["peak_mib"] - a["peak_mib"]
         inherent = (b["audio_mib"] + b["motion_mib"]) - (a["audio_mib"] + a["motion_mib"])
-        print(f"peak RSS {m1:g} min: {b['peak_mib']:.0f} MiB, {m0:g} min: {a['peak_mib']:.0f} MiB, difference {diff:.0f} MiB; "
+        print(f"peak RSS {m1:g} min: {b['peak_mib']:.0f} MiB, {m0:g} min: {a['peak_mib']:.0f} MiB, "
+              f"difference {diff:.0f} MiB; "
               f"the longer clip's own audio + motion arrays account for {inherent:.0f} MiB of it")
         if a["gen_rise_mib"] is not None and b["gen_rise_mib"] is not None:
             extra = b["motion_mib"] - a["motion_mib"]
             print(f"generation's own rise: {a['gen_rise_mib']:.0f} vs {b['gen_rise_mib']:.0f} MiB "
-                  f"({b['gen_rise_mib'] - a['gen_rise_mib']:.0f} MiB apart, of which the larger motion result is {extra:.0f})")
+                  f"({b['gen_rise_mib'] - a['gen_rise_mib']:.0f} MiB apart, "
+                  f"of which the larger motion result is {extra:.0f})")
 
 
 if __name__ == "__main__":

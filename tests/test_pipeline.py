@@ -254,7 +254,7 @@ def test_missing_or_wrong_bundle_parts(bundle: Path, tmp_path: Path) -> None:
         Pipeline.from_pretrained(tmp_path / "nowhere")
     broken = shutil.copytree(bundle, tmp_path / "broken")
     (broken / "body" / "model.safetensors").unlink()
-    with pytest.raises(BundleError, match=r"body/model\.safetensors is missing.*gesticulate train body"):
+    with pytest.raises(BundleError, match=r"body/model\.safetensors is missing.*gesticulate train body --data CORPUS"):
         Pipeline.from_pretrained(broken)
     shutil.copytree(bundle / "face", broken / "body", dirs_exist_ok=True)
     with pytest.raises(BundleError, match="holds a FaceDiffusion"):

@@ -195,6 +195,12 @@ def test_demo_conversation(tmp_path: Path) -> None:
     assert body.shape == (90, POSE_DIM) and face.shape == (90, FACE_DIM)
 
 
+def test_refuses_to_mix_with_another_corpus(corpus: Path, tmp_path: Path) -> None:
+    shutil.copytree(corpus, tmp_path / "old")
+    with pytest.raises(FileExistsError):
+        synthesize_corpus(tmp_path / "old", 2, 0.05, 0)
+
+
 def test_specs_split_and_small_corpora() -> None:
     specs = corpus_specs(8, 0.1, 0, takes=3)
     assert [s.takes for s in specs] == [1, 1, 1, 1, 3, 3, 3, 3]

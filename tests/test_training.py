@@ -240,6 +240,13 @@ def test_train_all_writes_a_complete_bundle(bundle, rig_corpus):
     assert all(term in metrics for term in ("train/loss", "train/mse", "train/velocity", "val/loss"))
 
 
+def test_the_bundle_loads_as_a_pipeline_bundle(bundle):
+    from gesticulate.generation.bundle import load_bundle
+
+    loaded = load_bundle(bundle[0])
+    assert loaded.rig.name == MANNEQUIN.name and loaded.guide is not None and loaded.face.lip_regressor is not None
+
+
 @pytest.mark.parametrize("kind", ["lip", "face", "vq", "guide", "body"])
 def test_exported_models_load_and_run(bundle, kind):
     out, _ = bundle
@@ -340,7 +347,9 @@ def test_official_corpus_trains_the_face_without_lip_regressor(official_corpus, 
     configs = tiny_configs(104, 256)
     with pytest.raises(TrainingError, match="w/o L"):
         train_model("lip", official_corpus, tmp_path / "out", configs=configs, **tiny())
-    result = train_model("face", official_corpus, tmp_path / "out", configs=configs, **tiny())
+    results = train_all(official_corpus, tmp_path / "out", configs=configs, **tiny())
+    assert [r.kind for r in results] == ["face", "vq", "guide", "body"]  # no lip regressor without lip keypoints
+    result = results[0]
     assert result.directory == tmp_path / "out" / "face" and result.ablation == "w/o L"
     model = load_model(result.directory)
     assert model.lip_regressor is None and not model.config.use_lip_regressor
@@ -366,3 +375,21 @@ def test_cli(rig_corpus, official_corpus, tmp_path):
     lip = runner.invoke(train_app, ["lip", "--data", str(official_corpus), "--out", str(tmp_path / "o")])
     assert lip.exit_code == 2 and "w/o L" in lip.output
     assert "DDP" in runner.invoke(train_app, ["--help"]).output
+
+
+def test_a_pretrained_speech_encoder_trains_on_the_waveform(rig_corpus, rig_configs, tmp_path):
+    transformers = pytest.importorskip("transformers")
+    speech = transformers.Wav2Vec2Config(
+        vocab_size=8, hidden_size=16, num_hidden_layers=1, num_attention_heads=2, intermediate_size=32,
+        conv_dim=(8, 8), conv_stride=(5, 4), conv_kernel=(10, 8), num_conv_pos_embeddings=8,
+        num_conv_pos_embedding_groups=2,
+    )
+    transformers.Wav2Vec2Model(speech).save_pretrained(tmp_path / "wav2vec2")
+    audio = AudioEncoderConfig(kind="pretrained", pretrained_dir=str(tmp_path / "wav2vec2"), dim=16, depth=1, heads=2,
+                               ff_dim=32, dropout=0.0)
+    configs = dataclasses.replace(rig_configs, body=dataclasses.replace(rig_configs.body, audio=audio))
+    result = train_model("body", rig_corpus, tmp_path / "out", configs=configs, **tiny())
+    model = load_model(result.directory)
+    assert model.audio_encoder.input_kind == "waveform"
+    y = model.sample(torch.randn(1, 30 * 1600, 2) * 0.05, 30, torch.randn(1, 1, MANNEQUIN.body_dim), steps=2)
+    assert torch.isfinite(y).all()

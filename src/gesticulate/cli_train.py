@@ -90,7 +90,7 @@ def _report(results) -> None:
                           f"-> {r.directory}")
 
 
-DATA = typer.Option(..., "--data", help="Corpus directory (official layout).")
+DATA = typer.Option(..., "--data", "--corpus", help="Corpus directory (official layout).")
 OUT = typer.Option(..., "--out", help="Bundle directory: OUT/<model>/ gets the model, OUT/<model>/run/ its "
                                       "checkpoints and logs.")
 PRESET = typer.Option("small", "--preset", help="Model sizes and recipe: 'small' (2 CPU cores) or 'paper'.")

@@ -98,9 +98,14 @@ class Pipeline:
         }
 
     @classmethod
-    def from_pretrained(cls, directory: str | Path, device: torch.device | str = "cpu", **kwargs) -> "Pipeline":
-        """Load a bundle directory (raises generation.BundleError naming what is missing or wrong)."""
-        return cls(load_bundle(directory, device), device, **kwargs)
+    def from_pretrained(cls, directory: str | Path, device: torch.device | str = "cpu", *, face: str = "face",
+                        body: str = "body", **kwargs) -> "Pipeline":
+        """Load a bundle directory (raises generation.BundleError naming what is missing or wrong).
+
+        face / body: other sub-directories to take those models from (ablations, e.g. "body-wo-P");
+        kwargs: window, overlap, fade (frames) of long-audio generation.
+        """
+        return cls(load_bundle(directory, device, face=face, body=body), device, **kwargs)
 
     @property
     def rig(self) -> RigMetadata:

@@ -4,6 +4,7 @@
     DIR/data_stats.npz    motion normalisation statistics of the training corpus
     DIR/face/  DIR/vq/  DIR/guide/  DIR/body/   config.json + model.safetensors each
     DIR/lip/              the lip regressor; not read here: the face checkpoint embeds its frozen copy
+    DIR/face-wo-L/, DIR/body-wo-P/, ...   ablations (gesticulate train --ablation), chosen by sub-directory
 
 Everything that can be wrong with a bundle is reported as one BundleError naming the file and,
 for a missing model, the command that trains it.
@@ -23,12 +24,12 @@ from gesticulate.rig.metadata import FPS, RIG_FILE, RigMetadata
 
 # sub-directory -> (model class name, how to make it)
 PARTS = {
-    "face": ("FaceDiffusion", "gesticulate train face --corpus CORPUS --out {dir}"),
-    "vq": ("GuidePoseVQ", "gesticulate train vq --corpus CORPUS --out {dir}"),
-    "guide": ("GuideTransformer", "gesticulate train guide --corpus CORPUS --out {dir}"),
-    "body": ("BodyDiffusion", "gesticulate train body --corpus CORPUS --out {dir}"),
+    "face": ("FaceDiffusion", "gesticulate train face --data CORPUS --out {dir}"),
+    "vq": ("GuidePoseVQ", "gesticulate train vq --data CORPUS --out {dir}"),
+    "guide": ("GuideTransformer", "gesticulate train guide --data CORPUS --out {dir}"),
+    "body": ("BodyDiffusion", "gesticulate train body --data CORPUS --out {dir}"),
 }
-STATS_HINT = "copy the training corpus' data_stats.npz into the bundle (the training commands write it there)"
+STATS_HINT = "`gesticulate train ... --out {dir}` writes it; or copy the training corpus' data_stats.npz there"
 
 
 class BundleError(ValueError):
@@ -54,9 +55,9 @@ class Bundle:
         return self.face.config.face_dim
 
 
-def _model(directory: Path, part: str, device: torch.device | str) -> torch.nn.Module:
+def _model(directory: Path, part: str, device: torch.device | str, sub_dir: str | None = None) -> torch.nn.Module:
     name, hint = PARTS[part]
-    sub = directory / part
+    sub = directory / (sub_dir or part)
     for file in (CONFIG_FILE, WEIGHTS_FILE):
         if not (sub / file).is_file():
             raise BundleError(f"{sub / file} is missing: the bundle has no {part} model; "
@@ -75,43 +76,61 @@ def _check(ok: bool, message: str) -> None:
         raise BundleError(message)
 
 
-def load_bundle(directory: str | Path, device: torch.device | str = "cpu") -> Bundle:
-    """Load and cross-check every part of a bundle (models in eval mode on `device`)."""
-    directory = Path(directory)
-    if not directory.is_dir():
-        raise BundleError(f"{directory}: no such bundle directory")
-    face: FaceDiffusion = _model(directory, "face", device)
-    body: BodyDiffusion = _model(directory, "body", device)
-    vq = guide = None
-    if body.config.use_guide_poses:
-        vq, guide = _model(directory, "vq", device), _model(directory, "guide", device)
-        _check(vq.config.pose_dim == body.config.body_dim,
-               f"{directory}: the vq model decodes {vq.config.pose_dim}-d poses but the body model makes {body.config.body_dim}-d ones")
-        _check((guide.config.codebook_size, guide.config.num_quantizers) == (vq.config.codebook_size, vq.config.num_quantizers),
-               f"{directory}: the guide transformer's tokens ({guide.config.num_quantizers} x {guide.config.codebook_size}) "
-               f"are not the vq model's ({vq.config.num_quantizers} x {vq.config.codebook_size})")
-        _check(guide.config.guide_stride == body.config.guide_stride,
-               f"{directory}: guide stride {guide.config.guide_stride} (guide) != {body.config.guide_stride} (body)")
+def _check_guide(directory: Path, body: BodyDiffusion, vq: GuidePoseVQ, guide: GuideTransformer) -> None:
+    b, v, g = body.config, vq.config, guide.config
+    _check(v.pose_dim == b.body_dim,
+           f"{directory}: the vq model decodes {v.pose_dim}-d poses but the body model makes {b.body_dim}-d ones")
+    _check((g.codebook_size, g.num_quantizers) == (v.codebook_size, v.num_quantizers),
+           f"{directory}: the guide transformer's tokens ({g.num_quantizers} x {g.codebook_size}) "
+           f"are not the vq model's ({v.num_quantizers} x {v.codebook_size})")
+    _check(g.guide_stride == b.guide_stride,
+           f"{directory}: guide stride {g.guide_stride} (guide) != {b.guide_stride} (body)")
+
+
+def _stats(directory: Path, body_dim: int, face_dim: int) -> Stats:
     try:
         stats = load_stats(directory)
     except ValueError as err:
         raise BundleError(str(err)) from None
+    path = directory / STATS_FILE
     if stats is None:
-        raise BundleError(f"{directory / STATS_FILE} is missing: {STATS_HINT}")
-    body_dim, face_dim = body.config.body_dim, face.config.face_dim
+        raise BundleError(f"{path} is missing: {STATS_HINT.format(dir=directory)}")
     _check(stats.pose_mean.size == body_dim and stats.pose_std.size == body_dim,
-           f"{directory / STATS_FILE}: body stats are {stats.pose_mean.size}-d but the body model makes {body_dim}-d poses")
+           f"{path}: body stats are {stats.pose_mean.size}-d but the body model makes {body_dim}-d poses")
     _check(stats.code_mean.size == face_dim and stats.code_std.size == face_dim,
-           f"{directory / STATS_FILE}: face stats are {stats.code_mean.size}-d but the face model makes {face_dim}-d faces")
-    if (directory / RIG_FILE).is_file():
-        try:
-            rig = RigMetadata.load(directory)
-        except ValueError as err:
-            raise BundleError(str(err)) from None
-        _check((rig.body_dim, rig.face_dim) == (body_dim, face_dim),
-               f"{directory / RIG_FILE}: rig dims {rig.body_dim}/{rig.face_dim} do not match the models' {body_dim}/{face_dim}")
-    else:  # a bundle for some other rig, without metadata: the models say what the vectors are
-        rig = RigMetadata(name="unknown", fps=FPS, body_dim=body_dim, face_dim=face_dim)
-    fps = {m.config.audio.fps for m in (face, body, guide) if m is not None}
+           f"{path}: face stats are {stats.code_mean.size}-d but the face model makes {face_dim}-d faces")
+    return stats
+
+
+def _rig(directory: Path, body_dim: int, face_dim: int) -> RigMetadata:
+    if not (directory / RIG_FILE).is_file():  # a bundle for some other rig: the models say what the vectors are
+        return RigMetadata(name="unknown", fps=FPS, body_dim=body_dim, face_dim=face_dim)
+    try:
+        rig = RigMetadata.load(directory)
+    except ValueError as err:
+        raise BundleError(str(err)) from None
+    _check((rig.body_dim, rig.face_dim) == (body_dim, face_dim),
+           f"{directory / RIG_FILE}: rig dims {rig.body_dim}/{rig.face_dim} do not match the models' {body_dim}/{face_dim}")
+    return rig
+
+
+def load_bundle(directory: str | Path, device: torch.device | str = "cpu", *, face: str = "face",
+                body: str = "body") -> Bundle:
+    """Load and cross-check every part of a bundle (models in eval mode on `device`).
+
+    face / body: the sub-directories to take those models from, e.g. "body-wo-P" for an ablation.
+    """
+    directory = Path(directory)
+    if not directory.is_dir():
+        raise BundleError(f"{directory}: no such bundle directory")
+    face_model: FaceDiffusion = _model(directory, "face", device, face)
+    body_model: BodyDiffusion = _model(directory, "body", device, body)
+    vq = guide = None
+    if body_model.config.use_guide_poses:
+        vq, guide = _model(directory, "vq", device), _model(directory, "guide", device)
+        _check_guide(directory, body_model, vq, guide)
+    body_dim, face_dim = body_model.config.body_dim, face_model.config.face_dim
+    stats, rig = _stats(directory, body_dim, face_dim), _rig(directory, body_dim, face_dim)
+    fps = {m.config.audio.fps for m in (face_model, body_model, guide) if m is not None}
     _check(fps == {rig.fps}, f"{directory}: the models run at {sorted(fps)} fps but the rig at {rig.fps} fps")
-    return Bundle(directory, face, body, vq, guide, stats, rig)
+    return Bundle(directory, face_model, body_model, vq, guide, stats, rig)

@@ -35,7 +35,8 @@ class InputSpec:
 
     @property
     def mel(self) -> LogMelConfig:
-        return LogMelConfig(sample_rate=self.sample_rate, fps=self.fps, frames_per_motion_frame=self.frames_per_motion_frame,
+        return LogMelConfig(sample_rate=self.sample_rate, fps=self.fps,
+                            frames_per_motion_frame=self.frames_per_motion_frame,
                             n_mels=self.n_mels)
 
     @property

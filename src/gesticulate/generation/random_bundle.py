@@ -37,7 +37,8 @@ def tiny_configs(body_dim: int, face_dim: int, num_lip_keypoints: int = 24, dim:
 def preset_configs(name: str, body_dim: int, face_dim: int, num_lip_keypoints: int = 24) -> dict:
     """A preset's configs as they are ("small", "paper"): a random bundle with the real sizes times the real cost."""
     p = preset(name, body_dim=body_dim, face_dim=face_dim, num_lip_keypoints=num_lip_keypoints)
-    return {"lip": p.lip, "face": p.face, "body": p.body, "vq": dataclasses.replace(p.rvq, kmeans_init=False), "guide": p.guide}
+    vq = dataclasses.replace(p.rvq, kmeans_init=False)
+    return {"lip": p.lip, "face": p.face, "body": p.body, "vq": vq, "guide": p.guide}
 
 
 def write_random_bundle(directory: str | Path, *, body_dim: int = MANNEQUIN.body_dim, face_dim: int = MANNEQUIN.face_dim,
@@ -49,7 +50,10 @@ def write_random_bundle(directory: str | Path, *, body_dim: int = MANNEQUIN.body
     """
     directory = Path(directory)
     torch.manual_seed(seed)
-    cfg = tiny_configs(body_dim, face_dim, dim=dim, depth=depth) if size == "tiny" else preset_configs(size, body_dim, face_dim)
+    if size == "tiny":
+        cfg = tiny_configs(body_dim, face_dim, dim=dim, depth=depth)
+    else:
+        cfg = preset_configs(size, body_dim, face_dim)
     lip = LipRegressor(cfg["lip"])
     models = {"lip": lip, "face": FaceDiffusion(cfg["face"], lip), "body": BodyDiffusion(cfg["body"]),
               "vq": GuidePoseVQ(cfg["vq"]), "guide": GuideTransformer(cfg["guide"])}

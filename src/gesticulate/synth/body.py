@@ -19,6 +19,7 @@ from scipy.ndimage import uniform_filter1d
 from gesticulate.data.layout import FPS
 from gesticulate.synth.behaviour import Plan
 from gesticulate.synth.controls import ARM, HAND, INDEX, N_CONTROLS, SIDES, to_pose
+from gesticulate.synth.conversation import SELF
 from gesticulate.synth.curves import bump, keyframes, min_jerk, slow_noise
 from gesticulate.synth.gesture_plan import Unit, plan_units
 from gesticulate.synth.gestures import REST_POSTURES, ArmPose
@@ -32,6 +33,8 @@ POSTURE_SHIFT_TIME = (1.0, 1.6)  # s
 BREATH_PERIOD = (3.5, 5.0)  # s at rest
 BREATH_SLOWER_SPEAKING = 0.7  # speech stretches the breathing cycle
 ACTIVITY_WINDOW = 1.0  # s: how quickly the body settles from speaking to listening
+TALKING_HALF_THE_TIME = 0.5  # voicing this fraction of the window counts as fully speaking
+POSTURE_SHIFT_CLEAR = (0.5, 1.0, 2.0)  # s kept clear of gestures, of own turns, of the last shift
 SWAY = 0.004  # m of sway (root)
 SWAY_SMOOTHNESS = 90.0  # frames
 HEAD_IDLE = {"head_yaw": (0.015, 0.06), "head_pitch": (0.012, 0.035), "head_roll": (0.012, 0.03)}  # rad (listen, speak)
@@ -87,8 +90,8 @@ def animate_body(pl: Plan, loudness: np.ndarray, rng: np.random.Generator) -> np
     """(frames, 315) body poses for one take."""
     t = frame_times(pl.frames)
     person = _draw_person(rng)
-    speaking = uniform_filter1d(activity(pl.placed, 0, pl.frames), max(1, int(ACTIVITY_WINDOW * FPS)))
-    speaking = np.clip(speaking * 2.0, 0.0, 1.0)
+    speaking = uniform_filter1d(activity(pl.placed, SELF, pl.frames), max(1, int(ACTIVITY_WINDOW * FPS)))
+    speaking = np.clip(speaking / TALKING_HALF_THE_TIME, 0.0, 1.0)
     units = plan_units(rng, pl, loudness, person.dominant, person.expressiveness)
     c = np.zeros((pl.frames, N_CONTROLS))
     rest, weight = _rest_layer(rng, pl, t, units)
@@ -109,12 +112,13 @@ def _rest_layer(rng: np.random.Generator, pl: Plan, t: np.ndarray, units: list[U
     current = _posture(names[int(rng.integers(len(names)))], bool(rng.random() < 0.5))
     w = float(rng.uniform(-0.5, 0.5))
     keys_t, keys_v, keys_w = [0.0], [np.concatenate([current["L"], current["R"]])], [w]
-    busy = [(u.prep_start - 0.5, u.retract_end + 0.5) for u in units]
-    busy += [(s.start - 1.0, s.end + 1.0) for s in pl.self_turns]
+    gesture, turn, spacing = POSTURE_SHIFT_CLEAR
+    busy = [(u.prep_start - gesture, u.retract_end + gesture) for u in units]
+    busy += [(s.start - turn, s.end + turn) for s in pl.self_turns]
     n = rng.poisson(POSTURE_SHIFT_PER_S * pl.duration)
     for s in sorted(rng.uniform(0.0, pl.duration, n)):
         d = rng.uniform(*POSTURE_SHIFT_TIME)
-        if s <= keys_t[-1] + 2.0 or s + d >= pl.duration or any(a < s + d and s < b for a, b in busy):
+        if s <= keys_t[-1] + spacing or s + d >= pl.duration or any(a < s + d and s < b for a, b in busy):
             continue
         nxt = _posture(names[int(rng.integers(len(names)))], bool(rng.random() < 0.5))
         w_next = float(rng.uniform(-1.0, 1.0))

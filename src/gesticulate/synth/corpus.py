@@ -81,6 +81,18 @@ def corpus_specs(scenes: int, minutes: float, seed: int, takes: int = 1) -> list
     ]
 
 
+def _stale_files(out: Path, specs: list[SceneSpec]) -> list[Path]:
+    """Files of an earlier corpus in `out` that this one would not overwrite (they would mix in)."""
+    wanted = {s.name: s for s in specs}
+    stale = [p for p in out.glob("scene*_*") if p.name.split("_")[0] not in wanted]
+    for p in (out / "takes").glob("*/take*_*.npy"):
+        spec = wanted.get(p.parent.name)
+        take = int(p.name[4:6]) if p.name[4:6].isdigit() else -1
+        if spec is None or not 0 < take < spec.takes:
+            stale.append(p)
+    return sorted(stale)
+
+
 def run_scene(spec: SceneSpec, out: Path) -> dict:
     """Make one scene in a fresh interpreter; its description comes back on stdout."""
     cmd = [sys.executable, "-m", "gesticulate.synth.worker", json.dumps(asdict(spec)), str(out)]
@@ -112,8 +124,12 @@ def synthesize_corpus(
     Test scenes (the official split's last 4) get `takes - 1` extra motion takes of the same audio.
     """
     out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
     specs = corpus_specs(scenes, minutes, seed, takes)
+    stale = _stale_files(out, specs)
+    if stale:
+        raise FileExistsError(f"{out} holds {len(stale)} files of another corpus (e.g. {stale[0].name}) that this one "
+                              "would not overwrite; write to an empty directory or remove them")
+    out.mkdir(parents=True, exist_ok=True)
     workers = min(workers or default_workers(), len(specs))
     info: dict[str, dict] = {}
     if progress:

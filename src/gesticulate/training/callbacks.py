@@ -8,7 +8,7 @@ from pathlib import Path
 
 import lightning as L
 import torch
-from lightning.pytorch.callbacks import Callback, WeightAveraging
+from lightning.pytorch.callbacks import Callback, RichProgressBar, WeightAveraging
 
 
 def ema_decay_at(num_averaged: int, decay: float) -> float:
@@ -81,3 +81,16 @@ class FinalCheckpoint(Callback):
     def on_train_batch_end(self, trainer: L.Trainer, pl_module, outputs, batch, batch_idx) -> None:
         if trainer.max_steps > 0 and trainer.global_step >= trainer.max_steps:
             trainer.save_checkpoint(self.path, weights_only=False)
+
+
+class StepProgressBar(RichProgressBar):
+    """Lightning's rich bar with the optimizer step out of max_steps beside the losses (our runs are
+    step-based: an "epoch" is only a batch of fresh random windows, and max_epochs is unbounded)."""
+
+    def _get_train_description(self, current_epoch: int) -> str:
+        return f"epoch {current_epoch}"
+
+    def get_metrics(self, trainer, pl_module) -> dict:
+        items = super().get_metrics(trainer, pl_module)
+        items.pop("v_num", None)
+        return {"step": f"{trainer.global_step}/{trainer.max_steps}", **items}

@@ -8,8 +8,10 @@ pretrained, as `iter-0200000`): 200k steps at lr 1e-4 is our choice. Two additio
 every model: gradient-norm clipping at 1.0 (the official clips only the guide) and an EMA of the
 diffusion models' weights (the official keeps none).
 
-`small` is sized for two CPU cores: a few thousand steps, larger LR with warm-up and a cosine
-decay, batch 8.
+`small` is sized for two CPU cores: batch 4 (the paper's too), a few thousand steps, a larger LR
+with a short warm-up and a cosine decay. Measured on 2 shared cores (1 torch thread): about
+1.3 s/step lip, 2.5 face, 0.01 vq, 0.5 guide, 3.6 body, so `train all` takes some 7 hours;
+`--steps-scale 0.25` gives a rough bundle in under two.
 """
 
 from __future__ import annotations
@@ -87,12 +89,12 @@ _PAPER = {
 }
 
 _SMALL = {
-    "lip": Recipe(steps=2000, batch_size=8, lr=5e-4, warmup_steps=100, schedule="cosine"),
-    "face": Recipe(steps=3000, batch_size=8, lr=3e-4, warmup_steps=100, schedule="cosine", ema_decay=0.999),
-    "vq": Recipe(steps=2000, batch_size=8, lr=1e-3, betas=(0.9, 0.99), warmup_steps=100, schedule="cosine"),
-    "guide": Recipe(steps=3000, batch_size=8, lr=5e-4, betas=(0.9, 0.99), weight_decay=0.1, warmup_steps=200,
+    "lip": Recipe(steps=2000, batch_size=4, lr=5e-4, warmup_steps=100, schedule="cosine"),
+    "face": Recipe(steps=3000, batch_size=4, lr=3e-4, warmup_steps=100, schedule="cosine", ema_decay=0.999),
+    "vq": Recipe(steps=5000, batch_size=4, lr=1e-3, betas=(0.9, 0.99), warmup_steps=100, schedule="cosine"),
+    "guide": Recipe(steps=3000, batch_size=4, lr=5e-4, betas=(0.9, 0.99), weight_decay=0.1, warmup_steps=200,
                     schedule="cosine"),
-    "body": Recipe(steps=4000, batch_size=8, lr=3e-4, warmup_steps=100, schedule="cosine", ema_decay=0.999),
+    "body": Recipe(steps=4000, batch_size=4, lr=3e-4, warmup_steps=100, schedule="cosine", ema_decay=0.999),
 }
 
 RECIPES = {"small": _SMALL, "paper": _PAPER}

@@ -17,10 +17,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import lightning as L
-from lightning.pytorch.callbacks import Callback, LearningRateMonitor, ModelCheckpoint, RichProgressBar
+from lightning.pytorch.callbacks import Callback, LearningRateMonitor, ModelCheckpoint
 from lightning.pytorch.loggers import CSVLogger
 
-from gesticulate.training.callbacks import FinalCheckpoint, StepTimer, WarmupEMA
+from gesticulate.training.callbacks import FinalCheckpoint, StepProgressBar, StepTimer, WarmupEMA
 
 
 @dataclass
@@ -100,7 +100,7 @@ def fit(module: L.LightningModule, train_loader, run_dir: str | Path, settings: 
     if ema is not None:
         callbacks.append(ema)
     if settings.progress:
-        callbacks.append(RichProgressBar(leave=True))
+        callbacks.append(StepProgressBar(leave=True))
     validate = val_loader is not None and settings.val_batches > 0
     trainer = L.Trainer(
         default_root_dir=run_dir,
