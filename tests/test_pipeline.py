@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import shutil
@@ -21,8 +22,9 @@ from gesticulate.audio.features import log_mel
 from gesticulate.cli_generate import generate
 from gesticulate.generation import BundleError, plan_windows
 from gesticulate.generation.features import window_features
-from gesticulate.generation.random_bundle import write_random_bundle
+from gesticulate.generation.random_bundle import tiny_configs, write_random_bundle
 from gesticulate.generation.windows import Window, blend, fade_in, known_frames
+from gesticulate.models import BodyDiffusion, save_model
 from gesticulate.motion import Motion
 from gesticulate.pipeline import Pipeline
 from gesticulate.rig.metadata import MANNEQUIN, RigMetadata
@@ -263,6 +265,18 @@ def test_missing_or_wrong_bundle_parts(bundle: Path, tmp_path: Path) -> None:
     (no_stats / "data_stats.npz").unlink()
     with pytest.raises(BundleError, match="data_stats.npz is missing"):
         Pipeline.from_pretrained(no_stats)
+
+
+def test_an_ablation_body_without_guide_poses(bundle: Path, tmp_path: Path) -> None:
+    """OUT/body-wo-P (paper's "w/o P"): no guide transformer runs, no guide poses are saved."""
+    ablated = shutil.copytree(bundle, tmp_path / "ablated")
+    config = dataclasses.replace(tiny_configs(315, 52)["body"], use_guide_poses=False)
+    save_model(ablated / "body-wo-P", BodyDiffusion(config))
+    shutil.rmtree(ablated / "guide")  # not needed without guide poses
+    motion = Pipeline.from_pretrained(ablated, body="body-wo-P")(np.zeros(48_000, np.float32), steps=2)
+    assert motion.body.shape == (1, 30, 315) and motion.guide_poses is None
+    with pytest.raises(BundleError, match="guide/config.json is missing"):
+        Pipeline.from_pretrained(ablated)
 
 
 def test_a_bundle_for_another_rig_generates(tmp_path: Path) -> None:

@@ -310,26 +310,32 @@ class _CountSteps(Callback):
 
 def test_a_killed_run_resumes_from_its_last_checkpoint(rig_corpus, rig_configs, tmp_path):
     out = tmp_path / "out"
-    run = dict(configs=rig_configs, recipe=dataclasses.replace(RECIPE, steps=5, checkpoint_every=2), window=WINDOW,
-               progress=False)
+    steps = lambda n: dataclasses.replace(RECIPE, steps=n, checkpoint_every=2, ema_decay=0.99)  # noqa: E731
+    run = dict(configs=rig_configs, window=WINDOW, progress=False)
     with pytest.raises(RuntimeError, match="killed"):
-        train_model("body", rig_corpus, out, callbacks=[_StopAt(3)], **run)
+        train_model("body", rig_corpus, out, recipe=steps(5), callbacks=[_StopAt(3)], **run)
     ckpt = out / "body" / "run" / "checkpoints" / "last.ckpt"
     assert torch.load(ckpt, weights_only=True)["global_step"] == 2  # the step-3 progress is lost, no more
     assert not (out / "body" / "training.json").exists()  # not finished, not exported
     counter = _CountSteps()
-    result = train_model("body", rig_corpus, out, callbacks=[counter], **run)
+    result = train_model("body", rig_corpus, out, recipe=steps(5), callbacks=[counter], **run)
     assert (counter.first, counter.count, result.steps) == (2, 3, 5)  # continued at step 2, ran steps 3..5
     assert load_model(out / "body").config.body_dim == MANNEQUIN.body_dim
     more = _CountSteps()
-    longer = train_model("body", rig_corpus, out, callbacks=[more],
-                         **{**run, "recipe": dataclasses.replace(RECIPE, steps=7, checkpoint_every=2)})
+    longer = train_model("body", rig_corpus, out, recipe=steps(7), callbacks=[more], **run)
     assert (more.first, more.count, longer.steps) == (5, 2, 7)  # asking for more steps continues the run
+    assert sorted(p.name for p in (out / "body" / "run" / "logs").iterdir()) == ["version_0", "version_1", "version_2"]
+
     exported = load_model(out / "body").state_dict()
+    state = torch.load(ckpt, weights_only=True)
+    average = {k.removeprefix("model."): v for k, v in state["state_dict"].items()}
+    live = {k.removeprefix("model."): v for k, v in state["current_model_state"].items()}
+    assert int(state["averaging_state"]["n_averaged"]) == 7  # every step's update is in the last checkpoint
+    assert all(torch.equal(average[k], v) for k, v in exported.items())  # the EMA weights were exported
+    assert not all(torch.equal(live[k], v) for k, v in exported.items())
     (out / "body" / "training.json").unlink()  # as if it died between its last checkpoint and the export
     again = _CountSteps()
-    train_model("body", rig_corpus, out, callbacks=[again],
-                **{**run, "recipe": dataclasses.replace(RECIPE, steps=7, checkpoint_every=2)})
+    train_model("body", rig_corpus, out, recipe=steps(7), callbacks=[again], **run)
     assert again.count == 0  # nothing left to train: the EMA weights are exported again, not the live ones
     assert all(torch.equal(v, load_model(out / "body").state_dict()[k]) for k, v in exported.items())
 

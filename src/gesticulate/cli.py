@@ -118,5 +118,9 @@ def demo(
     render(scene_dir, scene=name, out=out / "demo.mp4", seconds=None, dyadic=True, takes=False, size=512)
 
 
+from gesticulate.cli_generate import generate  # noqa: E402
+
+app.command()(generate)
+
 if __name__ == "__main__":
     app()

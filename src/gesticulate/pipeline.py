@@ -10,7 +10,8 @@
 Any length: clips longer than the 20 s the models were trained on run as overlapping windows
 (generation/windows.py) whose guide tokens continue from the previous window and whose diffusion
 samples in-paint the previous window's overlap, then crossfade; results go into preallocated
-(S, T, D) arrays, so memory grows only with the motion itself. The S samples of a clip run as
+(S, T, D) arrays, so memory grows only with the clip's own audio and motion arrays (model work is
+per window: benchmarks/long_audio_memory.py). The S samples of a clip run as
 one batch: they differ through their own noise and their own nucleus draws.
 """
 

@@ -72,14 +72,17 @@ class StepTimer(Callback):
 
 
 class FinalCheckpoint(Callback):
-    """Write last.ckpt at the final step too (the periodic checkpoint may have stopped short of it),
-    before the EMA swaps its average in, so a later, longer run resumes exactly where this one ended."""
+    """Write last.ckpt at the final step when the periodic checkpoint (every `every` steps) does not,
+    so a later, longer run resumes exactly where this one ended. Register it after the EMA callback
+    (the checkpoint must hold the average of every step) and it runs before training ends (before
+    the EMA copies its average over the live weights)."""
 
-    def __init__(self, path: Path) -> None:
-        self.path = Path(path)
+    def __init__(self, path: Path, every: int) -> None:
+        self.path, self.every = Path(path), every
 
     def on_train_batch_end(self, trainer: L.Trainer, pl_module, outputs, batch, batch_idx) -> None:
-        if trainer.max_steps > 0 and trainer.global_step >= trainer.max_steps:
+        step = trainer.global_step
+        if trainer.max_steps > 0 and step >= trainer.max_steps and step % self.every:
             trainer.save_checkpoint(self.path, weights_only=False)
 
 

@@ -91,7 +91,6 @@ def fit(module: L.LightningModule, train_loader, run_dir: str | Path, settings: 
     timer = StepTimer()
     callbacks: list[Callback] = [
         ModelCheckpoint(dirpath=run_dir / "checkpoints", save_last=True, save_top_k=0, every_n_train_steps=every),
-        FinalCheckpoint(run_dir / "checkpoints" / "last.ckpt"),
         LearningRateMonitor(logging_interval="step"),
         timer,
         *settings.callbacks,
@@ -101,6 +100,7 @@ def fit(module: L.LightningModule, train_loader, run_dir: str | Path, settings: 
         callbacks.append(ema)
     if settings.progress:
         callbacks.append(StepProgressBar(leave=True))
+    callbacks.append(FinalCheckpoint(run_dir / "checkpoints" / "last.ckpt", every))  # after the EMA's last update
     validate = val_loader is not None and settings.val_batches > 0
     trainer = L.Trainer(
         default_root_dir=run_dir,
