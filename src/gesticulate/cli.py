@@ -66,7 +66,7 @@ def render(
     seconds: float = typer.Option(None, min=0.1, help="Render only the first SECONDS."),
     dyadic: bool = typer.Option(False, help="Also draw the partner, facing the self."),
     takes: bool = typer.Option(False, help="Render every ground-truth take of the scene side by side."),
-    size: int = typer.Option(512, min=64, help="Frame size in pixels."),
+    size: int = typer.Option(512, min=64, help="Frame height in pixels (square frames; the dyadic scene is 16:9)."),
 ) -> None:
     """Render the ground-truth motion of a corpus scene to an MP4 with its audio."""
     from gesticulate.data.corpus import Corpus
@@ -91,8 +91,9 @@ def render(
             render_takes(out, clips, audio, size=size, progress=update)
         else:
             partner = _partner_motion(c, name, stop) if dyadic else None
+            frame = (16 * size // 9 // 2 * 2, size) if dyadic else size  # wide frames show both people hips up
             render_video(out, np.asarray(c.body(name)[:stop]), np.asarray(c.face(name)[:stop]), audio,
-                         partner=partner, size=size, progress=update)
+                         partner=partner, size=frame, progress=update)
     console.print(f"wrote {out}")
 
 
