@@ -9,12 +9,15 @@ import typer
 from rich.console import Console
 from rich.table import Table
 
+from gesticulate.cli_generate import generate
+from gesticulate.cli_train import train_app
 from gesticulate.progress import progress_bar
 
 app = typer.Typer(help="Audio of a two-person conversation -> face, body and hand motion.", no_args_is_help=True,
                   pretty_exceptions_enable=False)
 data_app = typer.Typer(help="Corpora in the official layout.", no_args_is_help=True)
 app.add_typer(data_app, name="data")
+app.add_typer(train_app, name="train")
 console = Console()
 
 
@@ -118,8 +121,6 @@ def demo(
         name = synthesize_conversation(scene_dir, seconds=seconds, seed=seed, progress=update)
     render(scene_dir, scene=name, out=out / "demo.mp4", seconds=None, dyadic=True, takes=False, size=512)
 
-
-from gesticulate.cli_generate import generate  # noqa: E402
 
 app.command()(generate)
 
