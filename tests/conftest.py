@@ -25,6 +25,15 @@ def make_corpus(directory: Path, body_dim: int, face_dim: int, scenes: int = 8, 
     return directory
 
 
+@pytest.fixture(scope="module")
+def one_thread():
+    """Tiny models gain nothing from intra-op threads, and spinning threads crawl on a shared CPU."""
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(threads)
+
+
 @pytest.fixture
 def official_corpus(tmp_path: Path) -> Path:
     """An official-layout corpus: 104-d body, 256-d face codes, a pickled data_stats.pth of arrays."""

@@ -32,13 +32,7 @@ from gesticulate.rig.metadata import MANNEQUIN, RigMetadata
 STEPS = 4  # the mechanism, not the quality: keep the tests fast
 
 
-@pytest.fixture(scope="module", autouse=True)
-def one_thread():
-    """Tiny models gain nothing from intra-op threads, and spinning threads crawl on a busy machine."""
-    threads = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(threads)
+pytestmark = pytest.mark.usefixtures("one_thread")
 
 
 @pytest.fixture(scope="module")

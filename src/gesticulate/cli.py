@@ -37,8 +37,11 @@ def synth(
     """Write a synthetic two-person conversation corpus (speech synthesis + ground-truth motion)."""
     from gesticulate.synth import synthesize_corpus
 
-    with progress_bar("synthesising scenes") as update:
-        names = synthesize_corpus(out, scenes=scenes, minutes=minutes, seed=seed, takes=takes, progress=update)
+    try:
+        with progress_bar("synthesising scenes") as update:
+            names = synthesize_corpus(out, scenes=scenes, minutes=minutes, seed=seed, takes=takes, progress=update)
+    except (FileExistsError, ValueError) as err:
+        fail(str(err))
     console.print(f"wrote {len(names)} scenes to {out}")
 
 
@@ -51,7 +54,7 @@ def data_check(directory: Path = typer.Argument(..., help="Corpus directory.")) 
     problems = check_corpus(directory)
     if problems:
         for p in problems:
-            console.print(f"[red]problem[/] {p}", highlight=False)
+            console.print(f"[red]problem[/] {p}", highlight=False, soft_wrap=True)
         console.print(f"[bold red]{len(problems)} problem(s)[/]")
         raise typer.Exit(1)
     summary = Corpus(directory, validate=False).describe()
@@ -87,24 +90,18 @@ def render(
     stop = c.frames(name) if seconds is None else min(c.frames(name), int(round(seconds * c.fps)))
     audio = c.audio(name, 0, stop)
     from gesticulate.render import render_takes, render_video
+    from gesticulate.synth import partner_motion  # the partner's motion where the corpus has it, else a rest pose
 
     with progress_bar(f"rendering {name}") as update:
         if takes:
             clips = [(b[:stop], f[:stop]) for b, f in c.takes(name)]
             render_takes(out, clips, audio, size=size, progress=update)
         else:
-            partner = _partner_motion(c, name, stop) if dyadic else None
+            partner = partner_motion(c.directory, name, stop) if dyadic else None
             frame = (16 * size // 9 // 2 * 2, size) if dyadic else size  # wide frames show both people hips up
             render_video(out, np.asarray(c.body(name)[:stop]), np.asarray(c.face(name)[:stop]), audio,
                          partner=partner, size=frame, progress=update)
     console.print(f"wrote {out}")
-
-
-def _partner_motion(c, name: str, stop: int):
-    """The partner's motion where the corpus has it (synthetic corpora write it), else a still rest pose."""
-    from gesticulate.synth import partner_motion
-
-    return partner_motion(c.directory, name, stop)
 
 
 @app.command()
