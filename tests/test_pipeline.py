@@ -343,3 +343,16 @@ def test_cli_render(cli: typer.Typer, bundle: Path, speech: Path, tmp_path: Path
                                       "--samples", "2", "--steps", "2", "--render", "--size", "128"])
     assert result.exit_code == 0, result.output
     assert (out / "hello.mp4").stat().st_size > 1000
+
+
+def test_a_half_precision_release_generates_the_same_motion(bundle: Path, pipe: Pipeline, tmp_path: Path) -> None:
+    from gesticulate.training.bundle import release_bundle
+
+    release = release_bundle(bundle, tmp_path / "release")
+    size = lambda d: sum(p.stat().st_size for p in d.glob("*/model.safetensors"))  # noqa: E731
+    assert size(release) < 0.6 * size(bundle)
+    assert not list(release.glob("*/run"))
+    audio = (0.1 * np.random.default_rng(2).standard_normal((3 * 48_000, 2))).astype(np.float32)
+    full = pipe(audio, steps=STEPS, seed=3, sampler="ddim")
+    half = Pipeline.from_pretrained(release)(audio, steps=STEPS, seed=3, sampler="ddim")
+    assert np.abs(full.body - half.body).max() < 0.05 and np.abs(full.face - half.face).max() < 0.05

@@ -167,5 +167,21 @@ def train_all_command(
     _report(results)
 
 
+@train_app.command("release")
+def release_command(
+    out: Path = OUT,
+    to: Path = typer.Option(..., "--to", help="Directory for the release copy."),
+) -> None:
+    """Copy a trained bundle without its training runs, weights in half precision (half the size)."""
+    from gesticulate.training.bundle import TrainingError, release_bundle
+
+    try:
+        release_bundle(out, to)
+    except TrainingError as err:
+        console.print(f"[bold red]error:[/] {err}")
+        raise typer.Exit(2) from None
+    console.print(f"wrote {to}")
+
+
 if __name__ == "__main__":  # python -m gesticulate.cli_train ... (what DDP re-launches when run this way)
     train_app()

@@ -16,9 +16,11 @@ from __future__ import annotations
 
 import json
 import re
+import shutil
 from pathlib import Path
 
 import numpy as np
+import torch
 
 from gesticulate.data.corpus import Corpus
 from gesticulate.data.stats import STATS_FILE
@@ -108,3 +110,32 @@ def write_feature_stats(out_dir: str | Path, mean: np.ndarray, std: np.ndarray) 
     _write_or_check_arrays(Path(out_dir), FEATURE_STATS_FILE, {"mean": np.asarray(mean, np.float32),
                                                                "std": np.asarray(std, np.float32)})
 
+
+
+def release_bundle(out_dir: str | Path, release_dir: str | Path, dtype: torch.dtype = torch.float16) -> Path:
+    """Copy a trained bundle without its training runs, floating weights stored as `dtype`.
+
+    Half precision halves the size (what lets the default model live in the repository); models
+    load it into their float32 parameters as usual.
+    """
+    from safetensors.torch import load_file, save_file
+
+    out_dir, release_dir = Path(out_dir), Path(release_dir)
+    if out_dir.resolve() == release_dir.resolve():
+        raise TrainingError(f"{release_dir}: the release must go to another directory than the bundle")
+    release_dir.mkdir(parents=True, exist_ok=True)
+    for shared in (RIG_FILE, STATS_FILE, FEATURE_STATS_FILE):
+        if (out_dir / shared).is_file():
+            shutil.copyfile(out_dir / shared, release_dir / shared)
+    models = sorted(p.parent for p in out_dir.glob("*/model.safetensors"))
+    if not models:
+        raise TrainingError(f"{out_dir}: no trained model in it (run `gesticulate train all` first)")
+    for src in models:
+        dst = release_dir / src.name
+        dst.mkdir(exist_ok=True)
+        for f in src.iterdir():  # config, training record, keypoint stats; not the run/ directory
+            if f.is_file() and f.name != "model.safetensors":
+                shutil.copyfile(f, dst / f.name)
+        state = {k: v.to(dtype) if v.is_floating_point() else v for k, v in load_file(src / "model.safetensors").items()}
+        atomic_write(dst / "model.safetensors", lambda p, s=state: save_file(s, str(p), metadata={"dtype": str(dtype)}))
+    return release_dir
