@@ -10,6 +10,7 @@ Who speaks when comes from the audio too: an energy threshold on each channel.
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -58,22 +59,17 @@ def joint_speed(body: np.ndarray) -> np.ndarray:
     return np.concatenate([v[:1], v]) if len(v) else np.zeros(len(body))
 
 
-def sanity_figures(corpus: str | Path, scenes: list[str] | None = None) -> SanityFigures:
-    """Figures (a) and (b) over the scenes of a corpus directory (all scenes by default)."""
-    corpus = Path(corpus)
-    names = scenes if scenes is not None else scene_names(corpus)
+def motion_figures(clips: Iterable[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | None]]) -> SanityFigures:
+    """Figures (a) and (b) over clips of (audio (N, 2), face (T, 52), body (T, 315), tracked (T,) or None).
+
+    The same measure serves the ground truth and generated motion of the same audio.
+    """
     mouth, env = [], []
     listen_speed, talk_speed = [], []
-    frames = 0
-    for name in names:
-        paths = scene_paths(corpus, name)
-        audio, _ = sf.read(paths["audio"], dtype="float32", always_2d=True)
-        face = np.load(paths["face"])
-        body = np.load(paths["body"])
-        missing = np.load(paths["missing"])
+    frames = count = 0
+    for audio, face, body, tracked in clips:
         t = len(face)
-        tracked = np.ones(t, bool)
-        tracked[missing[(missing >= 0) & (missing < t)]] = False
+        tracked = np.ones(t, bool) if tracked is None else tracked
         loud = uniform_filter1d(frame_rms(audio[:, 0], t), ENVELOPE_SMOOTHING)
         mouth.append(mouth_opening(face)[tracked])
         env.append(loud[tracked])
@@ -81,9 +77,26 @@ def sanity_figures(corpus: str | Path, scenes: list[str] | None = None) -> Sanit
         speed = joint_speed(body)
         listen_speed.append(speed[partner_talk & ~self_talk])
         talk_speed.append(speed[self_talk])
-        frames += t
+        frames, count = frames + t, count + 1
     m, e = np.concatenate(mouth), np.concatenate(env)
     corr = float(np.corrcoef(m, e)[0, 1]) if m.std() > 0 and e.std() > 0 else float("nan")
     listen, talk = np.concatenate(listen_speed), np.concatenate(talk_speed)
     ratio = float(listen.mean() / talk.mean()) if len(listen) and len(talk) and talk.mean() > 0 else float("nan")
-    return SanityFigures(corr, ratio, len(names), frames)
+    return SanityFigures(corr, ratio, count, frames)
+
+
+def sanity_figures(corpus: str | Path, scenes: list[str] | None = None) -> SanityFigures:
+    """Figures (a) and (b) over the scenes of a corpus directory (all scenes by default)."""
+    corpus = Path(corpus)
+    names = scenes if scenes is not None else scene_names(corpus)
+
+    def clips():
+        for name in names:
+            paths = scene_paths(corpus, name)
+            audio, _ = sf.read(paths["audio"], dtype="float32", always_2d=True)
+            face, body, missing = np.load(paths["face"]), np.load(paths["body"]), np.load(paths["missing"])
+            tracked = np.ones(len(face), bool)
+            tracked[missing[(missing >= 0) & (missing < len(face))]] = False
+            yield audio, face, body, tracked
+
+    return motion_figures(clips())
