@@ -106,17 +106,27 @@ def render(
 
 @app.command()
 def demo(
-    out: Path = typer.Option(Path("out/demo"), help="Directory for the corpus and the video."),
-    seconds: float = typer.Option(20.0, min=5.0, help="Length of the demo conversation."),
+    out: Path = typer.Option(Path("out/demo"), help="Directory for the motion (.npz) and the video."),
+    samples: int = typer.Option(3, min=1, help="Takes of the same conversation, rendered side by side."),
     seed: int = typer.Option(0, help="Random seed."),
+    ground_truth: bool = typer.Option(False, "--ground-truth",
+                                      help="Instead: synthesise a new 20 s conversation and render its ground truth."),
 ) -> None:
-    """The main job: synthesise a short two-person conversation and render the self's motion with sound."""
-    from gesticulate.synth import synthesize_conversation
+    """The main job: the bundled model generates several takes of the bundled demo conversation, rendered with sound."""
+    from gesticulate.generation import defaults
 
-    scene_dir = out / "conversation"
-    with progress_bar("synthesising the conversation") as update:
-        name = synthesize_conversation(scene_dir, seconds=seconds, seed=seed, progress=update)
-    render(scene_dir, scene=name, out=out / "demo.mp4", seconds=None, dyadic=True, takes=False, size=512)
+    if ground_truth:
+        from gesticulate.synth import synthesize_conversation
+
+        with progress_bar("synthesising the conversation") as update:
+            name = synthesize_conversation(out / "conversation", seconds=20.0, seed=seed, progress=update)
+        render(out / "conversation", scene=name, out=out / "ground-truth.mp4", seconds=None, dyadic=True, takes=False,
+               size=512)
+        return
+    generate(audio=defaults.DEMO_AUDIO, model=defaults.DEFAULT_MODEL, out=out, partner=None, samples=samples,
+             guidance_face=defaults.GUIDANCE_FACE, guidance_body=defaults.GUIDANCE_BODY, top_p=defaults.TOP_P,
+             temperature=1.0, steps=defaults.STEPS, sampler=defaults.SAMPLER, seed=seed, render=True, size=512,
+             device="cpu")
 
 
 app.command()(generate)

@@ -20,7 +20,7 @@ def _fail(message: str) -> None:
 
 def generate(
     audio: Path = typer.Argument(..., help="Conversation audio: stereo (self, partner) or mono (self), any rate."),
-    model: Path = typer.Option(..., "--model",
+    model: Path = typer.Option(defaults.DEFAULT_MODEL, "--model", show_default="the bundled default model",
                                help="Pipeline bundle directory (rig.json, data_stats.npz, face/ vq/ guide/ body/)."),
     out: Path = typer.Option(..., "--out", help="Directory to write <audio stem>.npz (and .mp4) into."),
     partner: Optional[Path] = typer.Option(None, "--partner", help="The partner's audio, when AUDIO is the self alone."),

@@ -1,5 +1,7 @@
 """Default generation settings, apart from the models so the CLI can show them without importing torch."""
 
+from pathlib import Path
+
 # the official README's guidance scales (face 10, body 2) and generate.py's top-p
 GUIDANCE_FACE = 10.0
 GUIDANCE_BODY = 2.0
@@ -13,3 +15,9 @@ SAMPLERS = ("ddim", "dpmsolver++")  # = models.diffusion.SAMPLERS
 WINDOW = 600  # 20 s: the training window
 OVERLAP = 90  # 3 guide keyframes shared by consecutive windows
 FADE = 30  # of which the last second crossfades; the first two are in-painted
+
+# shipped with the package: the default model (trained on the synthetic corpus, docs/models.md)
+# and a demo conversation (the start of a held-out test scene of that corpus)
+ASSETS = Path(__file__).resolve().parents[1] / "assets"
+DEFAULT_MODEL = ASSETS / "default-model"
+DEMO_AUDIO = ASSETS / "demo" / "conversation.flac"
