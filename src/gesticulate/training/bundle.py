@@ -134,7 +134,11 @@ def release_bundle(out_dir: str | Path, release_dir: str | Path, dtype: torch.dt
         dst = release_dir / src.name
         dst.mkdir(exist_ok=True)
         for f in src.iterdir():  # config, training record, keypoint stats; not the run/ directory
-            if f.is_file() and f.name != "model.safetensors":
+            if f.name == TRAINING_FILE:  # a release names the corpus, not where it lay on the trainer's disk
+                record = json.loads(f.read_text())
+                record["corpus"] = Path(record.get("corpus", "")).name
+                write_training_record(dst, record)
+            elif f.is_file() and f.name != "model.safetensors":
                 shutil.copyfile(f, dst / f.name)
         state = {k: v.to(dtype) if v.is_floating_point() else v for k, v in load_file(src / "model.safetensors").items()}
         atomic_write(dst / "model.safetensors", lambda p, s=state: save_file(s, str(p), metadata={"dtype": str(dtype)}))
