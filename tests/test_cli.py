@@ -53,3 +53,14 @@ def test_synth_check_render_end_to_end(tmp_path: Path) -> None:
     assert result.exit_code == 0, result.output
     durations = _durations(video)
     assert durations["video"] == pytest.approx(3.0, abs=1 / 30) and durations["audio"] == pytest.approx(durations["video"], abs=1 / 30)
+
+
+@pytest.mark.slow
+def test_demo_generates_and_renders_with_the_bundled_model(tmp_path: Path) -> None:
+    result = runner.invoke(app, ["demo", "--out", str(tmp_path), "--samples", "2"])
+    assert result.exit_code == 0, result.output
+    with np.load(tmp_path / "conversation.npz") as motion:
+        assert motion["body"].shape == (2, 600, 315) and motion["face"].shape == (2, 600, 52)
+        assert np.abs(motion["body"][0] - motion["body"][1]).mean() > 1e-4  # two different takes
+    durations = _durations(tmp_path / "conversation.mp4")
+    assert durations["video"] == pytest.approx(20.0, abs=1 / 30) and durations["audio"] == pytest.approx(20.0, abs=1 / 30)
