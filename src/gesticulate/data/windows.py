@@ -65,11 +65,16 @@ class TrainingWindows(Dataset):
                 return start, n
         raise CorpusError(f"{self.corpus.directory}/{name}: no window with a visible face in 100 draws")
 
-    def __getitem__(self, index: int) -> dict[str, torch.Tensor]:
+    def locate(self, index: int) -> tuple[str, int, int]:
+        """(scene, start frame, frames) of item `index`."""
         rng = np.random.default_rng((self.seed, self.epoch, index))
         frame = (index * self.config.max_frames + int(rng.integers(self.config.max_frames))) % self.cumulative[-1]
         name = self.names[int(np.searchsorted(self.cumulative, frame, side="right"))]
         start, n = self._draw(rng, name)
+        return name, start, n
+
+    def __getitem__(self, index: int) -> dict[str, torch.Tensor]:
+        name, start, n = self.locate(index)
         return window_item(self.corpus, name, self.bodies[name], self.faces[name], self.face_valid[name], start, n,
                            self.config)
 

@@ -63,14 +63,6 @@ class ModelWindows(TrainingWindows):
         state["_features"] = {}  # never pickle a memory map's contents into a worker
         return state
 
-    def locate(self, index: int) -> tuple[str, int, int]:
-        """(scene, start frame, frames) of item `index`: the same draw as TrainingWindows.__getitem__."""
-        rng = np.random.default_rng((self.seed, self.epoch, index))
-        frame = (index * self.config.max_frames + int(rng.integers(self.config.max_frames))) % self.cumulative[-1]
-        name = self.names[int(np.searchsorted(self.cumulative, frame, side="right"))]
-        start, n = self._draw(rng, name)
-        return name, start, n
-
     def scene_features(self, name: str) -> np.ndarray:
         if name not in self._features:
             self._features[name] = scene_features(self.corpus, name, self.inputs.features)
