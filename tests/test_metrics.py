@@ -62,3 +62,23 @@ def test_lip_errors_known_answer() -> None:
     assert err["horizontal"] == pytest.approx(0.0)
     assert err["mesh_l2"] == pytest.approx(9.0 / 4)
     assert lip_errors(gt, gt, upper=0, lower=1, left=2, right=3) == {"horizontal": 0.0, "vertical": 0.0, "mesh_l2": 0.0}
+
+
+def test_beat_consistency_known_answers() -> None:
+    from gesticulate.evaluation.beat import audio_onsets, beat_consistency, motion_beats
+
+    onsets = np.array([0.5, 1.3, 2.0])
+    assert beat_consistency(onsets, onsets) == pytest.approx(1.0)
+    assert beat_consistency(onsets + 0.1, onsets) == pytest.approx(np.exp(-0.5))  # one sigma off
+    assert beat_consistency(onsets + 5.0, onsets) < 1e-6
+    assert np.isnan(beat_consistency(np.zeros(0), onsets))
+    # a speed signal with dips at 1 s and 2 s has its beats there
+    t = np.arange(90) / 30
+    speed = 1.0 - np.exp(-((t - 1.0) ** 2) / 0.01) - np.exp(-((t - 2.0) ** 2) / 0.01)
+    np.testing.assert_allclose(motion_beats(speed), [1.0, 2.0], atol=1 / 30)
+    # clicks every 0.5 s in the self channel are found as onsets, the partner channel is not heard
+    audio = np.zeros((3 * 48_000, 2), np.float32)
+    for k in range(1, 6):
+        audio[k * 24_000 : k * 24_000 + 2000, 0] = 0.5 * np.sin(np.arange(2000) * 0.3)
+    audio[:, 1] = 0.5 * rng.standard_normal(len(audio)).astype(np.float32)
+    np.testing.assert_allclose(audio_onsets(audio), [0.5, 1.0, 1.5, 2.0, 2.5], atol=0.02)
