@@ -129,6 +129,35 @@ def demo(
              device="cpu")
 
 
+@app.command()
+def evaluate(
+    model: Path = typer.Option(..., help="Pipeline bundle directory."),
+    data: Path = typer.Option(..., help="Corpus of our rig; its test scenes are evaluated."),
+    out: Path = typer.Option(..., help="Directory for report.md, results.json and the plots."),
+    samples: int = typer.Option(5, min=2, help="Samples per test chunk (Div_sample needs two or more)."),
+    steps: int = typer.Option(None, min=1, help="Diffusion steps (default: the pipeline's)."),
+    chunks: int = typer.Option(None, min=1, help="Evaluate only the first N test chunks of 20 s."),
+    repeats: int = typer.Option(1, min=1, help="Repeated runs with other seeds (mean and std)."),
+    seed: int = typer.Option(0, help="Random seed."),
+) -> None:
+    """The paper's Table 1 and 2 for the model and the Random, KNN and VQ-only baselines, as a report."""
+    import sys
+
+    from gesticulate.data.layout import CorpusError
+    from gesticulate.evaluation.evaluate import evaluate as run_evaluation
+    from gesticulate.evaluation.report import write_report
+    from gesticulate.generation import BundleError
+
+    try:
+        with progress_bar("evaluating test chunks") as update:
+            result = run_evaluation(model, data, samples=samples, steps=steps, chunks=chunks, repeats=repeats,
+                                    seed=seed, progress=update)
+    except (CorpusError, BundleError, ValueError) as err:
+        fail(str(err))
+    report = write_report(result, out, "gesticulate " + " ".join(sys.argv[1:]))
+    console.print(f"wrote {report}")
+
+
 app.command()(generate)
 
 if __name__ == "__main__":

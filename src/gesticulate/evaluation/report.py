@@ -1,0 +1,83 @@
+"""report.md (tables laid out like the paper's), plots and results.json from an evaluation."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from gesticulate.io import atomic_write_text
+
+TABLE1 = ("FD_g", "FD_k", "Div_g", "Div_k", "Div_sample")
+TABLE2 = ("horizontal", "vertical", "mesh_l2")
+
+
+def _cell(entry: dict | None, key: str) -> str:
+    if entry is None or key not in entry or not np.isfinite(entry[key]["mean"]):
+        return "—"
+    m, s = entry[key]["mean"], entry[key]["std"]
+    return f"{m:.4g} ± {s:.2g}" if s > 0 else f"{m:.4g}"
+
+
+def _table(rows: dict[str, dict], columns: tuple[str, ...]) -> list[str]:
+    lines = ["| method | " + " | ".join(columns) + " |", "|---|" + "---:|" * len(columns)]
+    lines += [f"| {name} | " + " | ".join(_cell(row, c) for c in columns) + " |" for name, row in rows.items()]
+    return lines
+
+
+def plot(result: dict, out: Path) -> list[str]:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    names = []
+    for part in ("body", "face"):
+        rows = {k: v for k, v in result["table1"][part].items()}
+        fig, ax = plt.subplots(1, 2, figsize=(9, 3.2))
+        for axis, key in zip(ax, ("FD_g", "Div_sample")):
+            axis.bar(list(rows), [r[key]["mean"] for r in rows.values()], yerr=[r[key]["std"] for r in rows.values()])
+            axis.set_title(f"{part}: {key}")
+            axis.tick_params(axis="x", rotation=30)
+        fig.tight_layout()
+        fig.savefig(out / f"fd_vs_diversity_{part}.png", dpi=110)
+        plt.close(fig)
+        names.append(f"fd_vs_diversity_{part}.png")
+    f7 = result["figure7"]
+    fig, (wave, dist) = plt.subplots(2, 1, figsize=(9, 4), sharex=True, gridspec_kw={"height_ratios": [1, 2]})
+    t_audio = np.arange(len(f7["audio"])) * 160 / 48_000
+    wave.plot(t_audio, f7["audio"], color="goldenrod", lw=0.5)
+    wave.set_ylabel("self audio")
+    for key in ("GT", "Ours", "VQ-only"):
+        dist.plot(np.arange(len(f7[key])) / 30, f7[key], label=key)
+    dist.set_xlabel("seconds")
+    dist.set_ylabel("distance to mean pose")
+    dist.legend()
+    fig.tight_layout()
+    fig.savefig(out / "figure7.png", dpi=110)
+    plt.close(fig)
+    return names + ["figure7.png"]
+
+
+def write_report(result: dict, out: str | Path, command: str) -> Path:
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    atomic_write_text(out / "results.json", json.dumps(result, indent=1) + "\n")
+    images = plot(result, out)
+    lines = [
+        "# Evaluation report", "", f"Made with `{command}`.", "",
+        f"{result['chunks']} test chunks of 20 s, {result['samples']} samples each, {result['repeats']} repeat(s) "
+        "(mean ± standard deviation over repeats). Raw rig space: 315-d pose vectors, 52 ARKit coefficients.",
+        "'GT (other takes)': the ground truth's other takes of the same audio against take 0: the floor of FD and "
+        "the ceiling of Div_sample.", "",
+        "## Table 1: body", "", *_table(result["table1"]["body"], TABLE1), "",
+        "## Table 1: face", "", *_table(result["table1"]["face"], TABLE1), "",
+        "## Table 2: lips (errors in mm^2)", "", *_table(result["table2"], TABLE2), "",
+        "## Behaviour", "",
+        "listener/speaker: motion while only the partner speaks over motion while the self speaks; "
+        "beat: beat consistency of motion speed minima with the self's onsets; mouth~loudness: correlation.", "",
+        *_table(result["behaviour"], ("listener/speaker", "beat", "mouth~loudness")), "",
+        "## Plots", "", *[f"![]({name})" for name in images], "",
+    ]
+    return atomic_write_text(out / "report.md", "\n".join(lines))

@@ -1,0 +1,50 @@
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from conftest import make_corpus
+from gesticulate.cli import app
+from gesticulate.data.layout import write_take
+from gesticulate.evaluation.evaluate import upsample_guide_poses
+from gesticulate.generation.random_bundle import write_random_bundle
+from gesticulate.rig import MANNEQUIN
+
+pytestmark = pytest.mark.usefixtures("one_thread")
+
+
+def test_upsampled_guide_poses_pass_through_the_keyframes() -> None:
+    guide = np.random.default_rng(0).standard_normal((2, 3, 4))
+    up = upsample_guide_poses(guide, 75)
+    assert up.shape == (2, 75, 4)
+    np.testing.assert_allclose(up[:, [0, 30, 60]], guide)
+    np.testing.assert_allclose(up[:, 15], (guide[:, 0] + guide[:, 1]) / 2)
+    np.testing.assert_allclose(up[:, 74], guide[:, 2])
+
+
+def test_evaluate_writes_the_report(tmp_path: Path) -> None:
+    corpus = make_corpus(tmp_path / "c", MANNEQUIN.body_dim, MANNEQUIN.face_dim, frames=620)
+    rng = np.random.default_rng(1)
+    for path in corpus.glob("*_face_expression.npy"):
+        np.save(path, rng.uniform(0, 1, np.load(path).shape).astype(np.float32))
+    for name in ("scene05", "scene06", "scene07", "scene08"):  # a second ground-truth take of each test scene
+        body, face = np.load(corpus / f"{name}_body_pose.npy"), np.load(corpus / f"{name}_face_expression.npy")
+        write_take(corpus, name, 1, body + 0.01 * rng.standard_normal(body.shape), face[::-1])
+    MANNEQUIN.save(corpus)
+    bundle = write_random_bundle(tmp_path / "bundle")
+    out = tmp_path / "report"
+    result = CliRunner().invoke(app, ["evaluate", "--model", str(bundle), "--data", str(corpus), "--out", str(out),
+                                      "--samples", "2", "--steps", "2", "--chunks", "2"])
+    assert result.exit_code == 0, result.output
+    report = (out / "report.md").read_text()
+    for heading in ("Table 1: body", "Table 1: face", "Table 2: lips", "| Ours |", "| KNN |", "| Random |",
+                    "| VQ-only |", "| GT (other takes) |"):
+        assert heading in report
+    data = json.loads((out / "results.json").read_text())
+    assert data["chunks"] == 2 and data["table1"]["body"]["Ours"]["FD_g"]["mean"] >= 0
+    assert "VQ-only" not in data["table1"]["face"]  # the coarse stage has no face
+    assert all((out / f).is_file() for f in ("figure7.png", "fd_vs_diversity_body.png", "fd_vs_diversity_face.png"))
