@@ -20,6 +20,7 @@ from gesticulate.evaluation import metrics
 from gesticulate.evaluation.baselines import SegmentBank
 from gesticulate.evaluation.beat import audio_onsets, beat_consistency, motion_beats
 from gesticulate.evaluation.lip_metrics import lip_errors
+from gesticulate.rig import FACE_DIM
 from gesticulate.rig import face as face_rig
 from gesticulate.synth.sanity import joint_speed, motion_figures
 
@@ -52,7 +53,7 @@ def _lip_table(gt_face: np.ndarray, face: np.ndarray) -> dict[str, float]:
 def _behaviour(audio: list[np.ndarray], m: MethodMotion) -> dict[str, float]:
     """Listener/speaker motion ratio, mouth/loudness correlation and beat consistency, samples pooled."""
     s = len(m.body)
-    faces = m.face if m.face is not None else np.zeros((*m.body.shape[:3], 52), np.float32)
+    faces = m.face if m.face is not None else np.zeros((*m.body.shape[:3], FACE_DIM), np.float32)  # no face: no mouth figure
     figures = motion_figures((audio[n], faces[i, n], m.body[i, n], None) for i in range(s) for n in range(len(audio)))
     beats = [beat_consistency(motion_beats(joint_speed(m.body[i, n])), audio_onsets(audio[n]))
              for i in range(s) for n in range(len(audio))]
