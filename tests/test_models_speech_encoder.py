@@ -57,10 +57,13 @@ def test_pretrained_encoder_shapes_and_frozen(tiny_wav2vec2, frames):
     assert enc.combine.weight.grad is not None
 
 
-def test_pretrained_encoder_in_a_model_round_trips_without_its_directory(tiny_wav2vec2, tmp_path):
-    cfg = BodyDiffusionConfig(body_dim=9, audio=encoder_config(tiny_wav2vec2),
+def _round_trips_without_its_directory(speech_dir, tmp_path, perturb: bool = False) -> None:
+    cfg = BodyDiffusionConfig(body_dim=9, audio=encoder_config(speech_dir),
                               denoiser=FiLMTransformerConfig(dim=16, depth=1, heads=2, ff_dim=32, dropout=0.0))
     body = BodyDiffusion(cfg).eval()
+    if perturb:  # zero-initialised layers would hide a weight that failed to load
+        for p in body.parameters():
+            p.data.add_(torch.randn_like(p) * 0.01)
     wave = torch.randn(1, 40 * 1600, 2) * 0.1
     motion = torch.randn(1, 40, 9)
     guide, _ = extract_guide_poses(motion)
@@ -68,10 +71,14 @@ def test_pretrained_encoder_in_a_model_round_trips_without_its_directory(tiny_wa
     with torch.no_grad():
         expected = body(motion, t, wave, guide)
     save_model(tmp_path / "body", body)
-    shutil.rmtree(tiny_wav2vec2)  # the checkpoint must carry the speech model itself
+    shutil.rmtree(speech_dir)  # the checkpoint must carry the speech model itself
     loaded = load_model(tmp_path / "body")
     with torch.no_grad():
         torch.testing.assert_close(loaded(motion, t, wave, guide), expected)
+
+
+def test_pretrained_encoder_in_a_model_round_trips_without_its_directory(tiny_wav2vec2, tmp_path):
+    _round_trips_without_its_directory(tiny_wav2vec2, tmp_path)
 
 
 class _StandInConfig:
@@ -137,19 +144,4 @@ def test_wrapper_logic_with_a_stand_in_model(stand_in_transformers, tmp_path):
 
 
 def test_stand_in_round_trip(stand_in_transformers, tmp_path):
-    cfg = BodyDiffusionConfig(body_dim=9, audio=encoder_config(stand_in_transformers),
-                              denoiser=FiLMTransformerConfig(dim=16, depth=1, heads=2, ff_dim=32, dropout=0.0))
-    body = BodyDiffusion(cfg).eval()
-    for p in body.parameters():
-        p.data.add_(torch.randn_like(p) * 0.01)
-    wave = torch.randn(1, 40 * 1600, 2) * 0.1
-    motion = torch.randn(1, 40, 9)
-    guide, _ = extract_guide_poses(motion)
-    t = torch.tensor([100])
-    with torch.no_grad():
-        expected = body(motion, t, wave, guide)
-    save_model(tmp_path / "body", body)
-    shutil.rmtree(stand_in_transformers)
-    loaded = load_model(tmp_path / "body")
-    with torch.no_grad():
-        torch.testing.assert_close(loaded(motion, t, wave, guide), expected)
+    _round_trips_without_its_directory(stand_in_transformers, tmp_path, perturb=True)
