@@ -112,9 +112,5 @@ def feature_stats(features: Tensor, mask: Tensor | None = None) -> tuple[Tensor,
     return mean.float(), std.float()
 
 
-def frames_to_feature_frames(motion_frames: int, config: LogMelConfig = LogMelConfig()) -> int:
-    return motion_frames * config.frames_per_motion_frame
-
-
-__all__ = ["LogMelConfig", "feature_stats", "frames_to_feature_frames", "log_mel", "mel_filterbank", "num_motion_frames"]
+__all__ = ["LogMelConfig", "feature_stats", "log_mel", "mel_filterbank", "num_motion_frames"]
 

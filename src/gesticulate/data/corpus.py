@@ -20,7 +20,7 @@ from gesticulate.data.layout import (
     take_paths,
 )
 from gesticulate.data.stats import STATS_FILE, Stats, compute_stats, load_stats
-from gesticulate.rig.metadata import FPS, RigMetadata
+from gesticulate.rig.metadata import FPS
 
 
 class Corpus:
@@ -122,9 +122,3 @@ class Corpus:
             "split": {k: len(v) for k, v in self.split.items()} if len(self.names) >= MIN_SCENES else "too few scenes to split",
         }
 
-
-def open_corpus(directory: str | Path) -> Corpus:
-    return Corpus(directory)
-
-
-__all__ = ["Corpus", "open_corpus", "RigMetadata"]

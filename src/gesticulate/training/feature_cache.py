@@ -41,12 +41,14 @@ def scene_features(corpus: Corpus, name: str, config: LogMelConfig = LogMelConfi
     return np.load(path, mmap_mode="r")
 
 
-def cache_corpus(corpus: Corpus, config: LogMelConfig = LogMelConfig(), progress: ProgressFn | None = None) -> Path:
-    """Compute and cache the features of every scene (a no-op for scenes already cached)."""
-    for i, name in enumerate(corpus.names):
+def cache_corpus(corpus: Corpus, config: LogMelConfig = LogMelConfig(), names: list[str] | None = None,
+                 progress: ProgressFn | None = None) -> Path:
+    """Compute and cache the features of these scenes (default: all; a no-op for scenes already cached)."""
+    names = corpus.names if names is None else names
+    for i, name in enumerate(names):
         scene_features(corpus, name, config)
         if progress:
-            progress(i + 1, len(corpus.names))
+            progress(i + 1, len(names))
     return cache_dir(corpus, config)
 
 

@@ -54,7 +54,7 @@ from gesticulate.training.bundle import (
     write_training_record,
 )
 from gesticulate.training.datasets import ModelWindows, WindowInputs, train_loader, val_loader
-from gesticulate.training.feature_cache import corpus_feature_stats, scene_features
+from gesticulate.training.feature_cache import cache_corpus, corpus_feature_stats
 from gesticulate.training.lip_targets import (
     LIP_STATS_FILE,
     LipKeypointStats,
@@ -295,8 +295,7 @@ def train_model(
     if needs_features:
         names = corpus.split["train"] + corpus.split["val"]
         log.info("log-mel features of %d scenes (cached in %s)", len(names), corpus.directory / "cache")
-        for name in names:
-            scene_features(corpus, name, FEATURES)
+        cache_corpus(corpus, FEATURES, names)
         mean, std = corpus_feature_stats(corpus, corpus.split["train"], FEATURES)
         set_feature_stats(model, torch.from_numpy(mean), torch.from_numpy(std))
         if rank_zero_only.rank == 0:
