@@ -1,6 +1,7 @@
 from __future__ import annotations
 
 import json
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -35,16 +36,28 @@ def test_evaluate_writes_the_report(tmp_path: Path) -> None:
         body, face = np.load(corpus / f"{name}_body_pose.npy"), np.load(corpus / f"{name}_face_expression.npy")
         write_take(corpus, name, 1, body + 0.01 * rng.standard_normal(body.shape), face[::-1])
     MANNEQUIN.save(corpus)
-    bundle = write_random_bundle(tmp_path / "bundle")
+    model = write_random_bundle(tmp_path / "bundle")
+    ablations = write_random_bundle(tmp_path / "ablations", ablations=True, seed=1)
+    shutil.rmtree(ablations / "body-uncond")  # an ablation not trained is left out, and the report says so
     out = tmp_path / "report"
-    result = CliRunner().invoke(app, ["evaluate", "--model", str(bundle), "--data", str(corpus), "--out", str(out),
-                                      "--samples", "2", "--steps", "2", "--chunks", "2"])
+    result = CliRunner().invoke(app, ["evaluate", "--model", str(model), "--data", str(corpus), "--out", str(out),
+                                      "--samples", "2", "--steps", "2", "--chunks", "2",
+                                      "--ablations", str(ablations)])
     assert result.exit_code == 0, result.output
     report = (out / "report.md").read_text()
     for heading in ("Table 1: body", "Table 1: face", "Table 2: lips", "| Ours |", "| KNN |", "| Random |",
-                    "| VQ-only |", "| GT (other takes) |"):
+                    "| VQ-only |", "| GT (other takes) |", "| Diffusion-only (w/o P) |", "| Ours w/o A |",
+                    "| Ours w/o L |", "Not trained, so not in the tables: body-uncond"):
         assert heading in report
     data = json.loads((out / "results.json").read_text())
-    assert data["chunks"] == 2 and data["table1"]["body"]["Ours"]["FD_g"]["mean"] >= 0
-    assert "VQ-only" not in data["table1"]["face"]  # the coarse stage has no face
+    body, face = data["table1"]["body"], data["table1"]["face"]
+    assert data["chunks"] == 2 and body["Ours"]["FD_g"]["mean"] >= 0
+    assert list(body) == ["GT (other takes)", "Random", "KNN", "VQ-only", "Diffusion-only (w/o P)", "Ours w/o A", "Ours"]
+    assert list(face) == ["GT (other takes)", "Random", "KNN", "Ours w/o L", "Ours"]  # body ablations make no face
+    assert list(data["table2"]) == ["Random", "KNN", "Ours w/o L", "Ours"]
+    assert set(data["behaviour"]["Ours w/o L"]) == {"mouth~loudness"}
+    assert set(data["behaviour"]["Ours w/o A"]) == {"listener/speaker", "beat"}
+    assert set(data["figure7"]) == {"audio", "GT", "Ours", "Diffusion-only (w/o P)", "VQ-only"}
+    # the swapped-in models are the ablations': other weights, so other motion than the model's own
+    assert body["Diffusion-only (w/o P)"]["FD_g"]["mean"] != body["Ours"]["FD_g"]["mean"]
     assert all((out / f).is_file() for f in ("figure7.png", "fd_vs_diversity_body.png", "fd_vs_diversity_face.png"))

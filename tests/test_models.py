@@ -350,7 +350,7 @@ def test_nucleus_sampling():
 
 def test_guide_sampling_tokens_prefix_and_seed():
     guide = GuideTransformer(guide_cfg())
-    audio, t = feats(2, 90), 90
+    audio = feats(2, 90)
     g = lambda: torch.Generator().manual_seed(5)  # noqa: E731
     a = guide.sample(audio, top_p=0.9, generator=g())
     assert a.shape == (2, 3, 4) and a.min() >= 0 and a.max() < 32

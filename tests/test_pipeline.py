@@ -21,6 +21,7 @@ from gesticulate.audio import AudioError
 from gesticulate.audio.features import log_mel
 from gesticulate.cli_generate import generate
 from gesticulate.generation import BundleError, plan_windows
+from gesticulate.generation.bundle import ABLATION_MODELS, model_dir
 from gesticulate.generation.features import window_features
 from gesticulate.generation.random_bundle import tiny_configs, write_random_bundle
 from gesticulate.generation.windows import Window, blend, fade_in, known_frames
@@ -132,6 +133,20 @@ def test_same_seed_same_motion(pipe: Pipeline, speech: Path) -> None:
     np.testing.assert_array_equal(a.body, b.body)
     np.testing.assert_array_equal(a.face, b.face)
     assert np.abs(a.body - c.body).mean() > 1e-3
+
+
+def test_one_part_only(pipe: Pipeline, speech: Path) -> None:
+    both = pipe(speech, samples=2, steps=STEPS, seed=3)
+    body = pipe(speech, samples=2, steps=STEPS, seed=3, parts=("body",))
+    face = pipe(speech, samples=2, steps=STEPS, seed=3, parts=("face",))
+    np.testing.assert_array_equal(body.body, both.body)  # the face is sampled after the body: same draws
+    stats = pipe.bundle.stats
+    np.testing.assert_allclose(body.face, np.broadcast_to(stats.code_mean, body.face.shape), rtol=1e-6)
+    np.testing.assert_allclose(face.body, np.broadcast_to(stats.pose_mean, face.body.shape), rtol=1e-6)
+    assert face.guide_poses is None and "face" not in body.timings and "body" not in face.timings
+    assert np.abs(face.face - stats.code_mean).mean() > 1e-3
+    with pytest.raises(ValueError, match="parts must be"):
+        pipe(speech, steps=STEPS, parts=("hands",))
 
 
 def test_one_second_of_audio(pipe: Pipeline) -> None:
@@ -271,6 +286,15 @@ def test_an_ablation_body_without_guide_poses(bundle: Path, tmp_path: Path) -> N
     assert motion.body.shape == (1, 30, 315) and motion.guide_poses is None
     with pytest.raises(BundleError, match="guide/config.json is missing"):
         Pipeline.from_pretrained(ablated)
+
+
+def test_every_ablation_of_a_bundle_generates(tmp_path: Path) -> None:
+    bundle = write_random_bundle(tmp_path / "b", ablations=True)
+    for kind, ablation in ABLATION_MODELS:
+        pipe = Pipeline.from_pretrained(bundle, **{kind: model_dir("", kind, ablation).name})
+        motion = pipe(np.zeros(48_000, np.float32), steps=2)
+        assert motion.body.shape == (1, 30, 315) and motion.face.shape == (1, 30, 52)
+        assert (motion.guide_poses is None) == (ablation in ("uncond", "w/o P")), ablation
 
 
 def test_a_bundle_for_another_rig_generates(tmp_path: Path) -> None:

@@ -139,8 +139,10 @@ def evaluate(
     chunks: int = typer.Option(None, min=1, help="Evaluate only the first N test chunks of 20 s."),
     repeats: int = typer.Option(1, min=1, help="Repeated runs with other seeds (mean and std)."),
     seed: int = typer.Option(0, help="Random seed."),
+    ablations: Path = typer.Option(None, help="Bundle holding the ablation models body-uncond, body-wo-P, body-wo-A, "
+                                   "face-wo-L (default: --model); those present are evaluated too."),
 ) -> None:
-    """The paper's Table 1 and 2 for the model and the Random, KNN and VQ-only baselines, as a report."""
+    """The paper's Table 1 and 2 for the model, its ablations and the Random, KNN and VQ-only baselines."""
     import sys
 
     from gesticulate.data.layout import CorpusError
@@ -151,7 +153,7 @@ def evaluate(
     try:
         with progress_bar("evaluating test chunks") as update:
             result = run_evaluation(model, data, samples=samples, steps=steps, chunks=chunks, repeats=repeats,
-                                    seed=seed, progress=update)
+                                    seed=seed, ablations_dir=ablations, progress=update)
     except (CorpusError, BundleError, ValueError) as err:
         fail(str(err))
     report = write_report(result, out, "gesticulate " + " ".join(sys.argv[1:]))

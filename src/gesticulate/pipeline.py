@@ -38,7 +38,9 @@ from gesticulate.motion import Motion
 from gesticulate.progress import ProgressFn
 from gesticulate.rig.metadata import RigMetadata
 
-__all__ = ["GUIDANCE_BODY", "GUIDANCE_FACE", "SAMPLER", "STEPS", "TOP_P", "Pipeline", "SamplingSettings"]
+__all__ = ["GUIDANCE_BODY", "GUIDANCE_FACE", "PARTS", "SAMPLER", "STEPS", "TOP_P", "Pipeline", "SamplingSettings"]
+
+PARTS = ("body", "face")
 
 
 def _face_spec(bundle: Bundle) -> InputSpec | None:
@@ -63,8 +65,11 @@ class SamplingSettings:
     steps: int = STEPS
     sampler: str = SAMPLER
     seed: int = 0
+    parts: tuple[str, ...] = PARTS
 
     def __post_init__(self) -> None:
+        if not self.parts or set(self.parts) - set(PARTS):
+            raise ValueError(f"parts must be one or more of {', '.join(PARTS)}, got {', '.join(self.parts) or 'none'}")
         if self.samples < 1 or self.steps < 1:
             raise ValueError(f"samples ({self.samples}) and steps ({self.steps}) must be at least 1")
         if self.sampler not in SAMPLERS:
@@ -124,15 +129,17 @@ class Pipeline:
     def __call__(self, audio: AudioInput, *, samples: int = 1, guidance_face: float = GUIDANCE_FACE,
                  guidance_body: float = GUIDANCE_BODY, guidance_guide: float = 1.0, top_p: float = TOP_P,
                  temperature: float = 1.0, steps: int = STEPS, sampler: str = SAMPLER, seed: int = 0,
-                 partner: AudioInput | None = None, progress: ProgressFn | None = None) -> Motion:
+                 partner: AudioInput | None = None, parts: tuple[str, ...] = PARTS,
+                 progress: ProgressFn | None = None) -> Motion:
         """Motion (S = `samples` takes) for `audio`: a file, or an (N, 2) / (N,) array at 48 kHz.
 
         guidance_*: classifier-free guidance scales (1 = conditional model alone; guide: on the
         token logits, off by default as in the paper); top_p / temperature: nucleus sampling of
-        the guide poses, the main diversity knob; steps / sampler: the diffusion solver.
+        the guide poses, the main diversity knob; steps / sampler: the diffusion solver;
+        parts: generate only "body" or only "face" (the other stays the training mean, a neutral rest).
         """
         opts = SamplingSettings(samples, guidance_face, guidance_body, guidance_guide, top_p, temperature, steps,
-                                sampler, seed)
+                                sampler, seed, tuple(parts))
         t_start = time.perf_counter()
         timings: dict[str, float] = defaultdict(float)
         clock = _Clock(timings, self.device)
@@ -140,9 +147,9 @@ class Pipeline:
             wave = conversation(audio, partner)
         frames = len(wave) // SAMPLES_PER_FRAME  # whole frames: conversation() pads the last one
         windows = plan_windows(frames, self.window, self.overlap, self.fade, self.stride)
-        clip = self._new_clip(samples, frames)
+        clip = self._new_clip(samples, frames, "body" in opts.parts)
         gen = torch.Generator(device=self.device).manual_seed(seed)
-        stages = 3 if clip.track is not None else 2
+        stages = len(opts.parts) + (clip.track is not None)
         for i, win in enumerate(windows):
             self._window(clip, WindowInputs(wave, win.start, win.stop, samples, self.device), win, opts, gen, clock,
                          lambda done: _report(progress, i * stages + done, len(windows) * stages))
@@ -153,16 +160,16 @@ class Pipeline:
             if clip.guide is not None:
                 _denormalise(clip.guide, st.pose_mean, st.pose_std)
         timings["total"] = time.perf_counter() - t_start
-        settings = {**asdict(opts), "window": self.window, "overlap": self.overlap, "fade": self.fade,
+        settings = {**asdict(opts), "parts": list(opts.parts), "window": self.window, "overlap": self.overlap, "fade": self.fade,
                     "windows": len(windows), "frames": frames, "bundle": str(self.bundle.directory),
                     "audio": _describe(audio), "partner": _describe(partner)}
         return Motion(face=clip.face, body=clip.body, fps=self.fps, rig=self.rig, settings=settings,
                       guide_poses=clip.guide, timings=dict(timings))
 
-    def _new_clip(self, samples: int, frames: int) -> _Clip:
+    def _new_clip(self, samples: int, frames: int, body: bool) -> _Clip:
         b = self.bundle
         track = guide = None
-        if b.guide is not None:
+        if b.guide is not None and body:
             keyframes = num_guide_poses(frames, self.stride)
             track = GuideTrack(samples, keyframes, b.guide.config.num_quantizers, self.device)
             guide = np.zeros((samples, keyframes, b.body_dim), np.float32)
@@ -172,7 +179,7 @@ class Pipeline:
     def _window(self, clip: _Clip, inputs: WindowInputs, win: Window, opts: SamplingSettings, gen: torch.Generator,
                 clock: "_Clock", report: Callable[[int], None]) -> None:
         """Guide poses, then body, then face for one window, joined into the clip's buffers."""
-        b, stages = self.bundle, 3 if clip.track is not None else 2
+        b, done = self.bundle, 0
         diffusion = dict(sampler=opts.sampler, steps=opts.steps, generator=gen, batch_size=opts.samples)
         with clock("features"):
             for spec in {s for s in self.specs.values() if s is not None}:
@@ -183,17 +190,21 @@ class Pipeline:
                 guide_poses = self._guide_poses(clip.track, inputs, win, opts, gen)
                 first = win.start // self.stride
                 clip.guide[:, first : first + guide_poses.shape[1]] = guide_poses.cpu().numpy()
-            report(1)
-        with clock("body"):
-            body = b.body.sample(self._input(inputs, "body"), win.frames, guide_poses, guidance_scale=opts.guidance_body,
-                                 **diffusion, **_known(clip.body, win, self.device))
-            blend(clip.body, body.float().cpu().numpy(), win)
-        report(stages - 1)
-        with clock("face"):
-            face = b.face.sample(self._input(inputs, "face"), win.frames, guidance_scale=opts.guidance_face,
-                                 **diffusion, **_known(clip.face, win, self.device))
-            blend(clip.face, face.float().cpu().numpy(), win)
-        report(stages)
+            done += 1
+            report(done)
+        if "body" in opts.parts:
+            with clock("body"):
+                body = b.body.sample(self._input(inputs, "body"), win.frames, guide_poses,
+                                     guidance_scale=opts.guidance_body, **diffusion, **_known(clip.body, win, self.device))
+                blend(clip.body, body.float().cpu().numpy(), win)
+            done += 1
+            report(done)
+        if "face" in opts.parts:
+            with clock("face"):
+                face = b.face.sample(self._input(inputs, "face"), win.frames, guidance_scale=opts.guidance_face,
+                                     **diffusion, **_known(clip.face, win, self.device))
+                blend(clip.face, face.float().cpu().numpy(), win)
+            report(done + 1)
 
     def _input(self, inputs: WindowInputs, model: str) -> torch.Tensor | None:
         spec = self.specs[model]

@@ -1,16 +1,21 @@
 """`gesticulate evaluate`: the paper's Table 1 and Table 2 on the test chunks of a corpus, as JSON.
 
-Methods that need no extra training are evaluated beside the full model: Random and KNN
-(evaluation/baselines.py) and VQ-only (the guide poses the model samples, decoded by the VQ-VAE
-and linearly upsampled to 30 fps: the coarse stage alone). The ground truth gives each metric's
-floor and ceiling: FD between independent ground-truth takes of the same audio (the best FD any
-model can reach) and the takes' own Div_sample.
+Beside the full model: Random and KNN (evaluation/baselines.py), VQ-only (the guide poses the
+model samples, decoded by the VQ-VAE and linearly upsampled to 30 fps: the coarse stage alone)
+and the ablation models the bundle holds (generation.bundle.ABLATION_MODELS): body "uncond",
+"w/o P" (= the diffusion-only, LDA-like baseline), "w/o A", and face "w/o L", each swapped into
+the full pipeline and run with the same seeds. The ground truth gives each metric's floor and
+ceiling: FD between independent ground-truth takes of the same audio (the best FD any model can
+reach) and the takes' own Div_sample.
 """
 
 from __future__ import annotations
 
+from collections import defaultdict
 from collections.abc import Callable
 from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -20,18 +25,28 @@ from gesticulate.evaluation import metrics
 from gesticulate.evaluation.baselines import SegmentBank
 from gesticulate.evaluation.beat import audio_onsets, beat_consistency, motion_beats
 from gesticulate.evaluation.lip_metrics import lip_errors
-from gesticulate.rig import FACE_DIM
+from gesticulate.generation.bundle import ABLATION_MODELS
+from gesticulate.generation.bundle import model_dir as bundle_model_dir
+from gesticulate.models.checkpoint import CONFIG_FILE
 from gesticulate.rig import face as face_rig
 from gesticulate.synth.sanity import joint_speed, motion_figures
 
+if TYPE_CHECKING:
+    from gesticulate.pipeline import Pipeline
+
 CHUNK = 600  # 20 s, as in the paper
+DIFFUSION_ONLY = "Diffusion-only (w/o P)"  # audio-conditioned body diffusion without guide poses, LDA-like
+ABLATION_ROWS = {("body", "uncond"): "Ours Uncond", ("body", "w/o P"): DIFFUSION_ONLY, ("body", "w/o A"): "Ours w/o A",
+                 ("face", "w/o L"): "Ours w/o L"}
+ROWS = ("Random", "KNN", "VQ-only", DIFFUSION_ONLY, "Ours Uncond", "Ours w/o A", "Ours w/o L", "Ours")  # the paper's order
+FIGURE7 = ("Ours", DIFFUSION_ONLY, "VQ-only")
 
 
 @dataclass
 class MethodMotion:
-    """(S, N, T, D) body, and face or None, of one method over the N chunks."""
+    """(S, N, T, D) body and face of one method over the N chunks; None for a part it does not make."""
 
-    body: np.ndarray
+    body: np.ndarray | None
     face: np.ndarray | None
 
 
@@ -50,27 +65,53 @@ def _lip_table(gt_face: np.ndarray, face: np.ndarray) -> dict[str, float]:
     return lip_errors(np.broadcast_to(face_rig.lip_keypoints(gt_face), pred.shape), pred, **idx)
 
 
-def _behaviour(audio: list[np.ndarray], m: MethodMotion) -> dict[str, float]:
-    """Listener/speaker motion ratio, mouth/loudness correlation and beat consistency, samples pooled."""
-    s = len(m.body)
-    faces = m.face if m.face is not None else np.zeros((*m.body.shape[:3], FACE_DIM), np.float32)  # no face: no mouth figure
-    figures = motion_figures((audio[n], faces[i, n], m.body[i, n], None) for i in range(s) for n in range(len(audio)))
-    beats = [beat_consistency(motion_beats(joint_speed(m.body[i, n])), audio_onsets(audio[n]))
-             for i in range(s) for n in range(len(audio))]
-    row = {"listener/speaker": figures.listener_speaker_motion_ratio, "beat": float(np.nanmean(beats))}
+def _behaviour(audio: list[np.ndarray], m: MethodMotion, gt: MethodMotion) -> dict[str, float]:
+    """Listener/speaker motion ratio, beat consistency and mouth/loudness correlation, samples pooled.
+
+    A part the method does not make is filled in from the ground truth; its figures are left out.
+    """
+    body = m.body if m.body is not None else np.broadcast_to(gt.body, (len(m.face), *gt.body.shape))
+    face = m.face if m.face is not None else np.broadcast_to(gt.face, (len(m.body), *gt.face.shape))
+    clips = [(i, n) for i in range(len(body)) for n in range(len(audio))]
+    figures = motion_figures((audio[n], face[i, n], body[i, n], None) for i, n in clips)
+    row = {}
+    if m.body is not None:
+        row["listener/speaker"] = figures.listener_speaker_motion_ratio
+        row["beat"] = float(np.nanmean([beat_consistency(motion_beats(joint_speed(body[i, n])), audio_onsets(audio[n]))
+                                        for i, n in clips]))
     if m.face is not None:
         row["mouth~loudness"] = figures.mouth_loudness_correlation
     return row
 
 
+def _ablation_pipelines(model_dir: Path, ablations_dir: Path) -> tuple[dict[str, tuple["Pipeline", str]], list[str]]:
+    """{row: (the model's pipeline with that ablation swapped in, the part it makes)}, and the ablations not found."""
+    from gesticulate.pipeline import Pipeline
+
+    found, missing = {}, []
+    for kind, ablation in ABLATION_MODELS:
+        sub = bundle_model_dir(ablations_dir, kind, ablation)
+        if (sub / CONFIG_FILE).is_file():
+            found[ABLATION_ROWS[kind, ablation]] = (Pipeline.from_pretrained(model_dir, **{kind: str(sub.resolve())}), kind)
+        else:
+            missing.append(sub.name)
+    return found, missing
+
+
 def evaluate(model_dir, data_dir, *, samples: int = 5, steps: int | None = None, chunks: int | None = None,
-             repeats: int = 1, seed: int = 0, progress: Callable[[int, int], None] | None = None) -> dict:
-    """Table 1 (body, face), Table 2 (lips) and behaviour figures for the model and the baselines."""
+             repeats: int = 1, seed: int = 0, ablations_dir=None,
+             progress: Callable[[int, int], None] | None = None) -> dict:
+    """Table 1 (body, face), Table 2 (lips) and behaviour figures for the model, its ablations and the baselines.
+
+    ablations_dir: the bundle whose body-uncond, body-wo-P, body-wo-A and face-wo-L models are
+    evaluated in place of the model's own body / face (default: model_dir); absent ones are skipped.
+    """
     from gesticulate.pipeline import Pipeline
 
     corpus, pipe = Corpus(data_dir), Pipeline.from_pretrained(model_dir)
     if not corpus.rig or not corpus.rig.is_mannequin:
         raise ValueError(f"{data_dir}: evaluation needs a corpus of our rig (lip keypoints, joints)")
+    ablated, missing = _ablation_pipelines(Path(model_dir), Path(ablations_dir or model_dir))
     # round robin over the test scenes: the first chunk of each, then the second, ...
     todo = sorted(evaluation_chunks(corpus, "test", CHUNK), key=lambda c: (c[1], c[0]))[:chunks]
     audio = [corpus.audio(n, s, s + CHUNK) for n, s in todo]
@@ -80,31 +121,37 @@ def evaluate(model_dir, data_dir, *, samples: int = 5, steps: int | None = None,
                             np.stack([np.stack([t[r][1] for t in takes]) for r in range(n_takes)]))
     gt = MethodMotion(gt_takes.body[0], gt_takes.face[0])
     bank = SegmentBank(corpus, CHUNK)
-    runs: dict[str, list[MethodMotion]] = {"Random": [], "KNN": [], "VQ-only": [], "Ours": []}
+    sampling = {} if steps is None else {"steps": steps}
+    runs: dict[str, list[MethodMotion]] = defaultdict(list)
     total = repeats * len(todo)
     for r in range(repeats):
         rng = np.random.default_rng(seed + r)
-        ours_b, ours_f, vq_b, rnd, knn = [], [], [], [], []
+        parts: dict[str, dict[str, list[np.ndarray]]] = defaultdict(lambda: defaultdict(list))  # row -> part -> chunks
         for i, a in enumerate(audio):
-            motion = pipe(a, samples=samples, seed=seed + 1000 * r + i, **({} if steps is None else {"steps": steps}))
-            ours_b.append(motion.body)
-            ours_f.append(motion.face)
-            vq_b.append(upsample_guide_poses(motion.guide_poses, CHUNK, pipe.stride))
-            rnd.append(bank.random(samples, rng))
-            knn.append(bank.nearest(a, samples))
+            chunk_seed = seed + 1000 * r + i  # the same for every model: "w/o A" gets the guide poses of "Ours"
+            motion = pipe(a, samples=samples, seed=chunk_seed, **sampling)
+            parts["Ours"]["body"].append(motion.body)
+            parts["Ours"]["face"].append(motion.face)
+            parts["VQ-only"]["body"].append(upsample_guide_poses(motion.guide_poses, CHUNK, pipe.stride))
+            for name, (ablation, kind) in ablated.items():
+                m = ablation(a, samples=samples, seed=chunk_seed, parts=(kind,), **sampling)
+                parts[name][kind].append(getattr(m, kind))
+            for name, (b, f) in (("Random", bank.random(samples, rng)), ("KNN", bank.nearest(a, samples))):
+                parts[name]["body"].append(b)
+                parts[name]["face"].append(f)
             if progress:
                 progress(r * len(todo) + i + 1, total)
-        runs["Ours"].append(MethodMotion(np.stack(ours_b, 1), np.stack(ours_f, 1)))
-        runs["VQ-only"].append(MethodMotion(np.stack(vq_b, 1), None))
-        runs["Random"].append(MethodMotion(np.stack([b for b, _ in rnd], 1), np.stack([f for _, f in rnd], 1)))
-        runs["KNN"].append(MethodMotion(np.stack([b for b, _ in knn], 1), np.stack([f for _, f in knn], 1)))
+        for name in ROWS:
+            if name in parts:
+                runs[name].append(MethodMotion(*(np.stack(parts[name][k], 1) if k in parts[name] else None
+                                                 for k in ("body", "face"))))
 
     def summary(rows: list[dict[str, float]]) -> dict[str, dict[str, float]]:
         return {k: {"mean": float(np.mean([r[k] for r in rows])), "std": float(np.std([r[k] for r in rows]))}
                 for k in rows[0]}
 
     result: dict = {"chunks": len(todo), "samples": samples, "repeats": repeats, "ground_truth_takes": n_takes,
-                    "table1": {"body": {}, "face": {}}, "table2": {}, "behaviour": {}}
+                    "ablations_missing": missing, "table1": {"body": {}, "face": {}}, "table2": {}, "behaviour": {}}
     if n_takes > 1:  # the floor of FD and the ceiling of Div_sample
         for part in ("body", "face"):
             other = getattr(gt_takes, part)[1:]
@@ -116,11 +163,11 @@ def evaluate(model_dir, data_dir, *, samples: int = 5, steps: int | None = None,
                                                         for m in method_runs])
         if method_runs[0].face is not None:
             result["table2"][name] = summary([_lip_table(gt.face, m.face) for m in method_runs])
-        result["behaviour"][name] = summary([_behaviour(audio, m) for m in method_runs])
-    result["behaviour"]["GT"] = summary([_behaviour(audio, MethodMotion(gt.body[None], gt.face[None]))])
-    # the paper's Figure 7: distance of each pose to the mean pose, over the first chunk
+        result["behaviour"][name] = summary([_behaviour(audio, m, gt) for m in method_runs])
+    result["behaviour"]["GT"] = summary([_behaviour(audio, MethodMotion(gt.body[None], gt.face[None]), gt)])
+    # the paper's Figure 7: distance of each pose to the mean pose over the first chunk, GT vs ours vs diffusion-only
     mean_pose = gt.body.reshape(-1, gt.body.shape[-1]).mean(0)
     distance = lambda body: np.linalg.norm(body - mean_pose, axis=-1).tolist()  # noqa: E731
     result["figure7"] = {"audio": audio[0][::160, 0].tolist(), "GT": distance(gt.body[0]),
-                         "Ours": distance(runs["Ours"][0].body[0, 0]), "VQ-only": distance(runs["VQ-only"][0].body[0, 0])}
+                         **{name: distance(runs[name][0].body[0, 0]) for name in FIGURE7 if name in runs}}
     return result

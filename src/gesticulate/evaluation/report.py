@@ -49,7 +49,7 @@ def plot(result: dict, out: Path) -> list[str]:
     t_audio = np.arange(len(f7["audio"])) * 160 / 48_000
     wave.plot(t_audio, f7["audio"], color="goldenrod", lw=0.5)
     wave.set_ylabel("self audio")
-    for key in ("GT", "Ours", "VQ-only"):
+    for key in (k for k in f7 if k != "audio"):
         dist.plot(np.arange(len(f7[key])) / 30, f7[key], label=key)
     dist.set_xlabel("seconds")
     dist.set_ylabel("distance to mean pose")
@@ -70,7 +70,9 @@ def write_report(result: dict, out: str | Path, command: str) -> Path:
         f"{result['chunks']} test chunks of 20 s, {result['samples']} samples each, {result['repeats']} repeat(s) "
         "(mean ± standard deviation over repeats). Raw rig space: 315-d pose vectors, 52 ARKit coefficients.",
         "'GT (other takes)': the ground truth's other takes of the same audio against take 0: the floor of FD and "
-        "the ceiling of Div_sample.", "",
+        "the ceiling of Div_sample.",
+        *([f"Not trained, so not in the tables: {', '.join(result['ablations_missing'])} "
+           "(`gesticulate train body|face --ablation ...`)."] if result.get("ablations_missing") else []), "",
         "## Table 1: body", "", *_table(result["table1"]["body"], TABLE1), "",
         "## Table 1: face", "", *_table(result["table1"]["face"], TABLE1), "",
         "## Table 2: lips (errors in mm^2)", "", *_table(result["table2"], TABLE2), "",

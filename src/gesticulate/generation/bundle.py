@@ -12,6 +12,7 @@ for a missing model, the command that trains it.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -29,7 +30,19 @@ PARTS = {
     "guide": ("GuideTransformer", "gesticulate train guide --data CORPUS --out {dir}"),
     "body": ("BodyDiffusion", "gesticulate train body --data CORPUS --out {dir}"),
 }
+# the ablations of the paper's Tables 1 and 2 a bundle may hold beside its full models, as (model, ablation)
+ABLATION_MODELS = (("body", "uncond"), ("body", "w/o P"), ("body", "w/o A"), ("face", "w/o L"))
 STATS_HINT = "`gesticulate train ... --out {dir}` writes it; or copy the training corpus' data_stats.npz there"
+
+
+def ablation_slug(ablation: str) -> str:
+    """"w/o P" -> "wo-P", "uncond" -> "uncond": a directory-name form of an ablation."""
+    return re.sub(r"[^A-Za-z0-9]+", "-", ablation.replace("w/o", "wo")).strip("-")
+
+
+def model_dir(bundle: str | Path, kind: str, ablation: str = "full") -> Path:
+    """Where a bundle keeps the `kind` model ("body", ...) of an ablation: BUNDLE/body-wo-P."""
+    return Path(bundle) / (kind if ablation == "full" else f"{kind}-{ablation_slug(ablation)}")
 
 
 class BundleError(ValueError):
@@ -118,7 +131,8 @@ def load_bundle(directory: str | Path, device: torch.device | str = "cpu", *, fa
                 body: str = "body") -> Bundle:
     """Load and cross-check every part of a bundle (models in eval mode on `device`).
 
-    face / body: the sub-directories to take those models from, e.g. "body-wo-P" for an ablation.
+    face / body: the sub-directories (or other model directories) to take those models from,
+    e.g. "body-wo-P" for an ablation.
     """
     directory = Path(directory)
     if not directory.is_dir():

@@ -14,7 +14,9 @@ import numpy as np
 import torch
 
 from gesticulate.data.stats import STATS_FILE, Stats
+from gesticulate.generation.bundle import ABLATION_MODELS, model_dir
 from gesticulate.models import BodyDiffusion, FaceDiffusion, GuidePoseVQ, GuideTransformer, LipRegressor, preset, save_model
+from gesticulate.models.config import with_ablation
 from gesticulate.rig.metadata import MANNEQUIN, RigMetadata
 
 
@@ -43,10 +45,11 @@ def preset_configs(name: str, body_dim: int, face_dim: int, num_lip_keypoints: i
 
 def write_random_bundle(directory: str | Path, *, body_dim: int = MANNEQUIN.body_dim, face_dim: int = MANNEQUIN.face_dim,
                         rig: RigMetadata | None = MANNEQUIN, seed: int = 0, size: str = "tiny", dim: int = 32,
-                        depth: int = 1) -> Path:
+                        depth: int = 1, ablations: bool = False) -> Path:
     """Write DIR/{lip,face,body,vq,guide}/, data_stats.npz and (unless rig is None) rig.json.
 
-    size "tiny": tiny_configs(dim, depth); or a preset name ("small", "paper") at its full size.
+    size "tiny": tiny_configs(dim, depth); or a preset name ("small", "paper") at its full size;
+    ablations: also DIR/body-uncond, body-wo-P, body-wo-A and face-wo-L.
     """
     directory = Path(directory)
     torch.manual_seed(seed)
@@ -57,6 +60,10 @@ def write_random_bundle(directory: str | Path, *, body_dim: int = MANNEQUIN.body
     lip = LipRegressor(cfg["lip"])
     models = {"lip": lip, "face": FaceDiffusion(cfg["face"], lip), "body": BodyDiffusion(cfg["body"]),
               "vq": GuidePoseVQ(cfg["vq"]), "guide": GuideTransformer(cfg["guide"])}
+    if ablations:
+        for kind, ablation in ABLATION_MODELS:
+            config = with_ablation(cfg[kind], ablation)
+            models[model_dir("", kind, ablation).name] = FaceDiffusion(config) if kind == "face" else BodyDiffusion(config)
     with torch.no_grad():
         for model in models.values():
             for p in model.parameters():

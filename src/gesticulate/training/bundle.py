@@ -15,7 +15,6 @@ later run on different data is refused instead of silently mixing normalisations
 from __future__ import annotations
 
 import json
-import re
 import shutil
 from pathlib import Path
 
@@ -24,6 +23,7 @@ import torch
 
 from gesticulate.data.corpus import Corpus
 from gesticulate.data.stats import STATS_FILE
+from gesticulate.generation.bundle import ablation_slug, model_dir  # noqa: F401 - re-exported
 from gesticulate.io import atomic_write, atomic_write_text
 from gesticulate.rig.metadata import RIG_FILE, RigMetadata
 
@@ -34,15 +34,6 @@ RUN_DIR = "run"
 
 class TrainingError(RuntimeError):
     """Training cannot start (or go on); the message says why and what to run instead."""
-
-
-def ablation_slug(ablation: str) -> str:
-    """"w/o P" -> "wo-P", "uncond" -> "uncond": a directory-name form of an ablation."""
-    return re.sub(r"[^A-Za-z0-9]+", "-", ablation.replace("w/o", "wo")).strip("-")
-
-
-def model_dir(out_dir: str | Path, kind: str, ablation: str = "full") -> Path:
-    return Path(out_dir) / (kind if ablation == "full" else f"{kind}-{ablation_slug(ablation)}")
 
 
 def finished_steps(directory: Path) -> int | None:
