@@ -52,7 +52,8 @@ def test_evaluate_writes_the_report(tmp_path: Path) -> None:
     data = json.loads((out / "results.json").read_text())
     body, face = data["table1"]["body"], data["table1"]["face"]
     assert data["chunks"] == 2 and body["Ours"]["FD_g"]["mean"] >= 0
-    assert list(body) == ["GT (other takes)", "Random", "KNN", "VQ-only", "Diffusion-only (w/o P)", "Ours w/o A", "Ours"]
+    assert list(body) == ["GT (other takes)", "Random", "KNN", "VQ-only", "Diffusion-only (w/o P)", "Ours w/o A", "Ours",
+                          "Ours (GT guide poses)"]
     assert list(face) == ["GT (other takes)", "Random", "KNN", "Ours w/o L", "Ours"]  # body ablations make no face
     assert list(data["table2"]) == ["Random", "KNN", "Ours w/o L", "Ours"]
     assert set(data["behaviour"]["Ours w/o L"]) == {"mouth~loudness"}

@@ -42,6 +42,12 @@ def bundle(tmp_path_factory) -> Path:
 
 
 @pytest.fixture(scope="module")
+def ablated(tmp_path_factory) -> Path:
+    """A tiny bundle that also holds every ablation model."""
+    return write_random_bundle(tmp_path_factory.mktemp("bundle") / "ablated", ablations=True)
+
+
+@pytest.fixture(scope="module")
 def pipe(bundle: Path) -> Pipeline:
     return Pipeline.from_pretrained(bundle)
 
@@ -288,10 +294,26 @@ def test_an_ablation_body_without_guide_poses(bundle: Path, tmp_path: Path) -> N
         Pipeline.from_pretrained(ablated)
 
 
-def test_every_ablation_of_a_bundle_generates(tmp_path: Path) -> None:
-    bundle = write_random_bundle(tmp_path / "b", ablations=True)
+def test_given_guide_poses_drive_the_body(pipe: Pipeline, ablated: Path) -> None:
+    rng = np.random.default_rng(4)
+    audio = (0.1 * rng.standard_normal((25 * 48_000, 2))).astype(np.float32)  # 750 frames: two windows
+    keys = rng.standard_normal((25, 315)).astype(np.float32)
+    motion = pipe(audio, samples=2, steps=STEPS, seed=1, parts=("body",), guide_poses=keys)
+    np.testing.assert_allclose(motion.guide_poses, np.broadcast_to(keys, (2, 25, 315)), atol=1e-5)
+    assert motion.settings["guide_poses_given"] and "guide" not in motion.timings
+    other = pipe(audio, samples=2, steps=STEPS, seed=1, parts=("body",), guide_poses=keys[::-1].copy())
+    assert np.abs(motion.body - other.body).mean() > 1e-3  # the body follows them
+    for bad, message in [(keys[:24], r"must be \(25, 315\) or \(S, 25, 315\)"), (keys[None].repeat(3, 0), "3 sets for 2"),
+                         (np.full_like(keys, np.nan), "NaN")]:
+        with pytest.raises(ValueError, match=message):
+            pipe(audio, samples=2, steps=1, guide_poses=bad)
+    with pytest.raises(ValueError, match="takes no guide poses"):
+        Pipeline.from_pretrained(ablated, body="body-wo-P")(audio[:48_000], steps=1, guide_poses=keys[:1])
+
+
+def test_every_ablation_of_a_bundle_generates(ablated: Path) -> None:
     for kind, ablation in ABLATION_MODELS:
-        pipe = Pipeline.from_pretrained(bundle, **{kind: model_dir("", kind, ablation).name})
+        pipe = Pipeline.from_pretrained(ablated, **{kind: model_dir("", kind, ablation).name})
         motion = pipe(np.zeros(48_000, np.float32), steps=2)
         assert motion.body.shape == (1, 30, 315) and motion.face.shape == (1, 30, 52)
         assert (motion.guide_poses is None) == (ablation in ("uncond", "w/o P")), ablation

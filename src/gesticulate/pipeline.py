@@ -130,13 +130,15 @@ class Pipeline:
                  guidance_body: float = GUIDANCE_BODY, guidance_guide: float = 1.0, top_p: float = TOP_P,
                  temperature: float = 1.0, steps: int = STEPS, sampler: str = SAMPLER, seed: int = 0,
                  partner: AudioInput | None = None, parts: tuple[str, ...] = PARTS,
-                 progress: ProgressFn | None = None) -> Motion:
+                 guide_poses: np.ndarray | None = None, progress: ProgressFn | None = None) -> Motion:
         """Motion (S = `samples` takes) for `audio`: a file, or an (N, 2) / (N,) array at 48 kHz.
 
         guidance_*: classifier-free guidance scales (1 = conditional model alone; guide: on the
         token logits, off by default as in the paper); top_p / temperature: nucleus sampling of
         the guide poses, the main diversity knob; steps / sampler: the diffusion solver;
-        parts: generate only "body" or only "face" (the other stays the training mean, a neutral rest).
+        parts: generate only "body" or only "face" (the other stays the training mean, a neutral rest);
+        guide_poses: (K, body_dim) or (S, K, body_dim) raw poses at frames 0, 30, 60, ... to drive the
+        body with instead of sampled ones (keyframes; K = ceil(frames / 30)).
         """
         opts = SamplingSettings(samples, guidance_face, guidance_body, guidance_guide, top_p, temperature, steps,
                                 sampler, seed, tuple(parts))
@@ -147,7 +149,7 @@ class Pipeline:
             wave = conversation(audio, partner)
         frames = len(wave) // SAMPLES_PER_FRAME  # whole frames: conversation() pads the last one
         windows = plan_windows(frames, self.window, self.overlap, self.fade, self.stride)
-        clip = self._new_clip(samples, frames, "body" in opts.parts)
+        clip = self._new_clip(samples, frames, "body" in opts.parts, guide_poses)
         gen = torch.Generator(device=self.device).manual_seed(seed)
         stages = len(opts.parts) + (clip.track is not None)
         for i, win in enumerate(windows):
@@ -162,19 +164,38 @@ class Pipeline:
         timings["total"] = time.perf_counter() - t_start
         settings = {**asdict(opts), "parts": list(opts.parts), "window": self.window, "overlap": self.overlap, "fade": self.fade,
                     "windows": len(windows), "frames": frames, "bundle": str(self.bundle.directory),
+                    "guide_poses_given": guide_poses is not None,
                     "audio": _describe(audio), "partner": _describe(partner)}
         return Motion(face=clip.face, body=clip.body, fps=self.fps, rig=self.rig, settings=settings,
                       guide_poses=clip.guide, timings=dict(timings))
 
-    def _new_clip(self, samples: int, frames: int, body: bool) -> _Clip:
+    def _new_clip(self, samples: int, frames: int, body: bool, given: np.ndarray | None) -> _Clip:
         b = self.bundle
         track = guide = None
-        if b.guide is not None and body:
-            keyframes = num_guide_poses(frames, self.stride)
+        keyframes = num_guide_poses(frames, self.stride)
+        if given is not None:
+            guide = self._given_guide_poses(given, samples, keyframes)
+        elif b.guide is not None and body:
             track = GuideTrack(samples, keyframes, b.guide.config.num_quantizers, self.device)
             guide = np.zeros((samples, keyframes, b.body_dim), np.float32)
         return _Clip(np.zeros((samples, frames, b.body_dim), np.float32),
                      np.zeros((samples, frames, b.face_dim), np.float32), guide, track)
+
+    def _given_guide_poses(self, given: np.ndarray, samples: int, keyframes: int) -> np.ndarray:
+        """(S, K, body_dim) normalised copies of the caller's raw guide poses, after checking them."""
+        if not self.bundle.body.config.use_guide_poses:
+            raise ValueError(f"the body model of {self.bundle.directory} takes no guide poses")
+        given = np.asarray(given, np.float32)
+        want = f"({keyframes}, {self.bundle.body_dim}) or (S, {keyframes}, {self.bundle.body_dim})"
+        if given.ndim not in (2, 3) or given.shape[-2:] != (keyframes, self.bundle.body_dim):
+            raise ValueError(f"guide_poses must be {want} for this clip (one pose every {self.stride} frames), "
+                             f"got {given.shape}")
+        if given.ndim == 3 and len(given) not in (1, samples):
+            raise ValueError(f"guide_poses holds {len(given)} sets for {samples} samples")
+        if not np.isfinite(given).all():
+            raise ValueError("guide_poses holds NaN or infinite values")
+        st = self.bundle.stats
+        return np.ascontiguousarray(np.broadcast_to((given - st.pose_mean) / st.pose_std, (samples, keyframes, given.shape[-1])))
 
     def _window(self, clip: _Clip, inputs: WindowInputs, win: Window, opts: SamplingSettings, gen: torch.Generator,
                 clock: "_Clock", report: Callable[[int], None]) -> None:
@@ -192,6 +213,10 @@ class Pipeline:
                 clip.guide[:, first : first + guide_poses.shape[1]] = guide_poses.cpu().numpy()
             done += 1
             report(done)
+        elif clip.guide is not None:  # the caller's guide poses
+            first = win.start // self.stride
+            guide_poses = torch.from_numpy(clip.guide[:, first : first + num_guide_poses(win.frames, self.stride)])
+            guide_poses = guide_poses.to(self.device)
         if "body" in opts.parts:
             with clock("body"):
                 body = b.body.sample(self._input(inputs, "body"), win.frames, guide_poses,

@@ -1,12 +1,16 @@
 """`gesticulate evaluate`: the paper's Table 1 and Table 2 on the test chunks of a corpus, as JSON.
 
-Beside the full model: Random and KNN (evaluation/baselines.py), VQ-only (the guide poses the
-model samples, decoded by the VQ-VAE and linearly upsampled to 30 fps: the coarse stage alone)
-and the ablation models the bundle holds (generation.bundle.ABLATION_MODELS): body "uncond",
-"w/o P" (= the diffusion-only, LDA-like baseline), "w/o A", and face "w/o L", each swapped into
-the full pipeline and run with the same seeds. The ground truth gives each metric's floor and
-ceiling: FD between independent ground-truth takes of the same audio (the best FD any model can
-reach) and the takes' own Div_sample.
+Beside the full model:
+- Random and KNN (evaluation/baselines.py);
+- VQ-only: the guide poses the model samples, decoded by the VQ-VAE and linearly upsampled to
+  30 fps (the coarse stage alone);
+- the ablation models the bundle holds (generation.bundle.ABLATION_MODELS): body "uncond", "w/o P"
+  (= the diffusion-only, LDA-like baseline), "w/o A", and face "w/o L", each swapped into the full
+  pipeline and run with the same seeds;
+- "Ours (GT guide poses)": the body driven by the ground truth's own 1 fps poses, a perfect guide
+  transformer.
+The ground truth gives each metric's floor and ceiling: FD between independent ground-truth takes
+of the same audio (the best FD any model can reach) and the takes' own Div_sample.
 """
 
 from __future__ import annotations
@@ -38,7 +42,10 @@ CHUNK = 600  # 20 s, as in the paper
 DIFFUSION_ONLY = "Diffusion-only (w/o P)"  # audio-conditioned body diffusion without guide poses, LDA-like
 ABLATION_ROWS = {("body", "uncond"): "Ours Uncond", ("body", "w/o P"): DIFFUSION_ONLY, ("body", "w/o A"): "Ours w/o A",
                  ("face", "w/o L"): "Ours w/o L"}
-ROWS = ("Random", "KNN", "VQ-only", DIFFUSION_ONLY, "Ours Uncond", "Ours w/o A", "Ours w/o L", "Ours")  # the paper's order
+# a diagnostic beyond the paper: the body model driven by the ground truth's own poses at 1 fps, i.e. a
+# perfect guide transformer; its gap to "Ours" is what the sampled guide poses cost
+ORACLE = "Ours (GT guide poses)"
+ROWS = ("Random", "KNN", "VQ-only", DIFFUSION_ONLY, "Ours Uncond", "Ours w/o A", "Ours w/o L", "Ours", ORACLE)
 FIGURE7 = ("Ours", DIFFUSION_ONLY, "VQ-only")
 
 
@@ -133,6 +140,9 @@ def evaluate(model_dir, data_dir, *, samples: int = 5, steps: int | None = None,
             parts["Ours"]["body"].append(motion.body)
             parts["Ours"]["face"].append(motion.face)
             parts["VQ-only"]["body"].append(upsample_guide_poses(motion.guide_poses, CHUNK, pipe.stride))
+            oracle = pipe(a, samples=samples, seed=chunk_seed, parts=("body",), guide_poses=gt.body[i, ::pipe.stride],
+                          **sampling)
+            parts[ORACLE]["body"].append(oracle.body)
             for name, (ablation, kind) in ablated.items():
                 m = ablation(a, samples=samples, seed=chunk_seed, parts=(kind,), **sampling)
                 parts[name][kind].append(getattr(m, kind))

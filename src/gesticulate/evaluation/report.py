@@ -70,7 +70,8 @@ def write_report(result: dict, out: str | Path, command: str) -> Path:
         f"{result['chunks']} test chunks of 20 s, {result['samples']} samples each, {result['repeats']} repeat(s) "
         "(mean ± standard deviation over repeats). Raw rig space: 315-d pose vectors, 52 ARKit coefficients.",
         "'GT (other takes)': the ground truth's other takes of the same audio against take 0: the floor of FD and "
-        "the ceiling of Div_sample.",
+        "the ceiling of Div_sample. 'Ours (GT guide poses)': the body model driven by the ground truth's own "
+        "poses at 1 fps (a perfect guide transformer; not a method, a diagnostic of the guide stage).",
         *([f"Not trained, so not in the tables: {', '.join(result['ablations_missing'])} "
            "(`gesticulate train body|face --ablation ...`)."] if result.get("ablations_missing") else []), "",
         "## Table 1: body", "", *_table(result["table1"]["body"], TABLE1), "",
