@@ -35,11 +35,11 @@ def plot(result: dict, out: Path) -> list[str]:
     names = []
     for part in ("body", "face"):
         rows = {k: v for k, v in result["table1"][part].items()}
-        fig, ax = plt.subplots(1, 2, figsize=(9, 3.2))
+        fig, ax = plt.subplots(1, 2, figsize=(10, 0.8 + 0.35 * len(rows)), sharey=True)
         for axis, key in zip(ax, ("FD_g", "Div_sample")):
-            axis.bar(list(rows), [r[key]["mean"] for r in rows.values()], yerr=[r[key]["std"] for r in rows.values()])
+            axis.barh(list(rows), [r[key]["mean"] for r in rows.values()], xerr=[r[key]["std"] for r in rows.values()])
             axis.set_title(f"{part}: {key}")
-            axis.tick_params(axis="x", rotation=30)
+        ax[0].invert_yaxis()  # the tables' order, top to bottom
         fig.tight_layout()
         fig.savefig(out / f"fd_vs_diversity_{part}.png", dpi=110)
         plt.close(fig)
