@@ -105,6 +105,32 @@ def _ablation_pipelines(model_dir: Path, ablations_dir: Path) -> tuple[dict[str,
     return found, missing
 
 
+def _one_repeat(pipe: "Pipeline", ablated: dict[str, tuple["Pipeline", str]], bank: SegmentBank,
+                audio: list[np.ndarray], gt: MethodMotion, samples: int, bank_seed: int, seed: int, sampling: dict,
+                report: Callable[[int], None] | None) -> dict[str, MethodMotion]:
+    """Every method's motion for every chunk, in the order of ROWS."""
+    rng = np.random.default_rng(bank_seed)
+    parts: dict[str, dict[str, list[np.ndarray]]] = defaultdict(lambda: defaultdict(list))  # row -> part -> chunks
+    for i, a in enumerate(audio):
+        chunk_seed = seed + i  # the same for every model: "w/o A" gets the guide poses of "Ours"
+        motion = pipe(a, samples=samples, seed=chunk_seed, **sampling)
+        parts["Ours"]["body"].append(motion.body)
+        parts["Ours"]["face"].append(motion.face)
+        parts["VQ-only"]["body"].append(upsample_guide_poses(motion.guide_poses, CHUNK, pipe.stride))
+        oracle = pipe(a, samples=samples, seed=chunk_seed, parts=("body",), guide_poses=gt.body[i, ::pipe.stride],
+                      **sampling)
+        parts[ORACLE]["body"].append(oracle.body)
+        for name, (ablation, kind) in ablated.items():
+            parts[name][kind].append(getattr(ablation(a, samples=samples, seed=chunk_seed, parts=(kind,), **sampling), kind))
+        for name, (b, f) in (("Random", bank.random(samples, rng)), ("KNN", bank.nearest(a, samples))):
+            parts[name]["body"].append(b)
+            parts[name]["face"].append(f)
+        if report:
+            report(i + 1)
+    return {name: MethodMotion(*(np.stack(parts[name][k], 1) if k in parts[name] else None for k in ("body", "face")))
+            for name in ROWS if name in parts}
+
+
 def evaluate(model_dir, data_dir, *, samples: int = 5, steps: int | None = None, chunks: int | None = None,
              repeats: int = 1, seed: int = 0, ablations_dir=None,
              progress: Callable[[int, int], None] | None = None) -> dict:
@@ -130,31 +156,11 @@ def evaluate(model_dir, data_dir, *, samples: int = 5, steps: int | None = None,
     bank = SegmentBank(corpus, CHUNK)
     sampling = {} if steps is None else {"steps": steps}
     runs: dict[str, list[MethodMotion]] = defaultdict(list)
-    total = repeats * len(todo)
     for r in range(repeats):
-        rng = np.random.default_rng(seed + r)
-        parts: dict[str, dict[str, list[np.ndarray]]] = defaultdict(lambda: defaultdict(list))  # row -> part -> chunks
-        for i, a in enumerate(audio):
-            chunk_seed = seed + 1000 * r + i  # the same for every model: "w/o A" gets the guide poses of "Ours"
-            motion = pipe(a, samples=samples, seed=chunk_seed, **sampling)
-            parts["Ours"]["body"].append(motion.body)
-            parts["Ours"]["face"].append(motion.face)
-            parts["VQ-only"]["body"].append(upsample_guide_poses(motion.guide_poses, CHUNK, pipe.stride))
-            oracle = pipe(a, samples=samples, seed=chunk_seed, parts=("body",), guide_poses=gt.body[i, ::pipe.stride],
-                          **sampling)
-            parts[ORACLE]["body"].append(oracle.body)
-            for name, (ablation, kind) in ablated.items():
-                m = ablation(a, samples=samples, seed=chunk_seed, parts=(kind,), **sampling)
-                parts[name][kind].append(getattr(m, kind))
-            for name, (b, f) in (("Random", bank.random(samples, rng)), ("KNN", bank.nearest(a, samples))):
-                parts[name]["body"].append(b)
-                parts[name]["face"].append(f)
-            if progress:
-                progress(r * len(todo) + i + 1, total)
-        for name in ROWS:
-            if name in parts:
-                runs[name].append(MethodMotion(*(np.stack(parts[name][k], 1) if k in parts[name] else None
-                                                 for k in ("body", "face"))))
+        report = None if progress is None else lambda i, r=r: progress(r * len(audio) + i, repeats * len(audio))
+        for name, motion in _one_repeat(pipe, ablated, bank, audio, gt, samples, seed + r, seed + 1000 * r, sampling,
+                                        report).items():
+            runs[name].append(motion)
 
     def summary(rows: list[dict[str, float]]) -> dict[str, dict[str, float]]:
         return {k: {"mean": float(np.mean([r[k] for r in rows])), "std": float(np.std([r[k] for r in rows]))}
