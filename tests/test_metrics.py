@@ -1,5 +1,7 @@
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 import pytest
 
@@ -21,6 +23,17 @@ def test_fd_matches_closed_form_for_gaussians() -> None:
     a = rng.standard_normal((1, 1, 200_000, d))
     b = mu + s * rng.standard_normal((1, 1, 200_000, d))
     assert metrics.fd_g(a, b) == pytest.approx(np.sum(mu**2) + d * (1 - s) ** 2, rel=0.02)
+
+
+def test_fd_with_a_dim_that_never_moves_is_exact_and_quiet() -> None:
+    # like the rig's fixed translation axis: singular covariances, yet the closed form holds
+    d, mu = 3, np.array([1.0, -0.5, 0.0])
+    a = rng.standard_normal((1, 1, 100_000, d))
+    b = mu + rng.standard_normal((1, 1, 100_000, d))
+    a[..., 2] = b[..., 2] = 0.0
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert metrics.fd_g(a, b) == pytest.approx(np.sum(mu**2), rel=0.02)
 
 
 def test_fd_k_sees_speed_not_position() -> None:

@@ -6,6 +6,8 @@ D dims, in de-normalised space. Ground truth is (N, T, D) or (S', N, T, D) for s
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 from scipy import linalg
 
@@ -38,8 +40,12 @@ def frechet_distance(a: np.ndarray, b: np.ndarray) -> float:
     """Frechet distance between Gaussians fitted to two sets of rows (n, D)."""
     mu1, mu2 = a.mean(0), b.mean(0)
     s1, s2 = np.atleast_2d(np.cov(a, rowvar=False)), np.atleast_2d(np.cov(b, rowvar=False))
-    covmean = linalg.sqrtm(s1 @ s2)
-    if not np.isfinite(covmean).all():
+    with warnings.catch_warnings():
+        # dims that never move (a fixed translation axis) make the covariances singular and scipy
+        # warns; its root is still exact to ~1e-15 then, so the root itself is checked instead
+        warnings.simplefilter("ignore", linalg.LinAlgWarning)
+        covmean = linalg.sqrtm(s1 @ s2)
+    if not _is_square_root(covmean, s1 @ s2):
         eps = np.eye(len(s1)) * 1e-6
         covmean = linalg.sqrtm((s1 + eps) @ (s2 + eps))
     if np.iscomplexobj(covmean):
@@ -47,6 +53,10 @@ def frechet_distance(a: np.ndarray, b: np.ndarray) -> float:
             raise ValueError(f"imaginary component {np.abs(covmean.imag).max():.3g} in the Frechet distance")
         covmean = covmean.real
     return float(np.sum((mu1 - mu2) ** 2) + np.trace(s1) + np.trace(s2) - 2 * np.trace(covmean))
+
+
+def _is_square_root(root: np.ndarray, m: np.ndarray, rtol: float = 1e-6) -> bool:
+    return bool(np.isfinite(root).all() and np.linalg.norm(root @ root - m) <= rtol * max(np.linalg.norm(m), 1e-300))
 
 
 def fd_g(gt: np.ndarray, pred: np.ndarray) -> float:
