@@ -162,8 +162,8 @@ class Pipeline:
             if clip.guide is not None:
                 _denormalise(clip.guide, st.pose_mean, st.pose_std)
         timings["total"] = time.perf_counter() - t_start
-        settings = {**asdict(opts), "parts": list(opts.parts), "window": self.window, "overlap": self.overlap, "fade": self.fade,
-                    "windows": len(windows), "frames": frames, "bundle": str(self.bundle.directory),
+        settings = {**asdict(opts), "parts": list(opts.parts), "window": self.window, "overlap": self.overlap,
+                    "fade": self.fade, "windows": len(windows), "frames": frames, "bundle": str(self.bundle.directory),
                     "guide_poses_given": guide_poses is not None,
                     "audio": _describe(audio), "partner": _describe(partner)}
         return Motion(face=clip.face, body=clip.body, fps=self.fps, rig=self.rig, settings=settings,
@@ -195,7 +195,8 @@ class Pipeline:
         if not np.isfinite(given).all():
             raise ValueError("guide_poses holds NaN or infinite values")
         st = self.bundle.stats
-        return np.ascontiguousarray(np.broadcast_to((given - st.pose_mean) / st.pose_std, (samples, keyframes, given.shape[-1])))
+        normalised = (given - st.pose_mean) / st.pose_std
+        return np.ascontiguousarray(np.broadcast_to(normalised, (samples, keyframes, normalised.shape[-1])))
 
     def _window(self, clip: _Clip, inputs: WindowInputs, win: Window, opts: SamplingSettings, gen: torch.Generator,
                 clock: "_Clock", report: Callable[[int], None]) -> None:
@@ -220,7 +221,8 @@ class Pipeline:
         if "body" in opts.parts:
             with clock("body"):
                 body = b.body.sample(self._input(inputs, "body"), win.frames, guide_poses,
-                                     guidance_scale=opts.guidance_body, **diffusion, **_known(clip.body, win, self.device))
+                                     guidance_scale=opts.guidance_body, **diffusion,
+                                     **_known(clip.body, win, self.device))
                 blend(clip.body, body.float().cpu().numpy(), win)
             done += 1
             report(done)

@@ -99,7 +99,8 @@ def _ablation_pipelines(model_dir: Path, ablations_dir: Path) -> tuple[dict[str,
     for kind, ablation in ABLATION_MODELS:
         sub = bundle_model_dir(ablations_dir, kind, ablation)
         if (sub / CONFIG_FILE).is_file():
-            found[ABLATION_ROWS[kind, ablation]] = (Pipeline.from_pretrained(model_dir, **{kind: str(sub.resolve())}), kind)
+            swapped = Pipeline.from_pretrained(model_dir, **{kind: str(sub.resolve())})
+            found[ABLATION_ROWS[kind, ablation]] = (swapped, kind)
         else:
             missing.append(sub.name)
     return found, missing
@@ -121,7 +122,8 @@ def _one_repeat(pipe: "Pipeline", ablated: dict[str, tuple["Pipeline", str]], ba
                       **sampling)
         parts[ORACLE]["body"].append(oracle.body)
         for name, (ablation, kind) in ablated.items():
-            parts[name][kind].append(getattr(ablation(a, samples=samples, seed=chunk_seed, parts=(kind,), **sampling), kind))
+            m = ablation(a, samples=samples, seed=chunk_seed, parts=(kind,), **sampling)
+            parts[name][kind].append(getattr(m, kind))
         for name, (b, f) in (("Random", bank.random(samples, rng)), ("KNN", bank.nearest(a, samples))):
             parts[name]["body"].append(b)
             parts[name]["face"].append(f)
