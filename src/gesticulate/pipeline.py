@@ -203,8 +203,9 @@ class Pipeline:
         """Guide poses, then body, then face for one window, joined into the clip's buffers."""
         b, done = self.bundle, 0
         diffusion = dict(sampler=opts.sampler, steps=opts.steps, generator=gen, batch_size=opts.samples)
-        with clock("features"):
-            for spec in {s for s in self.specs.values() if s is not None}:
+        used = {"guide": clip.track is not None, "body": "body" in opts.parts, "face": "face" in opts.parts}
+        with clock("features"):  # the inputs of the models this call runs
+            for spec in {s for model, s in self.specs.items() if s is not None and used[model]}:
                 inputs(spec)
         guide_poses = None
         if clip.track is not None:

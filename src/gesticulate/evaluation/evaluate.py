@@ -72,19 +72,19 @@ def _lip_table(gt_face: np.ndarray, face: np.ndarray) -> dict[str, float]:
     return lip_errors(np.broadcast_to(face_rig.lip_keypoints(gt_face), pred.shape), pred, **idx)
 
 
-def _behaviour(audio: list[np.ndarray], m: MethodMotion, gt: MethodMotion) -> dict[str, float]:
+def _behaviour(audio: list[np.ndarray], onsets: list[np.ndarray], m: MethodMotion) -> dict[str, float]:
     """Listener/speaker motion ratio, beat consistency and mouth/loudness correlation, samples pooled.
 
-    A part the method does not make is filled in from the ground truth; its figures are left out.
+    onsets: the self's audio onsets of each chunk (audio_onsets); a part the method lacks has no figures.
     """
-    body = m.body if m.body is not None else np.broadcast_to(gt.body, (len(m.face), *gt.body.shape))
-    face = m.face if m.face is not None else np.broadcast_to(gt.face, (len(m.body), *gt.face.shape))
-    clips = [(i, n) for i in range(len(body)) for n in range(len(audio))]
-    figures = motion_figures((audio[n], face[i, n], body[i, n], None) for i, n in clips)
+    s, n_chunks = len(m.body if m.body is not None else m.face), len(audio)
+    clips = [(i, n) for i in range(s) for n in range(n_chunks)]
+    figures = motion_figures((audio[n], None if m.face is None else m.face[i, n],
+                              None if m.body is None else m.body[i, n], None) for i, n in clips)
     row = {}
     if m.body is not None:
         row["listener/speaker"] = figures.listener_speaker_motion_ratio
-        row["beat"] = float(np.nanmean([beat_consistency(motion_beats(joint_speed(body[i, n])), audio_onsets(audio[n]))
+        row["beat"] = float(np.nanmean([beat_consistency(motion_beats(joint_speed(m.body[i, n])), onsets[n])
                                         for i, n in clips]))
     if m.face is not None:
         row["mouth~loudness"] = figures.mouth_loudness_correlation
@@ -168,6 +168,7 @@ def evaluate(model_dir, data_dir, *, samples: int = 5, steps: int | None = None,
         return {k: {"mean": float(np.mean([r[k] for r in rows])), "std": float(np.std([r[k] for r in rows]))}
                 for k in rows[0]}
 
+    onsets = [audio_onsets(a) for a in audio]
     result: dict = {"chunks": len(todo), "samples": samples, "repeats": repeats, "ground_truth_takes": n_takes,
                     "ablations_missing": missing, "table1": {"body": {}, "face": {}}, "table2": {}, "behaviour": {}}
     if n_takes > 1:  # the floor of FD and the ceiling of Div_sample
@@ -181,8 +182,8 @@ def evaluate(model_dir, data_dir, *, samples: int = 5, steps: int | None = None,
                                                         for m in method_runs])
         if method_runs[0].face is not None:
             result["table2"][name] = summary([_lip_table(gt.face, m.face) for m in method_runs])
-        result["behaviour"][name] = summary([_behaviour(audio, m, gt) for m in method_runs])
-    result["behaviour"]["GT"] = summary([_behaviour(audio, MethodMotion(gt.body[None], gt.face[None]), gt)])
+        result["behaviour"][name] = summary([_behaviour(audio, onsets, m) for m in method_runs])
+    result["behaviour"]["GT"] = summary([_behaviour(audio, onsets, MethodMotion(gt.body[None], gt.face[None]))])
     # the paper's Figure 7: distance of each pose to the mean pose over the first chunk, GT vs ours vs diffusion-only
     mean_pose = gt.body.reshape(-1, gt.body.shape[-1]).mean(0)
     distance = lambda body: np.linalg.norm(body - mean_pose, axis=-1).tolist()  # noqa: E731

@@ -59,27 +59,31 @@ def joint_speed(body: np.ndarray) -> np.ndarray:
     return np.concatenate([v[:1], v]) if len(v) else np.zeros(len(body))
 
 
-def motion_figures(clips: Iterable[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | None]]) -> SanityFigures:
+def motion_figures(clips: Iterable[tuple[np.ndarray, np.ndarray | None, np.ndarray | None, np.ndarray | None]]
+                   ) -> SanityFigures:
     """Figures (a) and (b) over clips of (audio (N, 2), face (T, 52), body (T, 315), tracked (T,) or None).
 
-    The same measure serves the ground truth and generated motion of the same audio.
+    The same measure serves the ground truth and generated motion of the same audio. Clips without
+    a face (None) leave out figure (a), clips without a body figure (b); with none, it is NaN.
     """
-    mouth, env = [], []
-    listen_speed, talk_speed = [], []
+    mouth, env = [np.zeros(0)], [np.zeros(0)]
+    listen_speed, talk_speed = [np.zeros(0)], [np.zeros(0)]
     frames = count = 0
     for audio, face, body, tracked in clips:
-        t = len(face)
-        tracked = np.ones(t, bool) if tracked is None else tracked
-        loud = uniform_filter1d(frame_rms(audio[:, 0], t), ENVELOPE_SMOOTHING)
-        mouth.append(mouth_opening(face)[tracked])
-        env.append(loud[tracked])
-        self_talk, partner_talk = speaking(audio[:, 0])[:t], speaking(audio[:, 1])[:t]
-        speed = joint_speed(body)
-        listen_speed.append(speed[partner_talk & ~self_talk])
-        talk_speed.append(speed[self_talk])
+        t = len(face if face is not None else body)
+        if face is not None:
+            tracked = np.ones(t, bool) if tracked is None else tracked
+            loud = uniform_filter1d(frame_rms(audio[:, 0], t), ENVELOPE_SMOOTHING)
+            mouth.append(mouth_opening(face)[tracked])
+            env.append(loud[tracked])
+        if body is not None:
+            self_talk, partner_talk = speaking(audio[:, 0])[:t], speaking(audio[:, 1])[:t]
+            speed = joint_speed(body)
+            listen_speed.append(speed[partner_talk & ~self_talk])
+            talk_speed.append(speed[self_talk])
         frames, count = frames + t, count + 1
     m, e = np.concatenate(mouth), np.concatenate(env)
-    corr = float(np.corrcoef(m, e)[0, 1]) if m.std() > 0 and e.std() > 0 else float("nan")
+    corr = float(np.corrcoef(m, e)[0, 1]) if len(m) and m.std() > 0 and e.std() > 0 else float("nan")
     listen, talk = np.concatenate(listen_speed), np.concatenate(talk_speed)
     ratio = float(listen.mean() / talk.mean()) if len(listen) and len(talk) and talk.mean() > 0 else float("nan")
     return SanityFigures(corr, ratio, count, frames)
