@@ -4,7 +4,8 @@ Library entry points: train_model(kind, data_dir, out_dir, ...) and train_all(da
 the CLI (`gesticulate train ...`) is a thin layer over them.
 """
 
-from gesticulate.training.bundle import TrainingError, ablation_slug, model_dir
+from gesticulate.generation.bundle import ablation_slug, model_dir
+from gesticulate.training.bundle import TrainingError
 from gesticulate.training.recipes import KINDS, RECIPES, Recipe, recipe
 from gesticulate.training.train import ORDER, TrainResult, train_all, train_model
 

@@ -23,7 +23,6 @@ import torch
 
 from gesticulate.data.corpus import Corpus
 from gesticulate.data.stats import STATS_FILE
-from gesticulate.generation.bundle import ablation_slug, model_dir  # noqa: F401 - re-exported
 from gesticulate.io import atomic_write, atomic_write_text
 from gesticulate.rig.metadata import RIG_FILE, RigMetadata
 
@@ -100,7 +99,6 @@ def write_feature_stats(out_dir: str | Path, mean: np.ndarray, std: np.ndarray) 
     """feature_stats.npz (the log-mel stats inside every model), or check the one already there."""
     _write_or_check_arrays(Path(out_dir), FEATURE_STATS_FILE, {"mean": np.asarray(mean, np.float32),
                                                                "std": np.asarray(std, np.float32)})
-
 
 
 def release_bundle(out_dir: str | Path, release_dir: str | Path, dtype: torch.dtype = torch.float16) -> Path:

@@ -27,6 +27,7 @@ from gesticulate.audio.features import LogMelConfig
 from gesticulate.data.corpus import Corpus
 from gesticulate.data.layout import CorpusError
 from gesticulate.data.windows import WindowConfig
+from gesticulate.generation.bundle import model_dir
 from gesticulate.models import (
     ABLATIONS,
     BodyDiffusion,
@@ -48,7 +49,6 @@ from gesticulate.training.bundle import (
     TRAINING_FILE,
     TrainingError,
     finished_steps,
-    model_dir,
     write_bundle_files,
     write_feature_stats,
     write_training_record,
