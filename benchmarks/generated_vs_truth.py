@@ -19,7 +19,7 @@ import numpy as np
 from gesticulate.data.corpus import Corpus
 from gesticulate.evaluation.metrics import div_sample
 from gesticulate.pipeline import Pipeline
-from gesticulate.synth.sanity import motion_figures
+from gesticulate.analysis import motion_figures
 
 
 def main() -> None:

@@ -21,7 +21,8 @@ from gesticulate.audio import AudioError
 from gesticulate.audio.features import log_mel
 from gesticulate.cli_generate import generate
 from gesticulate.generation import BundleError, plan_windows
-from gesticulate.generation.bundle import ABLATION_MODELS, model_dir
+from gesticulate.bundle import model_dir
+from gesticulate.models import PAPER_ABLATIONS
 from gesticulate.generation.features import window_features
 from gesticulate.generation.random_bundle import tiny_configs, write_random_bundle
 from gesticulate.generation.windows import Window, blend, fade_in, known_frames
@@ -285,7 +286,7 @@ def test_missing_or_wrong_bundle_parts(bundle: Path, tmp_path: Path) -> None:
 def test_an_ablation_body_without_guide_poses(bundle: Path, tmp_path: Path) -> None:
     """OUT/body-wo-P (paper's "w/o P"): no guide transformer runs, no guide poses are saved."""
     ablated = shutil.copytree(bundle, tmp_path / "ablated")
-    config = dataclasses.replace(tiny_configs(315, 52)["body"], use_guide_poses=False)
+    config = dataclasses.replace(tiny_configs(315, 52).body, use_guide_poses=False)
     save_model(ablated / "body-wo-P", BodyDiffusion(config))
     shutil.rmtree(ablated / "guide")  # not needed without guide poses
     motion = Pipeline.from_pretrained(ablated, body="body-wo-P")(np.zeros(48_000, np.float32), steps=2)
@@ -312,7 +313,7 @@ def test_given_guide_poses_drive_the_body(pipe: Pipeline, ablated: Path) -> None
 
 
 def test_every_ablation_of_a_bundle_generates(ablated: Path) -> None:
-    for kind, ablation in ABLATION_MODELS:
+    for kind, ablation in PAPER_ABLATIONS:
         pipe = Pipeline.from_pretrained(ablated, **{kind: model_dir("", kind, ablation).name})
         motion = pipe(np.zeros(48_000, np.float32), steps=2)
         assert motion.body.shape == (1, 30, 315) and motion.face.shape == (1, 30, 52)
@@ -392,7 +393,7 @@ def test_cli_render(cli: typer.Typer, bundle: Path, speech: Path, tmp_path: Path
 
 
 def test_a_half_precision_release_generates_the_same_motion(bundle: Path, pipe: Pipeline, tmp_path: Path) -> None:
-    from gesticulate.training.bundle import release_bundle
+    from gesticulate.bundle import release_bundle
 
     release = release_bundle(bundle, tmp_path / "release")
     size = lambda d: sum(p.stat().st_size for p in d.glob("*/model.safetensors"))  # noqa: E731

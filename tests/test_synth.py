@@ -137,7 +137,7 @@ def test_motion_follows_audio(corpus: Path) -> None:
 
 def test_face_behaviour(corpus: Path) -> None:
     from gesticulate.rig.blendshapes import blendshape_index as bi
-    from gesticulate.synth.sanity import mouth_opening, speaking
+    from gesticulate.analysis import mouth_opening, speaking
 
     blinks, minutes, away_talking, away_listening, open_silent = 0, 0.0, [], [], []
     for name in scene_names(corpus):

@@ -17,6 +17,7 @@ from gesticulate.audio.features import LogMelConfig
 from gesticulate.data.corpus import Corpus
 from gesticulate.data.windows import TrainingWindows, WindowConfig
 from gesticulate.models import (
+    KINDS,
     AudioEncoderConfig,
     BodyDiffusion,
     FaceDiffusion,
@@ -31,9 +32,9 @@ from gesticulate.rig import MANNEQUIN
 from gesticulate.training import Recipe, TrainingError, ablation_slug, model_dir, recipe, train_all, train_model
 from gesticulate.training.callbacks import ema_decay_at
 from gesticulate.training.datasets import EpochSampler, ModelWindows, WindowInputs, silence_level
-from gesticulate.training.feature_cache import cache_dir, corpus_feature_stats
+from gesticulate.data.feature_cache import cache_dir, corpus_feature_stats
 from gesticulate.training.lip_targets import LipKeypointStats
-from gesticulate.training.modules import MODULES, GuideModule
+from gesticulate.training.modules import module_class
 from gesticulate.training.recipes import lr_factor
 from gesticulate.training.train import _lip_stats
 
@@ -101,7 +102,7 @@ def test_items_carry_features_and_lip_targets_cut_to_the_window(rig_corpus):
         assert (s, frames) == (start, n)
         assert "audio" not in item
         assert item["features"].shape == (90 * 4, 2, 80)
-        from gesticulate.training.feature_cache import scene_features
+        from gesticulate.data.feature_cache import scene_features
 
         expected = np.asarray(scene_features(corpus, name, FEATURES)[start * 4 : (start + n) * 4], np.float32)
         assert np.array_equal(item["features"][: n * 4].numpy(), expected)
@@ -124,7 +125,7 @@ def test_lip_stats_normalise_round_trip(tmp_path):
 
 def test_feature_stats_match_the_pooled_definition(rig_corpus):
     from gesticulate.audio.features import feature_stats
-    from gesticulate.training.feature_cache import scene_features
+    from gesticulate.data.feature_cache import scene_features
 
     corpus = Corpus(rig_corpus)
     names = corpus.split["train"]
@@ -170,7 +171,7 @@ def test_ablation_directories():
 def _batch(corpus: Corpus, kind: str, model, lip=None, n: int = 2) -> dict:
     from gesticulate.training.modules import audio_input
 
-    window = dataclasses.replace(WINDOW, padding=kind not in ("vq", "guide"))
+    window = dataclasses.replace(WINDOW, padding=not KINDS[kind].whole_windows)
     inputs = WindowInputs(features=FEATURES if audio_input(model) == "features" else None, lip=lip)
     ds = ModelWindows(corpus, "train", window, inputs)
     return torch.utils.data.default_collate([ds[i] for i in range(n)])
@@ -186,9 +187,9 @@ def test_every_trainable_parameter_gets_a_gradient(rig_corpus, rig_configs):
               "body": BodyDiffusion(rig_configs.body)}
     for kind, model in models.items():
         torch.manual_seed(0)
-        module = GuideModule(model, RECIPE, vq) if kind == "guide" else MODULES[kind](model, RECIPE)
+        module = module_class(KINDS[kind])(model, RECIPE, {"vq": vq})
         module.train()
-        batch = _batch(corpus, kind, model, _lip_stats(corpus) if kind == "lip" else None)
+        batch = _batch(corpus, kind, model, _lip_stats(corpus) if KINDS[kind].learns_lip_keypoints else None)
         module.losses(batch)["loss"].backward()
         missing = [name for name, p in module.named_parameters() if p.requires_grad and p.grad is None]
         assert not missing, (kind, missing[:5])
@@ -197,7 +198,7 @@ def test_every_trainable_parameter_gets_a_gradient(rig_corpus, rig_configs):
 def test_diffusion_loss_goes_down_on_a_repeated_batch(rig_corpus, rig_configs):
     corpus = Corpus(rig_corpus)
     model = BodyDiffusion(rig_configs.body)
-    module = MODULES["body"](model, Recipe(steps=40, batch_size=2, lr=3e-3, warmup_steps=3))
+    module = module_class(KINDS["body"])(model, Recipe(steps=40, batch_size=2, lr=3e-3, warmup_steps=3))
     batch = _batch(corpus, "body", model)
     opt = module.configure_optimizers()
     optimizer, scheduler = opt["optimizer"], opt["lr_scheduler"]["scheduler"]
@@ -235,7 +236,7 @@ def test_train_all_writes_a_complete_bundle(bundle, rig_corpus):
 
 
 def test_the_bundle_loads_as_a_pipeline_bundle(bundle):
-    from gesticulate.generation.bundle import load_bundle
+    from gesticulate.bundle import load_bundle
 
     loaded = load_bundle(bundle[0])
     assert loaded.rig.name == MANNEQUIN.name and loaded.guide is not None and loaded.face.lip_regressor is not None

@@ -9,6 +9,8 @@ import typer
 from rich.console import Console
 from rich.logging import RichHandler
 
+from gesticulate.models.kinds import KINDS
+
 console = Console()
 
 train_app = typer.Typer(
@@ -20,22 +22,6 @@ train_app = typer.Typer(
     ),
     no_args_is_help=True,
 )
-
-KIND_HELP = {
-    "lip": "the lip regressor (audio -> lip keypoints); needs a corpus of our rig (rig.json)",
-    "face": "the face diffusion model; needs OUT/lip unless --ablation 'w/o L' (automatic on corpora "
-            "without our rig)",
-    "vq": "the residual VQ-VAE over 1 fps guide poses",
-    "guide": "the guide-pose transformer; needs OUT/vq",
-    "body": "the body diffusion model, conditioned on audio and guide poses",
-}
-ABLATION_HELP = {
-    "face": "'full', 'w/o L' (no lip regressor), 'w/o A' (no audio encoder) or 'uncond'; "
-            "ablations go to OUT/face-<slug>, e.g. face-wo-L.",
-    "body": "'full', 'w/o P' (no guide poses), 'w/o A' (no audio) or 'uncond'; "
-            "ablations go to OUT/body-<slug>, e.g. body-wo-P.",
-}
-
 
 def _fail(message: str) -> None:
     console.print(f"[bold red]error:[/] {message}", highlight=False)
@@ -114,7 +100,7 @@ def _kind_command(kind: str):
         steps: int = typer.Option(None, "--steps", min=1, help="Optimizer steps (default: the preset's recipe)."),
         batch_size: int = typer.Option(None, "--batch-size", min=1, help="Batch size per device (default: the "
                                                                          "recipe's)."),
-        ablation: str = typer.Option("full", "--ablation", help=ABLATION_HELP.get(kind, "Only 'full' here.")),
+        ablation: str = typer.Option("full", "--ablation", help=KINDS[kind].ablation_help),
         resume: bool = typer.Option(True, "--resume/--no-resume", help="Resume from OUT/<model>/run/checkpoints/"
                                                                        "last.ckpt, or start over."),
         force: bool = FORCE,
@@ -134,11 +120,11 @@ def _kind_command(kind: str):
                       strategy=strategy, precision=precision, num_workers=workers, seed=seed)
         _report([result])
 
-    command.__doc__ = f"Train {KIND_HELP[kind]}."
+    command.__doc__ = f"Train {KINDS[kind].help}."
     return command
 
 
-for _kind in KIND_HELP:
+for _kind in KINDS:
     train_app.command(_kind)(_kind_command(_kind))
 
 
@@ -173,11 +159,11 @@ def release_command(
     to: Path = typer.Option(..., "--to", help="Directory for the release copy."),
 ) -> None:
     """Copy a trained bundle without its training runs, weights in half precision (half the size)."""
-    from gesticulate.training.bundle import TrainingError, release_bundle
+    from gesticulate.bundle import BundleError, release_bundle
 
     try:
         release_bundle(out, to)
-    except TrainingError as err:
+    except BundleError as err:
         console.print(f"[bold red]error:[/] {err}")
         raise typer.Exit(2) from None
     console.print(f"wrote {to}")

@@ -28,7 +28,7 @@ import torch
 
 from gesticulate.audio.load import SAMPLES_PER_FRAME
 from gesticulate.generation.audio_input import AudioInput, conversation
-from gesticulate.generation.bundle import Bundle, load_bundle
+from gesticulate.bundle import Bundle, load_bundle
 from gesticulate.generation.defaults import FADE, GUIDANCE_BODY, GUIDANCE_FACE, OVERLAP, SAMPLER, STEPS, TOP_P, WINDOW
 from gesticulate.generation.features import InputSpec, WindowInputs
 from gesticulate.generation.guide_track import GuideTrack
@@ -104,8 +104,8 @@ class Pipeline:
         }
 
     @classmethod
-    def from_pretrained(cls, directory: str | Path, device: torch.device | str = "cpu", *, face: str = "face",
-                        body: str = "body", **kwargs) -> "Pipeline":
+    def from_pretrained(cls, directory: str | Path, device: torch.device | str = "cpu", *, face: str | None = None,
+                        body: str | None = None, **kwargs) -> "Pipeline":
         """Load a bundle directory (raises generation.BundleError naming what is missing or wrong).
 
         face / body: other sub-directories to take those models from (ablations, e.g. "body-wo-P");

@@ -14,12 +14,13 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 from torch import Tensor
+from gesticulate.timebase import FPS, SAMPLE_RATE
 
 
 @dataclass(frozen=True)
 class LogMelConfig:
-    sample_rate: int = 48_000
-    fps: int = 30
+    sample_rate: int = SAMPLE_RATE
+    fps: int = FPS
     frames_per_motion_frame: int = 4  # r: feature frames per motion frame (120 Hz at 30 fps)
     n_fft: int = 2048
     win_length: int = 1200  # 25 ms at 48 kHz, zero-padded to n_fft

@@ -13,8 +13,7 @@ import numpy as np
 import soundfile as sf
 import soxr
 
-SAMPLE_RATE = 48_000
-SAMPLES_PER_FRAME = 1600  # one 30 fps motion frame
+from gesticulate.timebase import SAMPLE_RATE, SAMPLES_PER_FRAME
 
 
 class AudioError(ValueError):

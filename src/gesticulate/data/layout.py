@@ -21,10 +21,8 @@ import numpy as np
 import soundfile as sf
 
 from gesticulate.io import atomic_save_npy, atomic_write
+from gesticulate.timebase import FPS, SAMPLE_RATE, SAMPLES_PER_FRAME
 
-SAMPLE_RATE = 48_000
-FPS = 30
-SAMPLES_PER_FRAME = SAMPLE_RATE // FPS  # 1600
 CHANNELS = 2
 SCENE_RE = re.compile(r"^(scene\d+)_audio\.wav$")
 N_TEST, N_VAL = 4, 2

@@ -14,7 +14,7 @@ import numpy as np
 
 from gesticulate.audio.features import LogMelConfig, log_mel
 from gesticulate.data.corpus import Corpus
-from gesticulate.training.feature_cache import scene_features
+from gesticulate.data.feature_cache import scene_features
 
 POOL_FRAMES = 30  # one audio descriptor per second of motion
 

@@ -4,7 +4,7 @@ Beside the full model:
 - Random and KNN (evaluation/baselines.py);
 - VQ-only: the guide poses the model samples, decoded by the VQ-VAE and linearly upsampled to
   30 fps (the coarse stage alone);
-- the ablation models the bundle holds (generation.bundle.ABLATION_MODELS): body "uncond", "w/o P"
+- the ablation models the bundle holds (models.kinds.PAPER_ABLATIONS): body "uncond", "w/o P"
   (= the diffusion-only, LDA-like baseline), "w/o A", and face "w/o L", each swapped into the full
   pipeline and run with the same seeds;
 - "Ours (GT guide poses)": the body driven by the ground truth's own 1 fps poses, a perfect guide
@@ -23,17 +23,17 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from gesticulate.analysis import joint_speed, motion_figures
+from gesticulate.bundle.layout import CONFIG_FILE
+from gesticulate.bundle.layout import model_dir as bundle_model_dir
 from gesticulate.data.corpus import Corpus
 from gesticulate.data.windows import evaluation_chunks
 from gesticulate.evaluation import metrics
 from gesticulate.evaluation.baselines import SegmentBank
 from gesticulate.evaluation.beat import audio_onsets, beat_consistency, motion_beats
 from gesticulate.evaluation.lip_metrics import lip_errors
-from gesticulate.generation.bundle import ABLATION_MODELS
-from gesticulate.generation.bundle import model_dir as bundle_model_dir
-from gesticulate.models.checkpoint import CONFIG_FILE
+from gesticulate.models.kinds import PAPER_ABLATIONS
 from gesticulate.rig import face as face_rig
-from gesticulate.synth.sanity import joint_speed, motion_figures
 
 if TYPE_CHECKING:
     from gesticulate.pipeline import Pipeline
@@ -96,7 +96,7 @@ def _ablation_pipelines(model_dir: Path, ablations_dir: Path) -> tuple[dict[str,
     from gesticulate.pipeline import Pipeline
 
     found, missing = {}, []
-    for kind, ablation in ABLATION_MODELS:
+    for kind, ablation in PAPER_ABLATIONS:
         sub = bundle_model_dir(ablations_dir, kind, ablation)
         if (sub / CONFIG_FILE).is_file():
             swapped = Pipeline.from_pretrained(model_dir, **{kind: str(sub.resolve())})

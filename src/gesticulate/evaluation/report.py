@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from gesticulate.io import atomic_write_text
+from gesticulate.timebase import SAMPLE_RATE
 
 TABLE1 = ("FD_g", "FD_k", "Div_g", "Div_k", "Div_sample")
 TABLE2 = ("horizontal", "vertical", "mesh_l2")
@@ -46,7 +47,7 @@ def plot(result: dict, out: Path) -> list[str]:
         names.append(f"fd_vs_diversity_{part}.png")
     f7 = result["figure7"]
     fig, (wave, dist) = plt.subplots(2, 1, figsize=(9, 4), sharex=True, gridspec_kw={"height_ratios": [1, 2]})
-    t_audio = np.arange(len(f7["audio"])) * 160 / 48_000
+    t_audio = np.arange(len(f7["audio"])) * 160 / SAMPLE_RATE
     wave.plot(t_audio, f7["audio"], color="goldenrod", lw=0.5)
     wave.set_ylabel("self audio")
     for key in (k for k in f7 if k != "audio"):

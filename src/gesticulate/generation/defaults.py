@@ -2,6 +2,8 @@
 
 from pathlib import Path
 
+from gesticulate.models.config import SAMPLERS  # noqa: F401 - the CLI's list of solvers
+
 # the official README's guidance scales (face 10, body 2) and generate.py's top-p
 GUIDANCE_FACE = 10.0
 GUIDANCE_BODY = 2.0
@@ -11,7 +13,6 @@ TOP_P = 0.94
 # the error, 50 cost 2.5x for 0.04): benchmarks/generate_speed.py --solvers
 STEPS = 20
 SAMPLER = "dpmsolver++"
-SAMPLERS = ("ddim", "dpmsolver++")  # = models.diffusion.SAMPLERS
 WINDOW = 600  # 20 s: the training window
 OVERLAP = 90  # 3 guide keyframes shared by consecutive windows
 FADE = 30  # of which the last second crossfades; the first two are in-painted

@@ -16,6 +16,7 @@ from torch import Tensor
 
 from gesticulate.audio.features import LogMelConfig, log_mel
 from gesticulate.models.config import AudioEncoderConfig
+from gesticulate.timebase import FPS, SAMPLE_RATE
 
 
 @dataclass(frozen=True)
@@ -25,8 +26,8 @@ class InputSpec:
     kind: str  # "log_mel" | "waveform"
     n_mels: int = 80
     frames_per_motion_frame: int = 4
-    sample_rate: int = 48_000
-    fps: int = 30
+    sample_rate: int = SAMPLE_RATE
+    fps: int = FPS
 
     @classmethod
     def of(cls, config: AudioEncoderConfig) -> "InputSpec":

@@ -13,34 +13,32 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from gesticulate.data.stats import STATS_FILE, Stats
-from gesticulate.generation.bundle import ABLATION_MODELS, model_dir
-from gesticulate.models import BodyDiffusion, FaceDiffusion, GuidePoseVQ, GuideTransformer, LipRegressor, preset, save_model
-from gesticulate.models.config import with_ablation
+from gesticulate.bundle.layout import STATS_FILE, model_dir
+from gesticulate.data.stats import Stats
+from gesticulate.models import KINDS, PAPER_ABLATIONS, ModelPreset, preset, save_model
 from gesticulate.rig.metadata import MANNEQUIN, RigMetadata
 
 
-def tiny_configs(body_dim: int, face_dim: int, num_lip_keypoints: int = 24, dim: int = 32, depth: int = 1) -> dict:
-    """The `small` preset shrunk to width `dim` and `depth` layers: lip, face, body, vq, guide configs."""
+def tiny_configs(body_dim: int, face_dim: int, num_lip_keypoints: int = 24, dim: int = 32, depth: int = 1) -> ModelPreset:
+    """The `small` preset shrunk to width `dim` and `depth` layers."""
     p = preset("small", body_dim=body_dim, face_dim=face_dim, num_lip_keypoints=num_lip_keypoints)
     r = dataclasses.replace
     small = dict(dim=dim, depth=depth, heads=2, ff_dim=2 * dim, dropout=0.0)
     audio = r(p.face.audio, conv_blocks=1, **small)
     lip = r(p.lip, audio=audio, **small)
-    return {
-        "lip": lip,
-        "face": r(p.face, audio=audio, lip=lip, denoiser=r(p.face.denoiser, cond_encoder_depth=0, **small)),
-        "body": r(p.body, audio=audio, denoiser=r(p.body.denoiser, **small)),
-        "vq": r(p.rvq, hidden_dim=dim, latent_dim=16, codebook_size=64, kmeans_init=False),
-        "guide": r(p.guide, audio=audio, codebook_size=64, **small),
-    }
+    return ModelPreset(
+        lip=lip,
+        face=r(p.face, audio=audio, lip=lip, denoiser=r(p.face.denoiser, cond_encoder_depth=0, **small)),
+        rvq=r(p.rvq, hidden_dim=dim, latent_dim=16, codebook_size=64, kmeans_init=False),
+        guide=r(p.guide, audio=audio, codebook_size=64, **small),
+        body=r(p.body, audio=audio, denoiser=r(p.body.denoiser, **small)),
+    )
 
 
-def preset_configs(name: str, body_dim: int, face_dim: int, num_lip_keypoints: int = 24) -> dict:
+def preset_configs(name: str, body_dim: int, face_dim: int, num_lip_keypoints: int = 24) -> ModelPreset:
     """A preset's configs as they are ("small", "paper"): a random bundle with the real sizes times the real cost."""
     p = preset(name, body_dim=body_dim, face_dim=face_dim, num_lip_keypoints=num_lip_keypoints)
-    vq = dataclasses.replace(p.rvq, kmeans_init=False)
-    return {"lip": p.lip, "face": p.face, "body": p.body, "vq": vq, "guide": p.guide}
+    return dataclasses.replace(p, rvq=dataclasses.replace(p.rvq, kmeans_init=False))
 
 
 def write_random_bundle(directory: str | Path, *, body_dim: int = MANNEQUIN.body_dim, face_dim: int = MANNEQUIN.face_dim,
@@ -49,7 +47,7 @@ def write_random_bundle(directory: str | Path, *, body_dim: int = MANNEQUIN.body
     """Write DIR/{lip,face,body,vq,guide}/, data_stats.npz and (unless rig is None) rig.json.
 
     size "tiny": tiny_configs(dim, depth); or a preset name ("small", "paper") at its full size;
-    ablations: also DIR/body-uncond, body-wo-P, body-wo-A and face-wo-L.
+    ablations: also the paper's ablation models (DIR/face-wo-L, body-uncond, body-wo-P, body-wo-A).
     """
     directory = Path(directory)
     torch.manual_seed(seed)
@@ -57,13 +55,11 @@ def write_random_bundle(directory: str | Path, *, body_dim: int = MANNEQUIN.body
         cfg = tiny_configs(body_dim, face_dim, dim=dim, depth=depth)
     else:
         cfg = preset_configs(size, body_dim, face_dim)
-    lip = LipRegressor(cfg["lip"])
-    models = {"lip": lip, "face": FaceDiffusion(cfg["face"], lip), "body": BodyDiffusion(cfg["body"]),
-              "vq": GuidePoseVQ(cfg["vq"]), "guide": GuideTransformer(cfg["guide"])}
-    if ablations:
-        for kind, ablation in ABLATION_MODELS:
-            config = with_ablation(cfg[kind], ablation)
-            models[model_dir("", kind, ablation).name] = FaceDiffusion(config) if kind == "face" else BodyDiffusion(config)
+    models = {}
+    for kind, ablation in [(k, "full") for k in KINDS] + (list(PAPER_ABLATIONS) if ablations else []):
+        what = KINDS[kind]
+        frozen = {dep: models[dep] for dep in what.needs(ablation)}
+        models[model_dir("", kind, ablation).name] = what.make(what.preset_config(cfg, ablation), frozen)
     with torch.no_grad():
         for model in models.values():
             for p in model.parameters():

@@ -14,15 +14,8 @@ import torch
 from safetensors.torch import load_file, save_file
 from torch import nn
 
-from gesticulate.models.config import (
-    BodyDiffusionConfig,
-    FaceDiffusionConfig,
-    GuideTransformerConfig,
-    LipRegressorConfig,
-    RVQConfig,
-    config_from_dict,
-    config_to_dict,
-)
+from gesticulate.models.config import config_from_dict, config_to_dict
+from gesticulate.models.kinds import KINDS
 
 CONFIG_FILE = "config.json"
 WEIGHTS_FILE = "model.safetensors"
@@ -30,19 +23,8 @@ FORMAT_VERSION = 1
 
 
 def _registry() -> dict[str, tuple[type[nn.Module], type]]:
-    from gesticulate.models.body_diffusion import BodyDiffusion
-    from gesticulate.models.face_diffusion import FaceDiffusion
-    from gesticulate.models.guide_transformer import GuideTransformer
-    from gesticulate.models.lip_regressor import LipRegressor
-    from gesticulate.models.rvq import GuidePoseVQ
-
-    return {
-        "LipRegressor": (LipRegressor, LipRegressorConfig),
-        "FaceDiffusion": (FaceDiffusion, FaceDiffusionConfig),
-        "BodyDiffusion": (BodyDiffusion, BodyDiffusionConfig),
-        "GuidePoseVQ": (GuidePoseVQ, RVQConfig),
-        "GuideTransformer": (GuideTransformer, GuideTransformerConfig),
-    }
+    """Network class name (what config.json records) -> (network, config class)."""
+    return {k.network_name: (k.network, k.config) for k in KINDS.values()}
 
 
 def save_model(directory: str | Path, model: nn.Module, config: Any | None = None) -> Path:

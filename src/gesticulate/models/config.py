@@ -1,4 +1,4 @@
-"""Typed configs of every model, the `small` and `paper` presets, ablations, JSON round trip.
+"""Typed configs of every model, the `small` and `paper` presets, JSON round trip (ablations: models.kinds).
 
 Data dimensions (face / body vector sizes, lip keypoints) are never baked in: every preset takes
 them as arguments, from the rig metadata of the corpus.
@@ -9,11 +9,11 @@ from __future__ import annotations
 import dataclasses
 import types
 import typing
-from dataclasses import dataclass, field, fields, is_dataclass, replace
+from dataclasses import dataclass, field, fields, is_dataclass
 from typing import Any, Literal, TypeVar
+from gesticulate.timebase import FPS, SAMPLE_RATE
 
 PRESETS = ("small", "paper")
-ABLATIONS = ("full", "w/o P", "w/o A", "uncond", "w/o L")
 
 
 @dataclass
@@ -35,8 +35,8 @@ class AudioEncoderConfig:
     pretrained_layer: int | None = None  # index into hidden_states; None = last layer
     pretrained_config: dict | None = None  # the model's own config, so checkpoints rebuild offline
     freeze_pretrained: bool = True
-    sample_rate: int = 48_000
-    fps: int = 30
+    sample_rate: int = SAMPLE_RATE
+    fps: int = FPS
 
 
 @dataclass
@@ -60,6 +60,9 @@ class FiLMTransformerConfig:
     ff_dim: int = 512
     dropout: float = 0.1
     cond_encoder_depth: int = 0  # self-attention layers over the conditioning before cross-attention
+
+
+SAMPLERS = ("ddim", "dpmsolver++")  # the diffusion solvers (models.diffusion)
 
 
 @dataclass
@@ -165,26 +168,6 @@ def preset(name: str, *, body_dim: int, face_dim: int, num_lip_keypoints: int) -
     face = FaceDiffusionConfig(face_dim=face_dim, audio=_audio(name), lip=lip, denoiser=face_net)
     body = BodyDiffusionConfig(body_dim=body_dim, audio=_audio(name), denoiser=body_net)
     return ModelPreset(lip=lip, face=face, rvq=rvq, guide=guide, body=body)
-
-
-C = TypeVar("C", FaceDiffusionConfig, BodyDiffusionConfig)
-
-
-def with_ablation(config: C, ablation: str) -> C:
-    """The config of one of the paper's ablations: body "w/o P", "w/o A", "uncond"; face "w/o L"."""
-    if ablation not in ABLATIONS:
-        raise ValueError(f"unknown ablation {ablation!r}; choose from {ABLATIONS}")
-    if ablation == "full":
-        return config
-    if isinstance(config, BodyDiffusionConfig):
-        flags = {"w/o P": dict(use_guide_poses=False), "w/o A": dict(use_audio=False),
-                 "uncond": dict(use_audio=False, use_guide_poses=False)}
-    else:
-        flags = {"w/o L": dict(use_lip_regressor=False), "w/o A": dict(use_audio=False),
-                 "uncond": dict(use_audio=False, use_lip_regressor=False)}
-    if ablation not in flags:
-        raise ValueError(f"ablation {ablation!r} does not apply to {type(config).__name__}")
-    return replace(config, **flags[ablation])
 
 
 # --- JSON round trip -------------------------------------------------------------------------

@@ -14,10 +14,9 @@ import torch
 from diffusers import DDIMScheduler, DDPMScheduler, DPMSolverMultistepScheduler
 from torch import Tensor
 
-from gesticulate.models.config import DiffusionConfig
+from gesticulate.models.config import SAMPLERS, DiffusionConfig
 
 Denoiser = Callable[[Tensor, Tensor], Tensor]  # (x_t (B, T, C), t (B,) int) -> x0 (B, T, C)
-SAMPLERS = ("ddim", "dpmsolver++")
 
 
 def _randn(shape: tuple[int, ...], generator: torch.Generator | None, device: torch.device | str | None, dtype: torch.dtype) -> Tensor:

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-DEFAULT_SAMPLE_RATE = 48_000
+from gesticulate.timebase import FPS, SAMPLE_RATE
 
 
 def fit_audio(audio: np.ndarray, frames: int, fps: float, sample_rate: int) -> np.ndarray:
@@ -27,8 +27,8 @@ def fit_audio(audio: np.ndarray, frames: int, fps: float, sample_rate: int) -> n
 class VideoWriter:
     """`with VideoWriter(path, (w, h), fps, audio) as out: out.write(frame)` for (h, w, 3) uint8."""
 
-    def __init__(self, path: str | os.PathLike, size: tuple[int, int], fps: float = 30,
-                 audio: np.ndarray | None = None, sample_rate: int = DEFAULT_SAMPLE_RATE,
+    def __init__(self, path: str | os.PathLike, size: tuple[int, int], fps: float = FPS,
+                 audio: np.ndarray | None = None, sample_rate: int = SAMPLE_RATE,
                  frames: int | None = None, quality: float = 7.0) -> None:
         self.path = Path(path)
         self.size = size

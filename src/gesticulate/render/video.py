@@ -10,10 +10,11 @@ import numpy as np
 
 from gesticulate.render import checks
 from gesticulate.render.avatar import Avatar, MannequinAvatar
-from gesticulate.render.encode import DEFAULT_SAMPLE_RATE, VideoWriter
+from gesticulate.render.encode import VideoWriter
 from gesticulate.render.frame import default_avatar
 from gesticulate.render.gl import GLRenderer
 from gesticulate.render.scene import DyadicScene, SingleScene, facing_yaw
+from gesticulate.timebase import FPS, SAMPLE_RATE
 
 Progress = Callable[[int, int], None]  # (frames done, frames in all)
 PARTNER_SHIRT = (0.55, 0.30, 0.25)
@@ -27,8 +28,8 @@ def render_video(
     *,
     partner: tuple[np.ndarray, np.ndarray | None] | None = None,
     size: int | tuple[int, int] = 512,
-    fps: float = 30,
-    sample_rate: int = DEFAULT_SAMPLE_RATE,
+    fps: float = FPS,
+    sample_rate: int = SAMPLE_RATE,
     progress: Progress | None = None,
     avatar: Avatar | None = None,
     partner_avatar: Avatar | None = None,
@@ -83,8 +84,8 @@ def render_takes(
     audio: np.ndarray | None = None,
     *,
     size: int | tuple[int, int] = 512,
-    fps: float = 30,
-    sample_rate: int = DEFAULT_SAMPLE_RATE,
+    fps: float = FPS,
+    sample_rate: int = SAMPLE_RATE,
     labels: Sequence[str] | None = None,
     progress: Progress | None = None,
     avatar: Avatar | None = None,

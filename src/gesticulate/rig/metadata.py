@@ -13,8 +13,8 @@ from pathlib import Path
 from gesticulate.rig.blendshapes import ARKIT_BLENDSHAPES, FACE_DIM
 from gesticulate.rig.pose import POSE_DIM, POSE_LAYOUT
 from gesticulate.rig.skeleton import POSED_JOINTS
+from gesticulate.timebase import FPS
 
-FPS = 30
 RIG_FILE = "rig.json"
 
 

@@ -11,7 +11,7 @@ extra ground-truth takes of its test scenes (takes/) and what each scene is (syn
 
 from gesticulate.synth.corpus import synthesize_conversation, synthesize_corpus
 from gesticulate.synth.partner import partner_motion
-from gesticulate.synth.sanity import SanityFigures, sanity_figures
+from gesticulate.analysis import SanityFigures, sanity_figures
 from gesticulate.synth.voices import HELD_OUT_VOICES, TRAIN_VOICES, VOICES
 
 __all__ = [

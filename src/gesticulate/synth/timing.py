@@ -13,9 +13,10 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.ndimage import uniform_filter1d
 
-from gesticulate.data.layout import FPS, SAMPLE_RATE, SAMPLES_PER_FRAME
+from gesticulate.analysis import frame_rms
 from gesticulate.synth.conversation import Placed
 from gesticulate.synth.phones import SILENCE
+from gesticulate.timebase import FPS, SAMPLE_RATE
 
 LEXICAL_STRESS_BONUS = 0.6  # in units of the line's prominence spread
 STRESS_THRESHOLD = 0.35  # prominence z-score above which a syllable counts as stressed
@@ -54,13 +55,6 @@ def activity(placed: list[Placed], speaker: int, frames: int) -> np.ndarray:
             for f in range(max(a, 0), b + 1):
                 out[f] += max(0.0, min(ph.end, edges[f + 1]) - max(ph.start, edges[f])) * FPS
     return np.clip(out, 0.0, 1.0)
-
-
-def frame_rms(track: np.ndarray, frames: int) -> np.ndarray:
-    """RMS of a mono track in each frame's 1600 samples."""
-    x = np.asarray(track[: frames * SAMPLES_PER_FRAME], np.float64)
-    x = np.pad(x, (0, frames * SAMPLES_PER_FRAME - len(x)))
-    return np.sqrt(np.mean(x.reshape(frames, SAMPLES_PER_FRAME) ** 2, axis=1))
 
 
 def loudness(track: np.ndarray, frames: int) -> np.ndarray:

@@ -4,10 +4,10 @@ Library entry points: train_model(kind, data_dir, out_dir, ...) and train_all(da
 the CLI (`gesticulate train ...`) is a thin layer over them.
 """
 
-from gesticulate.generation.bundle import ablation_slug, model_dir
-from gesticulate.training.bundle import TrainingError
-from gesticulate.training.recipes import KINDS, RECIPES, Recipe, recipe
-from gesticulate.training.train import ORDER, TrainResult, train_all, train_model
+from gesticulate.bundle import ablation_slug, model_dir
+from gesticulate.models.kinds import KINDS
+from gesticulate.training.recipes import RECIPES, Recipe, recipe
+from gesticulate.training.train import ORDER, TrainingError, TrainResult, train_all, train_model
 
 __all__ = ["KINDS", "ORDER", "RECIPES", "Recipe", "TrainResult", "TrainingError", "ablation_slug", "model_dir",
            "recipe", "train_all", "train_model"]

@@ -10,7 +10,7 @@ import lightning as L
 import torch
 from torch import Tensor, nn
 
-from gesticulate.models import BodyDiffusion, FaceDiffusion, GuidePoseVQ, GuideTransformer, LipRegressor
+from gesticulate.models import BodyDiffusion, FaceDiffusion, GuidePoseVQ, GuideTransformer, LipRegressor, ModelKind
 from gesticulate.training.recipes import Recipe, lr_factor
 
 Batch = dict[str, Tensor]
@@ -26,9 +26,12 @@ def audio_input(model: nn.Module) -> str | None:
 
 
 class TrainingModule(L.LightningModule):
-    """A network plus its recipe; subclasses implement `losses(batch)`."""
+    """A network plus its recipe; subclasses implement `losses(batch)` for the network they train."""
 
-    def __init__(self, model: nn.Module, recipe: Recipe) -> None:
+    network: type[nn.Module]
+
+    def __init__(self, model: nn.Module, recipe: Recipe, frozen: dict[str, nn.Module] | None = None) -> None:
+        """frozen: the trained models the network is built on (the guide's VQ; the face's lip regressor is inside)."""
         super().__init__()
         self.model = model
         self.recipe = recipe
@@ -65,6 +68,7 @@ class LipModule(TrainingModule):
     """Audio -> lip keypoints, over frames that are inside the window and have a face."""
 
     model: LipRegressor
+    network = LipRegressor
 
     def losses(self, batch: Batch) -> dict[str, Tensor]:
         mask = batch["mask"] & batch["face_valid"]
@@ -73,6 +77,7 @@ class LipModule(TrainingModule):
 
 class FaceModule(TrainingModule):
     model: FaceDiffusion
+    network = FaceDiffusion
 
     def losses(self, batch: Batch) -> dict[str, Tensor]:
         return self.model.training_loss(batch["face"], self.audio(batch), batch["mask"], batch["face_valid"])
@@ -82,6 +87,7 @@ class BodyModule(TrainingModule):
     """Body diffusion; the guide poses are the ground-truth 1 fps keyframes, as in the paper."""
 
     model: BodyDiffusion
+    network = BodyDiffusion
 
     def losses(self, batch: Batch) -> dict[str, Tensor]:
         guide = batch["keyframes"] if self.model.config.use_guide_poses else None
@@ -92,6 +98,7 @@ class VQModule(TrainingModule):
     """RVQ-VAE over the 1 fps keyframes of always-full 600-frame windows."""
 
     model: GuidePoseVQ
+    network = GuidePoseVQ
 
     def losses(self, batch: Batch) -> dict[str, Tensor]:
         keys = batch["keyframes"]
@@ -103,10 +110,11 @@ class GuideModule(TrainingModule):
     """Guide transformer on the tokens the frozen, trained VQ gives the window's keyframes."""
 
     model: GuideTransformer
+    network = GuideTransformer
 
-    def __init__(self, model: GuideTransformer, recipe: Recipe, vq: GuidePoseVQ) -> None:
+    def __init__(self, model: GuideTransformer, recipe: Recipe, frozen: dict[str, nn.Module]) -> None:
         super().__init__(model, recipe)
-        self.vq = vq.requires_grad_(False).eval()
+        self.vq = frozen["vq"].requires_grad_(False).eval()
 
     def train(self, mode: bool = True) -> "GuideModule":
         super().train(mode)
@@ -121,6 +129,9 @@ class GuideModule(TrainingModule):
         return self.model.training_loss(tokens, self.audio(batch), frames, batch["mask"], keyframe_mask)
 
 
-MODULES: dict[str, type[TrainingModule]] = {
-    "lip": LipModule, "face": FaceModule, "vq": VQModule, "guide": GuideModule, "body": BodyModule,
-}
+def module_class(kind: ModelKind) -> type[TrainingModule]:
+    """The training module of a model kind: the one written for its network."""
+    for cls in TrainingModule.__subclasses__():
+        if cls.network is kind.network:
+            return cls
+    raise TypeError(f"no training module for the {kind.name} model ({kind.network.__name__})")

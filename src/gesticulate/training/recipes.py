@@ -20,7 +20,7 @@ import math
 from dataclasses import dataclass, replace
 from typing import Literal
 
-KINDS = ("lip", "face", "vq", "guide", "body")
+from gesticulate.models.kinds import KINDS
 
 Schedule = Literal["constant", "cosine", "multistep"]
 

@@ -24,37 +24,27 @@ from lightning.pytorch.utilities.rank_zero import rank_zero_only
 from torch import nn
 
 from gesticulate.audio.features import LogMelConfig
+from gesticulate.bundle import BundleError, finished_steps, model_dir, train_command, write_bundle_files
+from gesticulate.bundle.layout import RUN_DIR, TRAINING_FILE, fingerprint
+from gesticulate.bundle.write import write_feature_stats, write_training_record
 from gesticulate.data.corpus import Corpus
+from gesticulate.data.feature_cache import cache_corpus, corpus_feature_stats
 from gesticulate.data.layout import CorpusError
 from gesticulate.data.windows import WindowConfig
-from gesticulate.generation.bundle import model_dir
 from gesticulate.models import (
     ABLATIONS,
-    BodyDiffusion,
-    FaceDiffusion,
-    GuidePoseVQ,
-    GuideTransformer,
-    LipRegressor,
+    KINDS,
+    ModelKind,
     ModelPreset,
     count_parameters,
     load_model,
     preset as model_preset,
     save_model,
     set_feature_stats,
-    with_ablation,
 )
 from gesticulate.models.config import config_to_dict
-from gesticulate.training.bundle import (
-    RUN_DIR,
-    TRAINING_FILE,
-    TrainingError,
-    finished_steps,
-    write_bundle_files,
-    write_feature_stats,
-    write_training_record,
-)
+from gesticulate.models.kinds import FULL
 from gesticulate.training.datasets import ModelWindows, WindowInputs, train_loader, val_loader
-from gesticulate.training.feature_cache import cache_corpus, corpus_feature_stats
 from gesticulate.training.lip_targets import (
     LIP_STATS_FILE,
     LipKeypointStats,
@@ -64,15 +54,19 @@ from gesticulate.training.lip_targets import (
     num_lip_keypoints,
     scene_lip_keypoints,
 )
-from gesticulate.training.modules import MODULES, GuideModule, TrainingModule, audio_input
-from gesticulate.training.recipes import KINDS, RECIPES, Recipe, recipe as default_recipe
+from gesticulate.training.modules import TrainingModule, audio_input, module_class
+from gesticulate.training.recipes import RECIPES, Recipe, recipe as default_recipe
 from gesticulate.training.trainer import TrainSettings, fit
 
 log = logging.getLogger("gesticulate.training")
 
-ORDER = KINDS  # lip, face, vq, guide, body: each needs only models before it
+ORDER = tuple(KINDS)  # lip, face, vq, guide, body: each needs only models before it
 RUN_CONFIG_FILE = "model.json"
 FEATURES = LogMelConfig()
+
+
+class TrainingError(RuntimeError):
+    """Training cannot start (or go on); the message says why and what to run instead."""
 
 
 @dataclass
@@ -87,31 +81,30 @@ class TrainResult:
     metrics: dict[str, float] = field(default_factory=dict)
 
 
-def _command(kind: str, data_dir: Path, out_dir: Path) -> str:
-    return f"gesticulate train {kind} --data {data_dir} --out {out_dir}"
-
-
-def _resolve_ablation(kind: str, ablation: str, corpus: Corpus) -> str:
-    """The ablation actually trained; a face on a corpus without lip keypoints can only be "w/o L"."""
+def _resolve_ablation(kind: ModelKind, ablation: str, corpus: Corpus) -> str:
+    """The ablation actually trained; a model that needs the lip regressor, on a corpus without lip keypoints,
+    can only be trained without it ("w/o L")."""
     if ablation not in ABLATIONS:
         raise TrainingError(f"unknown ablation {ablation!r}; choose from {', '.join(map(repr, ABLATIONS))}")
-    allowed = {"face": ("full", "w/o L", "w/o A", "uncond"), "body": ("full", "w/o P", "w/o A", "uncond")}
-    if ablation not in allowed.get(kind, ("full",)):
-        raise TrainingError(f"ablation {ablation!r} does not apply to the {kind} model; "
-                            f"it takes {', '.join(map(repr, allowed.get(kind, ('full',))))}")
-    if kind == "lip" and not has_lip_keypoints(corpus):
+    if ablation not in kind.ablation_names:
+        raise TrainingError(f"ablation {ablation!r} does not apply to the {kind.name} model; "
+                            f"it takes {', '.join(map(repr, kind.ablation_names))}")
+    if has_lip_keypoints(corpus):
+        return ablation
+    if kind.learns_lip_keypoints:
         raise TrainingError(
             f"{no_lip_keypoints_reason(corpus)}, so the lip regressor cannot be trained on it. Train the face "
             "model without it instead: `gesticulate train face` does so (the paper's \"w/o L\") on such a corpus.")
-    if kind == "face" and not has_lip_keypoints(corpus):
-        if ablation == "full":
-            log.warning("%s; the face model is trained WITHOUT a lip regressor (the paper's \"w/o L\" ablation), "
-                        "as the face model of this bundle.", no_lip_keypoints_reason(corpus))
-            return "w/o L"
-        if ablation == "w/o A":
-            raise TrainingError(f"{no_lip_keypoints_reason(corpus)}: a face model \"w/o A\" (lip regressor only) "
-                                "cannot be trained on it; \"uncond\" can.")
-    return ablation
+    lip_kinds = {k.name for k in KINDS.values() if k.learns_lip_keypoints}
+    if not lip_kinds & set(kind.needs(ablation)):
+        return ablation
+    without = next(a for a in kind.ablations if not lip_kinds & set(kind.needs(a)) and a != "uncond")
+    if ablation != FULL:
+        raise TrainingError(f"{no_lip_keypoints_reason(corpus)}: a {kind.name} model {ablation!r} (with the lip "
+                            f"regressor) cannot be trained on it; {without!r} can.")
+    log.warning("%s; the %s model is trained WITHOUT a lip regressor (the paper's %r ablation), as the %s model of "
+                "this bundle.", no_lip_keypoints_reason(corpus), kind.name, without, kind.name)
+    return without
 
 
 def _recipe(kind: str, preset: str, base: Recipe | None, steps: int | None, steps_scale: float,
@@ -128,22 +121,12 @@ def _recipe(kind: str, preset: str, base: Recipe | None, steps: int | None, step
     return r
 
 
-def _fingerprint(directory: Path) -> str:
-    """Identity of an exported model's weights (a retrained dependency makes its dependants stale)."""
-    digest = hashlib.sha256()
-    with open(directory / "model.safetensors", "rb") as f:
-        for chunk in iter(lambda: f.read(1 << 20), b""):
-            digest.update(chunk)
-    return digest.hexdigest()[:16]
-
-
-def _dependencies(kind: str, ablation: str, out_dir: Path) -> dict[str, str | None]:
+def _dependencies(kind: ModelKind, ablation: str, out_dir: Path) -> dict[str, str | None]:
     """The bundle models `kind` trains on top of, with their current fingerprints (None: not there)."""
-    needs = {"face": ["lip"] if ablation in ("full", "w/o A") else [], "guide": ["vq"]}.get(kind, [])
     out = {}
-    for dep in needs:
+    for dep in kind.needs(ablation):
         directory = model_dir(out_dir, dep)
-        out[dep] = _fingerprint(directory) if finished_steps(directory) is not None else None
+        out[dep] = fingerprint(directory) if finished_steps(directory) is not None else None
     return out
 
 
@@ -154,37 +137,27 @@ def _recorded_dependencies(directory: Path) -> dict:
         return {}
 
 
-def _dependency(out_dir: Path, data_dir: Path, kind: str, needed_by: str, cls: type[nn.Module]) -> nn.Module:
+def _dependency(out_dir: Path, data_dir: Path, kind: ModelKind, needed_by: str) -> nn.Module:
     """A finished model of the bundle that `needed_by` trains on top of."""
-    directory = model_dir(out_dir, kind)
+    directory = model_dir(out_dir, kind.name)
     if finished_steps(directory) is None:
-        raise TrainingError(f"the {needed_by} model needs the trained {kind} model in {directory}, which is not there "
-                            f"(or not finished); run `{_command(kind, data_dir, out_dir)}` first")
+        raise TrainingError(f"the {needed_by} model needs the trained {kind.name} model in {directory}, which is not "
+                            f"there (or not finished); run `{train_command(kind.name, out_dir, data_dir)}` first")
     model = load_model(directory)
-    if not isinstance(model, cls):
-        raise TrainingError(f"{directory} holds a {type(model).__name__}, not a {cls.__name__}")
+    if not isinstance(model, kind.network):
+        raise TrainingError(f"{directory} holds a {type(model).__name__}, not a {kind.network.__name__}")
     return model
 
 
-def _build(kind: str, configs: ModelPreset, ablation: str, out_dir: Path, data_dir: Path,
-           corpus: Corpus) -> tuple[nn.Module, GuidePoseVQ | None]:
-    """The fresh network to train, and the frozen VQ for the guide."""
-    if kind == "lip":
-        return LipRegressor(configs.lip), None
-    if kind == "face":
-        cfg = with_ablation(configs.face, ablation)
-        lip = _dependency(out_dir, data_dir, "lip", "face", LipRegressor) if cfg.use_lip_regressor else None
-        return FaceDiffusion(cfg, lip_regressor=lip), None
-    if kind == "vq":
-        return GuidePoseVQ(configs.rvq), None
-    if kind == "guide":
-        vq = _dependency(out_dir, data_dir, "vq", "guide", GuidePoseVQ)
-        if vq.config.pose_dim != corpus.body_dim:
-            raise TrainingError(f"{model_dir(out_dir, 'vq')} is for {vq.config.pose_dim}-d poses, "
-                                f"the corpus has {corpus.body_dim}")
-        cfg = replace(configs.guide, codebook_size=vq.config.codebook_size, num_quantizers=vq.config.num_quantizers)
-        return GuideTransformer(cfg), vq
-    return BodyDiffusion(with_ablation(configs.body, ablation)), None
+def _build(kind: ModelKind, configs: ModelPreset, ablation: str, out_dir: Path, data_dir: Path,
+           corpus: Corpus) -> tuple[nn.Module, dict[str, nn.Module]]:
+    """The fresh network to train, and the frozen models it is built on."""
+    frozen = {dep: _dependency(out_dir, data_dir, KINDS[dep], kind.name) for dep in kind.needs(ablation)}
+    for dep, model in frozen.items():
+        pose_dim = getattr(model.config, "pose_dim", corpus.body_dim)
+        if pose_dim != corpus.body_dim:
+            raise TrainingError(f"{model_dir(out_dir, dep)} is for {pose_dim}-d poses, the corpus has {corpus.body_dim}")
+    return kind.make(kind.preset_config(configs, ablation), frozen), frozen
 
 
 def _check_run_config(run_dir: Path, model: nn.Module, depends_on: dict) -> None:
@@ -208,23 +181,23 @@ def _lip_stats(corpus: Corpus) -> LipKeypointStats:
     return lip_keypoint_stats([scene_lip_keypoints(corpus, n) for n in names], [~corpus.missing_face(n) for n in names])
 
 
-def _loaders(kind: str, model: nn.Module, corpus: Corpus, r: Recipe, lip: LipKeypointStats | None, seed: int,
+def _loaders(kind: ModelKind, model: nn.Module, corpus: Corpus, r: Recipe, lip: LipKeypointStats | None, seed: int,
              num_workers: int, window: WindowConfig):
     key = audio_input(model)
     inputs = WindowInputs(features=FEATURES if key == "features" else None, waveform=key == "audio", lip=lip)
     stride = getattr(model.config, "guide_stride", window.keyframe_step)
-    if kind != "lip" and stride != window.keyframe_step:
-        raise TrainingError(f"the {kind} model takes guide poses every {stride} frames, the windows have keyframes "
+    if stride != window.keyframe_step:
+        raise TrainingError(f"the {kind.name} model takes guide poses every {stride} frames, the windows have keyframes "
                             f"every {window.keyframe_step}")
     # the diffusion models see 400-599 frames padded to 600 (so they learn to stop anywhere), VQ and guide whole windows
-    window = replace(window, padding=kind not in ("vq", "guide"))
+    window = replace(window, padding=not kind.whole_windows)
     train = ModelWindows(corpus, "train", window, inputs, seed=seed)
     loaders = [train_loader(train, r.batch_size, num_workers=num_workers, seed=seed)]
     try:
         val = ModelWindows(corpus, "val", window, inputs, seed=seed + 1, length=r.val_batches * r.batch_size)
         loaders.append(val_loader(val, r.batch_size))
     except CorpusError as err:
-        log.warning("no validation for the %s model: %s", kind, err)
+        log.warning("no validation for the %s model: %s", kind.name, err)
         loaders.append(None)
     return loaders
 
@@ -253,7 +226,7 @@ def train_model(
     callbacks: list[Callback] | None = None,
     window: WindowConfig = WindowConfig(),
 ) -> TrainResult:
-    """Train `kind` ("lip", "face", "vq", "guide", "body") on the corpus in `data_dir` into `out_dir`.
+    """Train `kind` (a name of models.KINDS: "lip", "face", "vq", "guide", "body") on the corpus in `data_dir` into `out_dir`.
 
     preset picks the model sizes and the recipe (`small` for CPUs, `paper` for the paper's);
     `configs` replaces the preset's model configs (same data dims), `recipe` its hyper-parameters.
@@ -266,16 +239,20 @@ def train_model(
         raise TrainingError(f"unknown model {kind!r}; choose from {', '.join(KINDS)}")
     if preset not in RECIPES:
         raise TrainingError(f"unknown preset {preset!r}; choose from {', '.join(RECIPES)}")
+    what = KINDS[kind]
     data_dir, out_dir = Path(data_dir), Path(out_dir)
     corpus = Corpus(data_dir)
-    requested, ablation = ablation, _resolve_ablation(kind, ablation, corpus)
+    requested, ablation = ablation, _resolve_ablation(what, ablation, corpus)
     r = _recipe(kind, preset, recipe, steps, steps_scale, batch_size)
     directory = model_dir(out_dir, kind, requested)  # a forced "w/o L" face is still this bundle's face
     run_dir = directory / RUN_DIR
     if rank_zero_only.rank == 0:
-        write_bundle_files(out_dir, corpus)  # refuses a bundle of other data, even when nothing is left to train
+        try:  # refuses a bundle of other data, even when nothing is left to train
+            write_bundle_files(out_dir, corpus)
+        except BundleError as err:
+            raise TrainingError(str(err)) from None
     done = finished_steps(directory)
-    depends_on = _dependencies(kind, ablation, out_dir)
+    depends_on = _dependencies(what, ablation, out_dir)
     if done is not None and done >= r.steps and not force:
         if _recorded_dependencies(directory) == depends_on:
             log.info("%s: finished already (%d steps); skipped (force=True retrains it)", directory, done)
@@ -290,7 +267,7 @@ def train_model(
 
     configs = configs or model_preset(preset, body_dim=corpus.body_dim, face_dim=corpus.face_dim,
                                       num_lip_keypoints=num_lip_keypoints())
-    model, vq = _build(kind, configs, ablation, out_dir, data_dir, corpus)
+    model, frozen = _build(what, configs, ablation, out_dir, data_dir, corpus)
     needs_features = audio_input(model) == "features"
     if needs_features:
         names = corpus.split["train"] + corpus.split["val"]
@@ -303,9 +280,9 @@ def train_model(
     run_dir.mkdir(parents=True, exist_ok=True)
     _check_run_config(run_dir, model, depends_on)
 
-    lip = _lip_stats(corpus) if kind == "lip" else None
-    train, val = _loaders(kind, model, corpus, r, lip, seed, num_workers, window)
-    module: TrainingModule = GuideModule(model, r, vq) if kind == "guide" else MODULES[kind](model, r)
+    lip = _lip_stats(corpus) if what.learns_lip_keypoints else None
+    train, val = _loaders(what, model, corpus, r, lip, seed, num_workers, window)
+    module: TrainingModule = module_class(what)(model, r, frozen)
     log.info("training %s (%s, %s): %s parameters, %d steps of batch %d", kind, preset, ablation,
              f"{count_parameters(model):,}", r.steps, r.batch_size)
     settings = TrainSettings(
@@ -348,7 +325,7 @@ def train_all(data_dir: str | Path, out_dir: str | Path, preset: str = "small", 
     corpus = Corpus(data_dir)
     results = []
     for kind in ORDER:
-        if kind == "lip" and not has_lip_keypoints(corpus):
+        if KINDS[kind].learns_lip_keypoints and not has_lip_keypoints(corpus):
             log.warning("%s: no lip regressor for this corpus; the face model is trained \"w/o L\"",
                         no_lip_keypoints_reason(corpus))
             continue

@@ -1,10 +1,5 @@
-"""A pipeline bundle directory: the trained models, the motion statistics and the rig, checked together.
-
-    DIR/rig.json          what the motion vectors mean (optional: without it, dims come from the models)
-    DIR/data_stats.npz    motion normalisation statistics of the training corpus
-    DIR/face/  DIR/vq/  DIR/guide/  DIR/body/   config.json + model.safetensors each
-    DIR/lip/              the lip regressor; not read here: the face checkpoint embeds its frozen copy
-    DIR/face-wo-L/, DIR/body-wo-P/, ...   ablations (gesticulate train --ablation), chosen by sub-directory
+"""Loading a pipeline bundle (bundle.layout says what is where): the trained models, the motion
+statistics and the rig, checked together.
 
 Everything that can be wrong with a bundle is reported as one BundleError naming the file and,
 for a missing model, the command that trains it.
@@ -12,37 +7,19 @@ for a missing model, the command that trains it.
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass
 from pathlib import Path
 
 import torch
 
-from gesticulate.data.stats import STATS_FILE, Stats, load_stats
+from gesticulate.bundle.layout import CONFIG_FILE, RIG_FILE, STATS_FILE, WEIGHTS_FILE, model_dir, train_command
+from gesticulate.data.stats import Stats, load_stats
 from gesticulate.models import BodyDiffusion, FaceDiffusion, GuidePoseVQ, GuideTransformer, load_model
-from gesticulate.models.checkpoint import CONFIG_FILE, WEIGHTS_FILE
-from gesticulate.rig.metadata import FPS, RIG_FILE, RigMetadata
+from gesticulate.models.kinds import KINDS
+from gesticulate.rig.metadata import RigMetadata
+from gesticulate.timebase import FPS
 
-# sub-directory -> (model class name, how to make it)
-PARTS = {
-    "face": ("FaceDiffusion", "gesticulate train face --data CORPUS --out {dir}"),
-    "vq": ("GuidePoseVQ", "gesticulate train vq --data CORPUS --out {dir}"),
-    "guide": ("GuideTransformer", "gesticulate train guide --data CORPUS --out {dir}"),
-    "body": ("BodyDiffusion", "gesticulate train body --data CORPUS --out {dir}"),
-}
-# the ablations of the paper's Tables 1 and 2 a bundle may hold beside its full models, as (model, ablation)
-ABLATION_MODELS = (("body", "uncond"), ("body", "w/o P"), ("body", "w/o A"), ("face", "w/o L"))
 STATS_HINT = "`gesticulate train ... --out {dir}` writes it; or copy the training corpus' data_stats.npz there"
-
-
-def ablation_slug(ablation: str) -> str:
-    """"w/o P" -> "wo-P", "uncond" -> "uncond": a directory-name form of an ablation."""
-    return re.sub(r"[^A-Za-z0-9]+", "-", ablation.replace("w/o", "wo")).strip("-")
-
-
-def model_dir(bundle: str | Path, kind: str, ablation: str = "full") -> Path:
-    """Where a bundle keeps the `kind` model ("body", ...) of an ablation: BUNDLE/body-wo-P."""
-    return Path(bundle) / (kind if ablation == "full" else f"{kind}-{ablation_slug(ablation)}")
 
 
 class BundleError(ValueError):
@@ -68,19 +45,19 @@ class Bundle:
         return self.face.config.face_dim
 
 
-def _model(directory: Path, part: str, device: torch.device | str, sub_dir: str | None = None) -> torch.nn.Module:
-    name, hint = PARTS[part]
-    sub = directory / (sub_dir or part)
+def _model(directory: Path, kind: str, device: torch.device | str, sub_dir: str | None = None) -> torch.nn.Module:
+    network = KINDS[kind].network
+    sub = directory / sub_dir if sub_dir is not None else model_dir(directory, kind)
     for file in (CONFIG_FILE, WEIGHTS_FILE):
         if not (sub / file).is_file():
-            raise BundleError(f"{sub / file} is missing: the bundle has no {part} model; "
-                              f"make it with `{hint.format(dir=directory)}`")
+            raise BundleError(f"{sub / file} is missing: the bundle has no {kind} model; "
+                              f"make it with `{train_command(kind, directory)}`")
     try:
         model = load_model(sub, device)
     except Exception as err:  # noqa: BLE001 - a broken config or weights file is one user error
-        raise BundleError(f"{sub}: not a loadable {part} model ({err})") from None
-    if type(model).__name__ != name:
-        raise BundleError(f"{sub} holds a {type(model).__name__}, but the {part} model must be a {name}")
+        raise BundleError(f"{sub}: not a loadable {kind} model ({err})") from None
+    if not isinstance(model, network):
+        raise BundleError(f"{sub} holds a {type(model).__name__}, but the {kind} model must be a {network.__name__}")
     return model
 
 
@@ -127,12 +104,12 @@ def _rig(directory: Path, body_dim: int, face_dim: int) -> RigMetadata:
     return rig
 
 
-def load_bundle(directory: str | Path, device: torch.device | str = "cpu", *, face: str = "face",
-                body: str = "body") -> Bundle:
+def load_bundle(directory: str | Path, device: torch.device | str = "cpu", *, face: str | None = None,
+                body: str | None = None) -> Bundle:
     """Load and cross-check every part of a bundle (models in eval mode on `device`).
 
-    face / body: the sub-directories (or other model directories) to take those models from,
-    e.g. "body-wo-P" for an ablation.
+    face / body: other sub-directories (or model directories) to take those models from than the
+    bundle's own, e.g. "body-wo-P" for an ablation.
     """
     directory = Path(directory)
     if not directory.is_dir():

@@ -14,8 +14,9 @@ from gesticulate.audio.features import LogMelConfig, log_mel
 from gesticulate.data.corpus import Corpus
 from gesticulate.io import atomic_save_npy
 from gesticulate.progress import ProgressFn
+from gesticulate.timebase import FPS
 
-CHUNK_FRAMES = 30 * 60  # a minute at a time keeps memory flat for long scenes
+CHUNK_FRAMES = FPS * 60  # a minute at a time keeps memory flat for long scenes
 
 
 def cache_dir(corpus: Corpus, config: LogMelConfig) -> Path:

@@ -1,12 +1,5 @@
-"""The output directory of training: a pipeline bundle once all five models are in it.
-
-    OUT/rig.json             what the motion vectors mean (the corpus' rig, or its bare dims)
-    OUT/data_stats.npz       motion normalisation stats the models were trained with
-    OUT/feature_stats.npz    log-mel feature stats (also inside every model's audio encoders)
-    OUT/<kind>/              config.json + model.safetensors (EMA weights for face and body),
-                             training.json (what finished: steps, recipe, timings, last losses)
-    OUT/<kind>/run/          Lightning checkpoints (run/checkpoints/last.ckpt) and CSV logs
-    OUT/<kind>-<ablation>/   ablation models beside the full ones, e.g. OUT/body-wo-P
+"""Writing a bundle (bundle.layout says what is where): the files training shares between its models,
+the training records, and the half-precision release copy.
 
 Every model in a bundle must come from the same data: the shared files are written once and a
 later run on different data is refused instead of silently mixing normalisations.
@@ -21,29 +14,11 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from gesticulate.bundle.layout import FEATURE_STATS_FILE, RIG_FILE, SHARED_FILES, STATS_FILE, TRAINING_FILE, WEIGHTS_FILE
+from gesticulate.bundle.load import BundleError
 from gesticulate.data.corpus import Corpus
-from gesticulate.data.stats import STATS_FILE
 from gesticulate.io import atomic_write, atomic_write_text
-from gesticulate.rig.metadata import RIG_FILE, RigMetadata
-
-FEATURE_STATS_FILE = "feature_stats.npz"
-TRAINING_FILE = "training.json"
-RUN_DIR = "run"
-
-
-class TrainingError(RuntimeError):
-    """Training cannot start (or go on); the message says why and what to run instead."""
-
-
-def finished_steps(directory: Path) -> int | None:
-    """Steps of the finished, exported model in `directory`, or None when there is none."""
-    marker = directory / TRAINING_FILE
-    if not (marker.is_file() and (directory / "config.json").is_file() and (directory / "model.safetensors").is_file()):
-        return None
-    try:
-        return int(json.loads(marker.read_text())["steps"])
-    except (OSError, ValueError, KeyError, TypeError):
-        return None
+from gesticulate.rig.metadata import RigMetadata
 
 
 def write_training_record(directory: Path, record: dict) -> Path:
@@ -51,7 +26,7 @@ def write_training_record(directory: Path, record: dict) -> Path:
 
 
 def _refuse(out_dir: Path, name: str, why: str) -> None:
-    raise TrainingError(
+    raise BundleError(
         f"{out_dir / name}: {why}; the models already in {out_dir} were trained on other data. "
         f"Train into a new --out directory (or delete {out_dir} to start over)."
     )
@@ -111,14 +86,14 @@ def release_bundle(out_dir: str | Path, release_dir: str | Path, dtype: torch.dt
 
     out_dir, release_dir = Path(out_dir), Path(release_dir)
     if out_dir.resolve() == release_dir.resolve():
-        raise TrainingError(f"{release_dir}: the release must go to another directory than the bundle")
+        raise BundleError(f"{release_dir}: the release must go to another directory than the bundle")
     release_dir.mkdir(parents=True, exist_ok=True)
-    for shared in (RIG_FILE, STATS_FILE, FEATURE_STATS_FILE):
+    for shared in SHARED_FILES:
         if (out_dir / shared).is_file():
             shutil.copyfile(out_dir / shared, release_dir / shared)
-    models = sorted(p.parent for p in out_dir.glob("*/model.safetensors"))
+    models = sorted(p.parent for p in out_dir.glob(f"*/{WEIGHTS_FILE}"))
     if not models:
-        raise TrainingError(f"{out_dir}: no trained model in it (run `gesticulate train all` first)")
+        raise BundleError(f"{out_dir}: no trained model in it (run `gesticulate train all` first)")
     for src in models:
         dst = release_dir / src.name
         dst.mkdir(exist_ok=True)
@@ -127,8 +102,8 @@ def release_bundle(out_dir: str | Path, release_dir: str | Path, dtype: torch.dt
                 record = json.loads(f.read_text())
                 record["corpus"] = Path(record.get("corpus", "")).name
                 write_training_record(dst, record)
-            elif f.is_file() and f.name != "model.safetensors":
+            elif f.is_file() and f.name != WEIGHTS_FILE:
                 shutil.copyfile(f, dst / f.name)
-        state = {k: v.to(dtype) if v.is_floating_point() else v for k, v in load_file(src / "model.safetensors").items()}
-        atomic_write(dst / "model.safetensors", lambda p, s=state: save_file(s, str(p), metadata={"dtype": str(dtype)}))
+        state = {k: v.to(dtype) if v.is_floating_point() else v for k, v in load_file(src / WEIGHTS_FILE).items()}
+        atomic_write(dst / WEIGHTS_FILE, lambda p, s=state: save_file(s, str(p), metadata={"dtype": str(dtype)}))
     return release_dir

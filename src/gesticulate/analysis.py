@@ -1,4 +1,6 @@
-"""Two sanity figures of a corpus, measured from its files alone (any corpus in our layout):
+"""Motion analysis shared by the corpus generator, the evaluation and the benchmarks.
+
+Two sanity figures, measured from audio and motion alone (a corpus, or generated motion):
 
 (a) does the self's mouth follow the self's own voice? Pearson correlation of a mouth-opening
     signal with the loudness envelope of channel 0, over all frames with a tracked face;
@@ -18,15 +20,22 @@ import numpy as np
 import soundfile as sf
 from scipy.ndimage import maximum_filter1d, uniform_filter1d
 
-from gesticulate.data.layout import FPS, SAMPLES_PER_FRAME, scene_names, scene_paths
+from gesticulate.data.layout import scene_names, scene_paths
 from gesticulate.rig.blendshapes import blendshape_index
 from gesticulate.rig.pose import joint_positions
-from gesticulate.synth.timing import frame_rms
+from gesticulate.timebase import FPS, SAMPLES_PER_FRAME
 
 SPEECH_BELOW_PEAK_DB = 18.0  # a frame is speech when within this many dB of the channel's loud frames
 LOUD_PERCENTILE = 95.0  # "the loud frames": robust while a person talks at least 5 % of the time
 HANGOVER = 0.2  # s: gaps this short inside speech still count as speech
 ENVELOPE_SMOOTHING = 5  # frames of moving average on the loudness envelope
+
+
+def frame_rms(track: np.ndarray, frames: int) -> np.ndarray:
+    """RMS of a mono track in each frame's 1600 samples."""
+    x = np.asarray(track[: frames * SAMPLES_PER_FRAME], np.float64)
+    x = np.pad(x, (0, frames * SAMPLES_PER_FRAME - len(x)))
+    return np.sqrt(np.mean(x.reshape(frames, SAMPLES_PER_FRAME) ** 2, axis=1))
 
 
 @dataclass(frozen=True)
