@@ -126,7 +126,9 @@ def stand_in_transformers(monkeypatch, tmp_path):
 def test_wrapper_logic_with_a_stand_in_model(stand_in_transformers, tmp_path):
     cfg = encoder_config(stand_in_transformers)
     enc = PretrainedSpeechEncoder(cfg).train()
-    assert cfg.pretrained_config == {"model_type": "stand-in", "hidden_size": 12}
+    # the encoder keeps the speech model's config (a checkpoint rebuilds offline), without touching the caller's
+    assert enc.config.pretrained_config == {"model_type": "stand-in", "hidden_size": 12}
+    assert cfg.pretrained_config is None
     assert not enc.speech.training
     for frames in (37, 90):
         wave = torch.randn(2, frames * 1600, 2) * 0.1

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 import math
+from dataclasses import replace
 from typing import Protocol, runtime_checkable
 
 import torch
@@ -137,7 +138,7 @@ class PretrainedSpeechEncoder(nn.Module):
             self.speech = tf.AutoModel.from_config(hf_config)
         elif config.pretrained_dir is not None:
             self.speech = tf.AutoModel.from_pretrained(config.pretrained_dir)
-            config.pretrained_config = json.loads(self.speech.config.to_json_string())
+            config = replace(config, pretrained_config=json.loads(self.speech.config.to_json_string()))
         else:
             raise ValueError("a pretrained speech encoder needs pretrained_dir (or a stored pretrained_config)")
         if config.sample_rate % self.speech_rate:

@@ -9,15 +9,15 @@ Training loss = masked x0 MSE + lambda_vel (2.0) x velocity MSE.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import torch
-from torch import Tensor, nn
+from torch import Tensor
 
 from gesticulate.models.audio_encoder import build_audio_encoder
+from gesticulate.models.conditional_diffusion import ConditionalDiffusion
 from gesticulate.models.config import BodyDiffusionConfig
-from gesticulate.models.diffusion import NoiseSchedule, sample
 from gesticulate.models.film_transformer import Conditioning, FiLMTransformer
-from gesticulate.models.guidance import guided_denoiser
-from gesticulate.models.losses import masked_mse, velocity_loss
 
 
 def num_guide_poses(num_frames: int, stride: int = 30) -> int:
@@ -35,20 +35,16 @@ def extract_guide_poses(motion: Tensor, stride: int = 30, mask: Tensor | None = 
     return poses, (None if mask is None else mask[:, ::stride])
 
 
-def _rand(n: int, device: torch.device, generator: torch.Generator | None) -> Tensor:
-    gen_device = generator.device if generator is not None else device
-    return torch.rand(n, generator=generator, device=gen_device).to(device)
-
-
-class BodyDiffusion(nn.Module):
+class BodyDiffusion(ConditionalDiffusion):
     def __init__(self, config: BodyDiffusionConfig):
-        super().__init__()
-        self.config = config
+        super().__init__(config.diffusion, config.body_dim)
         self.audio_encoder = build_audio_encoder(config.audio) if config.use_audio else None
+        if self.audio_encoder is not None:
+            config = replace(config, audio=self.audio_encoder.config)
+        self.config = config
         cond_dim = self.audio_encoder.dim if self.audio_encoder is not None else None
         guide_dim = config.body_dim if config.use_guide_poses else None
         self.denoiser = FiLMTransformer(config.denoiser, config.body_dim, cond_dim, guide_dim)
-        self.schedule = NoiseSchedule(config.diffusion)
 
     @property
     def is_conditional(self) -> bool:
@@ -90,17 +86,11 @@ class BodyDiffusion(nn.Module):
         b = body.shape[0]
         if guide_poses is None and self.config.use_guide_poses:
             guide_poses, _ = extract_guide_poses(body, self.config.guide_stride)
-        t = self.schedule.sample_timesteps(b, body.device, generator)
-        gen_device = generator.device if generator is not None else body.device
-        noise = torch.randn(body.shape, generator=generator, device=gen_device, dtype=body.dtype).to(body.device)
-        x_t = self.schedule.add_noise(body, noise, t)
-        cond_drop = _rand(b, body.device, generator) < self.config.cond_drop_prob
-        guide_drop = _rand(b, body.device, generator) < self.config.guide_drop_prob
+        t, x_t = self.noised(body, generator)
+        cond_drop = self.dropped(b, self.config.cond_drop_prob, body.device, generator)
+        guide_drop = self.dropped(b, self.config.guide_drop_prob, body.device, generator)
         x0 = self(x_t, t, audio, guide_poses, mask, cond_drop, guide_drop)
-        mse = masked_mse(x0, body, mask)
-        vel = velocity_loss(x0, body, mask)
-        loss = mse + self.config.lambda_vel * vel
-        return {"loss": loss, "mse": mse.detach(), "velocity": vel.detach()}
+        return self.x0_loss(x0, body, mask, self.config.lambda_vel)
 
     @torch.no_grad()
     def sample(self, audio: Tensor | None, num_frames: int, guide_poses: Tensor | None = None, *,
@@ -111,17 +101,8 @@ class BodyDiffusion(nn.Module):
         ref = audio if audio is not None else guide_poses
         b = ref.shape[0] if ref is not None else (batch_size or 1)
         device = ref.device if ref is not None else self.denoiser.input_proj.weight.device
-        was_training = self.training
-        self.eval()
-        try:
-            feats = self.condition_features(audio, num_frames, mask)  # once per clip
-            cond = self._encode(feats, guide_poses, mask, None, None, None)
-            uncond = None
-            if self.is_conditional:
-                drop = torch.ones(b, dtype=torch.bool, device=device)
-                uncond = self._encode(feats, guide_poses, mask, drop, drop, None)
-            denoise = guided_denoiser(self.denoiser, cond, uncond, guidance_scale, mask)
-            return sample(denoise, (b, num_frames, self.config.body_dim), config=self.config.diffusion, sampler=sampler,
-                          steps=steps, generator=generator, known=known, known_mask=known_mask, device=device)
-        finally:
-            self.train(was_training)
+        with self.eval_mode():
+            feats = self.condition_features(audio, num_frames, mask)  # once per clip, not per step
+            return self.guided_sample(lambda drop: self._encode(feats, guide_poses, mask, drop, drop, None), b,
+                                      num_frames, device, guidance_scale=guidance_scale, sampler=sampler, steps=steps,
+                                      generator=generator, known=known, known_mask=known_mask, mask=mask)

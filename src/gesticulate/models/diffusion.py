@@ -15,13 +15,9 @@ from diffusers import DDIMScheduler, DDPMScheduler, DPMSolverMultistepScheduler
 from torch import Tensor
 
 from gesticulate.models.config import SAMPLERS, DiffusionConfig
+from gesticulate.models.draws import randint, randn
 
 Denoiser = Callable[[Tensor, Tensor], Tensor]  # (x_t (B, T, C), t (B,) int) -> x0 (B, T, C)
-
-
-def _randn(shape: tuple[int, ...], generator: torch.Generator | None, device: torch.device | str | None, dtype: torch.dtype) -> Tensor:
-    gen_device = generator.device if generator is not None else device
-    return torch.randn(shape, generator=generator, device=gen_device, dtype=dtype).to(device)
 
 
 class NoiseSchedule:
@@ -36,8 +32,7 @@ class NoiseSchedule:
 
     def sample_timesteps(self, batch: int, device: torch.device | str | None = None,
                          generator: torch.Generator | None = None) -> Tensor:
-        gen_device = generator.device if generator is not None else device
-        return torch.randint(0, self.num_train_timesteps, (batch,), generator=generator, device=gen_device).to(device)
+        return randint(self.num_train_timesteps, (batch,), generator, device)
 
     def add_noise(self, x0: Tensor, noise: Tensor, t: Tensor) -> Tensor:
         abar = self.alphas_cumprod.to(x0.device)[t.long()].to(x0.dtype)
@@ -84,7 +79,7 @@ def sample(
     scheduler.set_timesteps(steps, device=device)
     timesteps = scheduler.timesteps
     schedule = NoiseSchedule(config)
-    x = _randn(shape, generator, device, dtype) * scheduler.init_noise_sigma
+    x = randn(shape, generator, device, dtype) * scheduler.init_noise_sigma
     keep = None
     if known is not None:
         if known_mask is None:
@@ -94,7 +89,7 @@ def sample(
             keep = keep.unsqueeze(-1)
         keep = keep.expand(shape)
         known = known.to(device=device, dtype=dtype)
-        known_noise = _randn(shape, generator, device, dtype)
+        known_noise = randn(shape, generator, device, dtype)
 
         def renoise(x: Tensor, i: int) -> Tensor:
             if i >= len(timesteps):

@@ -7,33 +7,28 @@ face model so a checkpoint is self-contained.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import torch
-from torch import Tensor, nn
+from torch import Tensor
 
 from gesticulate.models.audio_encoder import build_audio_encoder
+from gesticulate.models.conditional_diffusion import ConditionalDiffusion
 from gesticulate.models.config import FaceDiffusionConfig
-from gesticulate.models.diffusion import NoiseSchedule, sample
 from gesticulate.models.film_transformer import Conditioning, FiLMTransformer
-from gesticulate.models.guidance import guided_denoiser
 from gesticulate.models.lip_regressor import LipRegressor
-from gesticulate.models.losses import masked_mse, velocity_loss
 
 
-def _rand(n: int, device: torch.device, generator: torch.Generator | None) -> Tensor:
-    gen_device = generator.device if generator is not None else device
-    return torch.rand(n, generator=generator, device=gen_device).to(device)
-
-
-class FaceDiffusion(nn.Module):
+class FaceDiffusion(ConditionalDiffusion):
     def __init__(self, config: FaceDiffusionConfig, lip_regressor: LipRegressor | None = None):
-        super().__init__()
-        self.config = config
+        super().__init__(config.diffusion, config.face_dim)
         self.audio_encoder = build_audio_encoder(config.audio) if config.use_audio else None
+        if self.audio_encoder is not None:
+            config = replace(config, audio=self.audio_encoder.config)
         self.lip_regressor = None
         if config.use_lip_regressor:
-            if lip_regressor is not None:
-                config.lip = lip_regressor.config
             self.lip_regressor = lip_regressor if lip_regressor is not None else LipRegressor(config.lip)
+            config = replace(config, lip=self.lip_regressor.config)
             self.lip_regressor.requires_grad_(False)
             self.lip_regressor.eval()
         kinds = {m.input_kind for m in (self.audio_encoder, self.lip_regressor) if m is not None}
@@ -44,11 +39,11 @@ class FaceDiffusion(nn.Module):
             cond_dim += self.audio_encoder.dim
         if self.lip_regressor is not None:
             if config.lip_condition in ("keypoints", "both"):
-                cond_dim += 3 * config.lip.num_keypoints
+                cond_dim += 3 * self.lip_regressor.config.num_keypoints
             if config.lip_condition in ("features", "both"):
                 cond_dim += self.lip_regressor.feature_dim
         self.denoiser = FiLMTransformer(config.denoiser, config.face_dim, cond_dim or None)
-        self.schedule = NoiseSchedule(config.diffusion)
+        self.config = config
 
     @property
     def is_conditional(self) -> bool:
@@ -100,21 +95,9 @@ class FaceDiffusion(nn.Module):
         if face_valid is not None:
             loss_mask = loss_mask & face_valid.bool()
         face = torch.where(loss_mask[..., None], face, torch.zeros_like(face))  # missing frames may hold anything
-        t = self.schedule.sample_timesteps(b, face.device, generator)
-        gen_device = generator.device if generator is not None else face.device
-        noise = torch.randn(face.shape, generator=generator, device=gen_device, dtype=face.dtype).to(face.device)
-        x_t = self.schedule.add_noise(face, noise, t)
-        drop = _rand(b, face.device, generator) < self.config.cond_drop_prob
-        x0 = self(x_t, t, audio, mask, drop)
-        mse = masked_mse(x0, face, loss_mask)
-        out = {"mse": mse.detach()}
-        loss = mse
-        if self.config.lambda_vel:
-            vel = velocity_loss(x0, face, loss_mask)
-            loss = loss + self.config.lambda_vel * vel
-            out["velocity"] = vel.detach()
-        out["loss"] = loss
-        return out
+        t, x_t = self.noised(face, generator)
+        drop = self.dropped(b, self.config.cond_drop_prob, face.device, generator)
+        return self.x0_loss(self(x_t, t, audio, mask, drop), face, loss_mask, self.config.lambda_vel)
 
     @torch.no_grad()
     def sample(self, audio: Tensor | None, num_frames: int, *, batch_size: int | None = None,
@@ -126,16 +109,8 @@ class FaceDiffusion(nn.Module):
             b, device = audio.shape[0], audio.device
         else:
             b, device = batch_size or 1, self.denoiser.input_proj.weight.device
-        was_training = self.training
-        self.eval()
-        try:
-            feats = self.condition_features(audio, num_frames, mask)
-            cond = self.denoiser.encode_condition(feats, mask)
-            uncond = None
-            if self.is_conditional:
-                uncond = self.denoiser.encode_condition(feats, mask, torch.ones(b, dtype=torch.bool, device=device))
-            denoise = guided_denoiser(self.denoiser, cond, uncond, guidance_scale, mask)
-            return sample(denoise, (b, num_frames, self.config.face_dim), config=self.config.diffusion, sampler=sampler,
-                          steps=steps, generator=generator, known=known, known_mask=known_mask, device=device)
-        finally:
-            self.train(was_training)
+        with self.eval_mode():
+            feats = self.condition_features(audio, num_frames, mask)  # once per clip, not per step
+            return self.guided_sample(lambda drop: self.denoiser.encode_condition(feats, mask, drop), b, num_frames,
+                                      device, guidance_scale=guidance_scale, sampler=sampler, steps=steps,
+                                      generator=generator, known=known, known_mask=known_mask, mask=mask)

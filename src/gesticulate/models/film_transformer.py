@@ -19,6 +19,7 @@ from torch import Tensor, nn
 
 from gesticulate.models.attention import Attention, LayerCache, rotary_freqs
 from gesticulate.models.config import FiLMTransformerConfig
+from gesticulate.models.losses import masked_mean
 from gesticulate.models.transformer import Encoder, FeedForward
 
 
@@ -185,12 +186,7 @@ class FiLMTransformer(nn.Module):
                 memory, pooled = null_memory, null_pooled
             else:
                 memory = self.cond_norm(self.cond_encoder(self.cond_proj(cond), cond_mask))
-                if cond_mask is None:
-                    mean = memory.mean(1)
-                else:
-                    w = cond_mask.to(memory.dtype)[..., None]
-                    mean = (memory * w).sum(1) / w.sum(1).clamp_min(1.0)
-                pooled = torch.where(drop[:, None], null_pooled, self.cond_pool(mean))
+                pooled = torch.where(drop[:, None], null_pooled, self.cond_pool(masked_mean(memory, cond_mask)))
                 memory = torch.where(drop[:, None, None], null_memory, memory)
             out.memory, out.memory_mask, out.pooled = memory, cond_mask, pooled
         if self.guide_dim:

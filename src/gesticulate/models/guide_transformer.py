@@ -15,7 +15,7 @@ token prefix, and optionally apply classifier-free guidance to the logits.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import torch
 import torch.nn.functional as F
@@ -26,7 +26,9 @@ from torch import Tensor, nn
 from gesticulate.models.attention import LayerCache, rotary_freqs
 from gesticulate.models.audio_encoder import build_audio_encoder
 from gesticulate.models.config import GuideTransformerConfig
+from gesticulate.models.draws import rand
 from gesticulate.models.film_transformer import CrossInput, FiLMDecoderLayer
+from gesticulate.models.losses import masked_mean
 
 
 def nucleus_sample(logits: Tensor, top_p: float = 0.94, temperature: float = 1.0,
@@ -43,8 +45,7 @@ def nucleus_sample(logits: Tensor, top_p: float = 0.94, temperature: float = 1.0
     sorted_p = torch.where(keep, sorted_p, torch.zeros_like(sorted_p))
     cdf = (sorted_p / sorted_p.sum(-1, keepdim=True)).cumsum(-1)
     # inverse-CDF draw: one uniform per row from `generator`, on whatever device it lives
-    gen_device = generator.device if generator is not None else logits.device
-    u = torch.rand(logits.shape[0], 1, generator=generator, device=gen_device).to(logits.device)
+    u = rand((logits.shape[0], 1), generator, logits.device)
     choice = torch.searchsorted(cdf, u * cdf[:, -1:], right=True)
     choice = torch.minimum(choice, keep.sum(-1, keepdim=True) - 1)  # never past the nucleus
     return order.gather(-1, choice)[..., 0]
@@ -73,9 +74,9 @@ class GuideState:
 class GuideTransformer(nn.Module):
     def __init__(self, config: GuideTransformerConfig):
         super().__init__()
-        self.config = config
         q, c, d = config.num_quantizers, config.codebook_size, config.dim
         self.audio_encoder = build_audio_encoder(config.audio)
+        self.config = replace(config, audio=self.audio_encoder.config)
         self.input_kind = self.audio_encoder.input_kind
         self.start_token = q * c
         self.token_embedding = nn.Embedding(q * c + 1, d)  # level l code i -> row l * C + i; last row: start
@@ -104,12 +105,7 @@ class GuideTransformer(nn.Module):
         b, frames, _ = h.shape
         drop = torch.zeros(b, dtype=torch.bool, device=h.device) if cond_drop is None else cond_drop.bool()
         memory = self.memory_norm(self.audio_proj(h))
-        if mask is None:
-            mean = memory.mean(1)
-        else:
-            w = mask.to(memory.dtype)[..., None]
-            mean = (memory * w).sum(1) / w.sum(1).clamp_min(1.0)
-        pooled = torch.where(drop[:, None], self.null_pooled.expand(b, -1), self.audio_pool(mean))
+        pooled = torch.where(drop[:, None], self.null_pooled.expand(b, -1), self.audio_pool(masked_mean(memory, mask)))
         memory = torch.where(drop[:, None, None], self.null_memory.expand(b, frames, -1), memory)
         return AudioContext(memory, mask, pooled)
 
@@ -152,8 +148,7 @@ class GuideTransformer(nn.Module):
         """
         b, k, q = tokens.shape
         flat = rearrange(tokens, "b k q -> b (k q)")
-        gen_device = generator.device if generator is not None else tokens.device
-        drop = torch.rand(b, generator=generator, device=gen_device).to(tokens.device) < self.config.cond_drop_prob
+        drop = rand((b,), generator, tokens.device) < self.config.cond_drop_prob
         logits = self(flat[:, :-1], audio, num_frames, mask, drop)
         ce = F.cross_entropy(rearrange(logits, "b s c -> b c s"), flat.long(), reduction="none",
                              label_smoothing=self.config.label_smoothing)

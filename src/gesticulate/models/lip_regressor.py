@@ -11,6 +11,7 @@ job without a learned query table or a fixed 4 s chunking.
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import NamedTuple
 
 from einops import rearrange
@@ -30,8 +31,8 @@ class LipOutput(NamedTuple):
 class LipRegressor(nn.Module):
     def __init__(self, config: LipRegressorConfig):
         super().__init__()
-        self.config = config
         self.audio_encoder = build_audio_encoder(config.audio)
+        self.config = replace(config, audio=self.audio_encoder.config)
         self.input_kind = self.audio_encoder.input_kind
         self.proj = nn.Linear(self.audio_encoder.dim, config.dim)
         self.encoder = Encoder(config.dim, config.depth, config.heads, config.ff_dim, config.dropout)

@@ -1,4 +1,4 @@
-"""Masked regression losses: padded frames and frames with missing targets count for nothing."""
+"""Masked losses and means: padded frames and frames with missing targets count for nothing."""
 
 from __future__ import annotations
 
@@ -35,3 +35,11 @@ def velocity_loss(pred: Tensor, target: Tensor, mask: Tensor | None = None) -> T
         return masked_mse(dp, dt)
     m = _expand(mask, pred)
     return masked_mse(dp, dt, m[:, 1:] * m[:, :-1])
+
+
+def masked_mean(x: Tensor, mask: Tensor | None = None) -> Tensor:
+    """(B, T, D) -> (B, D): the mean over the frames where mask (B, T) is True (all frames without a mask)."""
+    if mask is None:
+        return x.mean(1)
+    w = mask.to(x.dtype)[..., None]
+    return (x * w).sum(1) / w.sum(1).clamp_min(1.0)
