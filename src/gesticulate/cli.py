@@ -9,7 +9,8 @@ import typer
 from rich.console import Console
 from rich.table import Table
 
-from gesticulate.cli_generate import generate
+from gesticulate.cli_common import fail
+from gesticulate.cli_generate import generate, generate_motion
 from gesticulate.cli_train import train_app
 from gesticulate.progress import progress_bar
 
@@ -21,11 +22,6 @@ app.add_typer(train_app, name="train")
 console = Console()
 
 
-def fail(message: str) -> None:
-    console.print(f"[bold red]error:[/] {message}")
-    raise typer.Exit(2)
-
-
 @app.command()
 def synth(
     out: Path = typer.Option(..., help="Corpus directory to write."),
@@ -33,34 +29,51 @@ def synth(
     minutes: float = typer.Option(1.0, min=0.05, help="Length of each scene in minutes."),
     seed: int = typer.Option(0, help="Random seed: the same seed writes the same corpus."),
     takes: int = typer.Option(1, min=1, help="Motion takes of the same audio written for every test scene."),
+    people: int = typer.Option(None, min=1, help="Write OUT/<person>/ for this many people of the cast, each a "
+                               "corpus of SCENES scenes of that person (default: one corpus, a new person a scene)."),
 ) -> None:
     """Write a synthetic two-person conversation corpus (speech synthesis + ground-truth motion)."""
-    from gesticulate.synth import synthesize_corpus
+    from gesticulate.synth import synthesize_corpus, synthesize_people
 
     try:
         with progress_bar("synthesising scenes") as update:
-            names = synthesize_corpus(out, scenes=scenes, minutes=minutes, seed=seed, takes=takes, progress=update)
+            if people is None:
+                names = synthesize_corpus(out, scenes=scenes, minutes=minutes, seed=seed, takes=takes, progress=update)
+            else:
+                corpora = synthesize_people(out, people, scenes=scenes, minutes=minutes, seed=seed, takes=takes,
+                                            progress=update)
     except (FileExistsError, ValueError) as err:
         fail(str(err))
-    console.print(f"wrote {len(names)} scenes to {out}")
+    if people is None:
+        console.print(f"wrote {len(names)} scenes to {out}")
+    else:
+        console.print(f"wrote {len(corpora)} people ({', '.join(corpora)}) x {scenes} scenes to {out}")
 
 
 @data_app.command("check")
-def data_check(directory: Path = typer.Argument(..., help="Corpus directory.")) -> None:
-    """Validate a corpus and list every problem with its file."""
+def data_check(directory: Path = typer.Argument(..., help="Corpus directory, or a people directory (a corpus per person).")) -> None:
+    """Validate a corpus (or every person's corpus of a people directory) and list every problem with its file."""
     from gesticulate.data.check import check_corpus
     from gesticulate.data.corpus import Corpus
+    from gesticulate.data.people import is_corpus, person_corpora
 
-    problems = check_corpus(directory)
+    people = {} if not directory.is_dir() or is_corpus(directory) else person_corpora(directory)
+    corpora = people or {"": directory}
+    problems = [p for path in corpora.values() for p in check_corpus(path)]
     if problems:
         for p in problems:
             console.print(f"[red]problem[/] {p}", highlight=False, soft_wrap=True)
         console.print(f"[bold red]{len(problems)} problem(s)[/]")
         raise typer.Exit(1)
-    summary = Corpus(directory, validate=False).describe()
-    table = Table(title=f"{directory}: no problem", show_header=False)
-    for k, v in summary.items():
-        table.add_row(k, f"{v:.2f}" if isinstance(v, float) else str(v))
+    summaries = {name: Corpus(path, validate=False).describe() for name, path in corpora.items()}
+    title = f"{directory}: no problem" + (f" ({len(people)} people)" if people else "")
+    table = Table(title=title, show_header=bool(people))
+    if people:
+        table.add_column("")
+    for name in summaries:
+        table.add_column(name)
+    for k in next(iter(summaries.values())):
+        table.add_row(k, *(f"{s[k]:.2f}" if isinstance(s[k], float) else str(s[k]) for s in summaries.values()))
     console.print(table)
 
 
@@ -123,10 +136,10 @@ def demo(
         render(out / "conversation", scene=name, out=out / "ground-truth.mp4", seconds=None, dyadic=True, takes=False,
                size=512)
         return
-    generate(audio=defaults.DEMO_AUDIO, model=defaults.DEFAULT_MODEL, out=out, partner=None, samples=samples,
-             guidance_face=defaults.GUIDANCE_FACE, guidance_body=defaults.GUIDANCE_BODY, top_p=defaults.TOP_P,
-             temperature=1.0, steps=defaults.STEPS, sampler=defaults.SAMPLER, seed=seed, render=True, size=512,
-             device="cpu")
+    from gesticulate.generation.settings import SamplingSettings
+
+    generate_motion(audio=defaults.DEMO_AUDIO, model=defaults.DEFAULT_MODEL, out=out, partner=None, render=True,
+                    size=512, device="cpu", settings=SamplingSettings(samples=samples, seed=seed))
 
 
 @app.command()

@@ -9,6 +9,7 @@ import typer
 from rich.console import Console
 from rich.logging import RichHandler
 
+from gesticulate.cli_common import fail
 from gesticulate.models.kinds import KINDS
 
 console = Console()
@@ -22,11 +23,6 @@ train_app = typer.Typer(
     ),
     no_args_is_help=True,
 )
-
-def _fail(message: str) -> None:
-    console.print(f"[bold red]error:[/] {message}", highlight=False)
-    raise typer.Exit(2)
-
 
 def _devices(value: str) -> int | str:
     return int(value) if value.isdigit() else value
@@ -61,7 +57,7 @@ def _run(fn, *args, **kwargs):
     try:
         return fn(*args, **kwargs)
     except (TrainingError, CorpusError) as err:
-        _fail(str(err))
+        fail(str(err))
 
 
 def _report(results) -> None:
@@ -164,8 +160,7 @@ def release_command(
     try:
         release_bundle(out, to)
     except BundleError as err:
-        console.print(f"[bold red]error:[/] {err}")
-        raise typer.Exit(2) from None
+        fail(str(err))
     console.print(f"wrote {to}")
 
 

@@ -20,7 +20,7 @@ from __future__ import annotations
 import time
 from collections import defaultdict
 from collections.abc import Callable
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, fields, replace
 from pathlib import Path
 
 import numpy as np
@@ -29,18 +29,17 @@ import torch
 from gesticulate.audio.load import SAMPLES_PER_FRAME
 from gesticulate.generation.audio_input import AudioInput, conversation
 from gesticulate.bundle import Bundle, load_bundle
-from gesticulate.generation.defaults import FADE, GUIDANCE_BODY, GUIDANCE_FACE, OVERLAP, SAMPLER, STEPS, TOP_P, WINDOW
+from gesticulate.generation.defaults import FADE, OVERLAP, WINDOW
 from gesticulate.generation.features import InputSpec, WindowInputs
 from gesticulate.generation.guide_track import GuideTrack
+from gesticulate.generation.settings import PARTS, SamplingSettings
 from gesticulate.generation.windows import Window, blend, known_frames, plan_windows
-from gesticulate.models import SAMPLERS, num_guide_poses
+from gesticulate.models import num_guide_poses
 from gesticulate.motion import Motion
 from gesticulate.progress import ProgressFn
 from gesticulate.rig.metadata import RigMetadata
 
-__all__ = ["GUIDANCE_BODY", "GUIDANCE_FACE", "PARTS", "SAMPLER", "STEPS", "TOP_P", "Pipeline", "SamplingSettings"]
-
-PARTS = ("body", "face")
+__all__ = ["PARTS", "Pipeline", "SamplingSettings"]
 
 
 def _face_spec(bundle: Bundle) -> InputSpec | None:
@@ -50,32 +49,6 @@ def _face_spec(bundle: Bundle) -> InputSpec | None:
     if face.lip_regressor is not None:
         return InputSpec.of(face.config.lip.audio)
     return None
-
-
-@dataclass(frozen=True)
-class SamplingSettings:
-    """The knobs of one generation run; saved with the motion (Motion.settings)."""
-
-    samples: int = 1
-    guidance_face: float = GUIDANCE_FACE
-    guidance_body: float = GUIDANCE_BODY
-    guidance_guide: float = 1.0
-    top_p: float = TOP_P
-    temperature: float = 1.0
-    steps: int = STEPS
-    sampler: str = SAMPLER
-    seed: int = 0
-    parts: tuple[str, ...] = PARTS
-
-    def __post_init__(self) -> None:
-        if not self.parts or set(self.parts) - set(PARTS):
-            raise ValueError(f"parts must be one or more of {', '.join(PARTS)}, got {', '.join(self.parts) or 'none'}")
-        if self.samples < 1 or self.steps < 1:
-            raise ValueError(f"samples ({self.samples}) and steps ({self.steps}) must be at least 1")
-        if self.sampler not in SAMPLERS:
-            raise ValueError(f"unknown sampler {self.sampler!r}; choose from {', '.join(SAMPLERS)}")
-        if not 0.0 <= self.top_p <= 1.0 or self.temperature < 0:
-            raise ValueError(f"need 0 <= top_p <= 1 and temperature >= 0, got {self.top_p}, {self.temperature}")
 
 
 @dataclass
@@ -126,22 +99,22 @@ class Pipeline:
         return conversation(audio, partner)
 
     @torch.inference_mode()
-    def __call__(self, audio: AudioInput, *, samples: int = 1, guidance_face: float = GUIDANCE_FACE,
-                 guidance_body: float = GUIDANCE_BODY, guidance_guide: float = 1.0, top_p: float = TOP_P,
-                 temperature: float = 1.0, steps: int = STEPS, sampler: str = SAMPLER, seed: int = 0,
-                 partner: AudioInput | None = None, parts: tuple[str, ...] = PARTS,
-                 guide_poses: np.ndarray | None = None, progress: ProgressFn | None = None) -> Motion:
+    def __call__(self, audio: AudioInput, settings: SamplingSettings | None = None, *,
+                 partner: AudioInput | None = None, guide_poses: np.ndarray | None = None,
+                 progress: ProgressFn | None = None, **overrides) -> Motion:
         """Motion (S = `samples` takes) for `audio`: a file, or an (N, 2) / (N,) array at 48 kHz.
 
-        guidance_*: classifier-free guidance scales (1 = conditional model alone; guide: on the
-        token logits, off by default as in the paper); top_p / temperature: nucleus sampling of
-        the guide poses, the main diversity knob; steps / sampler: the diffusion solver;
-        parts: generate only "body" or only "face" (the other stays the training mean, a neutral rest);
+        settings: the knobs (generation.settings.SamplingSettings; its defaults when None), and
+        `overrides` any of its fields by name, e.g. `pipe(audio, samples=3, seed=1)`: samples; guidance_*
+        (classifier-free guidance scales, 1 = conditional model alone; guide: on the token logits, off by
+        default as in the paper); top_p / temperature (nucleus sampling of the guide poses, the main
+        diversity knob); steps / sampler (the diffusion solver); seed; parts ("body" or "face" alone: the
+        other stays the training mean, a neutral rest).
         guide_poses: (K, body_dim) or (S, K, body_dim) raw poses at frames 0, 30, 60, ... to drive the
         body with instead of sampled ones (keyframes; K = ceil(frames / 30)).
         """
-        opts = SamplingSettings(samples, guidance_face, guidance_body, guidance_guide, top_p, temperature, steps,
-                                sampler, seed, tuple(parts))
+        opts = _settings(settings, overrides)
+        samples = opts.samples
         t_start = time.perf_counter()
         timings: dict[str, float] = defaultdict(float)
         clock = _Clock(timings, self.device)
@@ -150,7 +123,7 @@ class Pipeline:
         frames = len(wave) // SAMPLES_PER_FRAME  # whole frames: conversation() pads the last one
         windows = plan_windows(frames, self.window, self.overlap, self.fade, self.stride)
         clip = self._new_clip(samples, frames, "body" in opts.parts, guide_poses)
-        gen = torch.Generator(device=self.device).manual_seed(seed)
+        gen = torch.Generator(device=self.device).manual_seed(opts.seed)
         stages = len(opts.parts) + (clip.track is not None)
         for i, win in enumerate(windows):
             self._window(clip, WindowInputs(wave, win.start, win.stop, samples, self.device), win, opts, gen, clock,
@@ -266,6 +239,16 @@ class _Clock:
         if self.device.type == "cuda":
             torch.cuda.synchronize(self.device)
         self.timings[self.stage] += time.perf_counter() - self.t0
+
+
+def _settings(settings: SamplingSettings | None, overrides: dict) -> SamplingSettings:
+    names = {f.name for f in fields(SamplingSettings)}
+    unknown = sorted(set(overrides) - names)
+    if unknown:
+        raise TypeError(f"unknown sampling setting(s) {', '.join(unknown)}; the settings are {', '.join(sorted(names))}")
+    if "parts" in overrides:
+        overrides = {**overrides, "parts": tuple(overrides["parts"])}
+    return replace(settings or SamplingSettings(), **overrides)
 
 
 def _known(buffer: np.ndarray, win: Window, device: torch.device) -> dict[str, torch.Tensor]:

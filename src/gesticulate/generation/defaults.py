@@ -2,8 +2,6 @@
 
 from pathlib import Path
 
-from gesticulate.models.config import SAMPLERS  # noqa: F401 - the CLI's list of solvers
-
 # the official README's guidance scales (face 10, body 2) and generate.py's top-p
 GUIDANCE_FACE = 10.0
 GUIDANCE_BODY = 2.0

@@ -15,6 +15,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from gesticulate.generation.defaults import FADE, OVERLAP, WINDOW
+
 
 @dataclass(frozen=True)
 class Window:
@@ -28,7 +30,8 @@ class Window:
         return self.stop - self.start
 
 
-def plan_windows(num_frames: int, window: int = 600, overlap: int = 90, fade: int = 30, align: int = 30) -> list[Window]:
+def plan_windows(num_frames: int, window: int = WINDOW, overlap: int = OVERLAP, fade: int = FADE,
+                 align: int = 30) -> list[Window]:
     """Cover `num_frames` with windows; a clip shorter than one window is one window of its length."""
     if num_frames < 1:
         raise ValueError(f"need at least one frame, got {num_frames}")

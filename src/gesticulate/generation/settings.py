@@ -1,0 +1,51 @@
+"""The knobs of one generation run, described once: their defaults, checks and help.
+
+The pipeline takes a SamplingSettings (plus keyword overrides); the CLI's options are built from
+its fields (`cli.options`); the motion file saves it (Motion.settings). Torch-free, so the CLI can
+show them without loading the models.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, fields
+from typing import Any
+
+from gesticulate.generation.defaults import GUIDANCE_BODY, GUIDANCE_FACE, SAMPLER, STEPS, TOP_P
+from gesticulate.models.config import SAMPLERS
+
+PARTS = ("body", "face")
+
+
+def knob(default: Any, help: str, **limits: float) -> Any:
+    """A field that is also a CLI option (`--name-with-dashes`), with its help and typer limits (min, max)."""
+    return field(default=default, metadata={"help": help, "limits": limits})
+
+
+@dataclass(frozen=True)
+class SamplingSettings:
+    samples: int = knob(1, "Takes to generate (different motion for the same audio).", min=1)
+    guidance_face: float = knob(GUIDANCE_FACE, "Classifier-free guidance scale of the face.")
+    guidance_body: float = knob(GUIDANCE_BODY, "Classifier-free guidance scale of the body.")
+    # on the guide transformer's token logits; 1 = off, as in the paper
+    guidance_guide: float = 1.0
+    top_p: float = knob(TOP_P, "Nucleus sampling of the guide poses: higher = more diverse.", min=0.0, max=1.0)
+    temperature: float = knob(1.0, "Softmax temperature of the guide-pose sampling.", min=0.0)
+    steps: int = knob(STEPS, "Diffusion solver steps.", min=1)
+    sampler: str = knob(SAMPLER, f"Diffusion solver: {' or '.join(SAMPLERS)}.")
+    seed: int = knob(0, "Random seed: the same seed gives the same motion.")
+    parts: tuple[str, ...] = PARTS  # generate only "body" or only "face"; the other stays the training mean
+
+    def __post_init__(self) -> None:
+        if not self.parts or set(self.parts) - set(PARTS):
+            raise ValueError(f"parts must be one or more of {', '.join(PARTS)}, got {', '.join(self.parts) or 'none'}")
+        if self.samples < 1 or self.steps < 1:
+            raise ValueError(f"samples ({self.samples}) and steps ({self.steps}) must be at least 1")
+        if self.sampler not in SAMPLERS:
+            raise ValueError(f"unknown sampler {self.sampler!r}; choose from {', '.join(SAMPLERS)}")
+        if not 0.0 <= self.top_p <= 1.0 or self.temperature < 0:
+            raise ValueError(f"need 0 <= top_p <= 1 and temperature >= 0, got {self.top_p}, {self.temperature}")
+
+
+def cli_knobs() -> list:
+    """The fields of SamplingSettings that are CLI options."""
+    return [f for f in fields(SamplingSettings) if "help" in f.metadata]
