@@ -16,10 +16,10 @@ import time
 
 import numpy as np
 
+from gesticulate.analysis import motion_figures
 from gesticulate.data.corpus import Corpus
 from gesticulate.evaluation.metrics import div_sample
 from gesticulate.pipeline import Pipeline
-from gesticulate.analysis import motion_figures
 
 
 def main() -> None:

@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 import torch
 
-from gesticulate.data.layout import SAMPLES_PER_FRAME, write_scene
+from gesticulate.data.layout import write_scene
+from gesticulate.timebase import SAMPLES_PER_FRAME
 
 
 def make_corpus(directory: Path, body_dim: int, face_dim: int, scenes: int = 8, frames: int = 700,

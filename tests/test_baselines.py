@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from gesticulate.data.corpus import Corpus
-from gesticulate.data.layout import SAMPLES_PER_FRAME
 from gesticulate.evaluation.baselines import SegmentBank
+from gesticulate.timebase import SAMPLES_PER_FRAME
 
 
 def test_random_and_nearest_segments(official_corpus: Path) -> None:

@@ -19,14 +19,13 @@ from typer.testing import CliRunner
 
 from gesticulate.audio import AudioError
 from gesticulate.audio.features import log_mel
+from gesticulate.bundle import model_dir
 from gesticulate.cli_generate import generate
 from gesticulate.generation import BundleError, plan_windows
-from gesticulate.bundle import model_dir
-from gesticulate.models import PAPER_ABLATIONS
 from gesticulate.generation.features import window_features
 from gesticulate.generation.random_bundle import tiny_configs, write_random_bundle
 from gesticulate.generation.windows import Window, blend, fade_in, known_frames
-from gesticulate.models import BodyDiffusion, save_model
+from gesticulate.models import PAPER_ABLATIONS, BodyDiffusion, save_model
 from gesticulate.motion import Motion
 from gesticulate.pipeline import Pipeline
 from gesticulate.rig.metadata import MANNEQUIN, RigMetadata

@@ -9,12 +9,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
+from conftest import make_corpus
 from lightning.pytorch.callbacks import Callback
 from typer.testing import CliRunner
 
-from conftest import make_corpus
 from gesticulate.audio.features import LogMelConfig
 from gesticulate.data.corpus import Corpus
+from gesticulate.data.feature_cache import cache_dir, corpus_feature_stats
 from gesticulate.data.windows import TrainingWindows, WindowConfig
 from gesticulate.models import (
     KINDS,
@@ -32,7 +33,6 @@ from gesticulate.rig import MANNEQUIN
 from gesticulate.training import Recipe, TrainingError, ablation_slug, model_dir, recipe, train_all, train_model
 from gesticulate.training.callbacks import ema_decay_at
 from gesticulate.training.datasets import EpochSampler, ModelWindows, WindowInputs, silence_level
-from gesticulate.data.feature_cache import cache_dir, corpus_feature_stats
 from gesticulate.training.lip_targets import LipKeypointStats
 from gesticulate.training.modules import module_class
 from gesticulate.training.recipes import lr_factor

@@ -27,8 +27,8 @@ import numpy as np
 import torch
 
 from gesticulate.audio.load import SAMPLES_PER_FRAME
-from gesticulate.generation.audio_input import AudioInput, conversation
 from gesticulate.bundle import Bundle, load_bundle
+from gesticulate.generation.audio_input import AudioInput, conversation
 from gesticulate.generation.defaults import FADE, OVERLAP, WINDOW
 from gesticulate.generation.features import InputSpec, WindowInputs
 from gesticulate.generation.guide_track import GuideTrack

@@ -14,6 +14,7 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 from torch import Tensor
+
 from gesticulate.timebase import FPS, SAMPLE_RATE
 
 

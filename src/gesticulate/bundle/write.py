@@ -14,7 +14,14 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from gesticulate.bundle.layout import FEATURE_STATS_FILE, RIG_FILE, SHARED_FILES, STATS_FILE, TRAINING_FILE, WEIGHTS_FILE
+from gesticulate.bundle.layout import (
+    FEATURE_STATS_FILE,
+    RIG_FILE,
+    SHARED_FILES,
+    STATS_FILE,
+    TRAINING_FILE,
+    WEIGHTS_FILE,
+)
 from gesticulate.bundle.load import BundleError
 from gesticulate.data.corpus import Corpus
 from gesticulate.io import atomic_write, atomic_write_text

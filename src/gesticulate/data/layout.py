@@ -21,7 +21,7 @@ import numpy as np
 import soundfile as sf
 
 from gesticulate.io import atomic_save_npy, atomic_write
-from gesticulate.timebase import FPS, SAMPLE_RATE, SAMPLES_PER_FRAME
+from gesticulate.timebase import FPS, SAMPLE_RATE, SAMPLES_PER_FRAME  # noqa: F401 - the layout's time base
 
 CHANNELS = 2
 SCENE_RE = re.compile(r"^(scene\d+)_audio\.wav$")

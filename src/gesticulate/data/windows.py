@@ -13,7 +13,8 @@ import torch
 from torch.utils.data import Dataset
 
 from gesticulate.data.corpus import Corpus
-from gesticulate.data.layout import SAMPLES_PER_FRAME, CorpusError
+from gesticulate.data.layout import CorpusError
+from gesticulate.timebase import SAMPLES_PER_FRAME
 
 
 @dataclass(frozen=True)

@@ -11,6 +11,7 @@ import types
 import typing
 from dataclasses import dataclass, field, fields, is_dataclass
 from typing import Any, Literal, TypeVar
+
 from gesticulate.timebase import FPS, SAMPLE_RATE
 
 PRESETS = ("small", "paper")

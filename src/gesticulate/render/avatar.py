@@ -12,8 +12,8 @@ import numpy as np
 
 from gesticulate.render.mesh import Mesh
 from gesticulate.render.skinning import skinner
-from gesticulate.rig import face as rig_face
-from gesticulate.rig import pose as rig_pose
+from gesticulate.rig import face as rig_face, pose as rig_pose
+from gesticulate.rig.mannequin_internals import BoundSkin, bound_skin
 from gesticulate.rig.skeleton import JOINT_NAMES, joint_index, mannequin
 
 
@@ -63,22 +63,17 @@ class MannequinAvatar:
         small on screen, as in the default views; close-ups want "full"."""
         self.key = key
         self.head_detail = head_detail
-        model = mannequin()
-        weights = model._weights
+        model, skin = mannequin(), bound_skin()
         self._skin = skinner()
-        names = weights.skin_part_names
-        starts = dict(zip(names, weights.skin_part_vertex_starts, strict=True))
-        counts = dict(zip(names, weights.skin_part_vertex_counts, strict=True))
-        face_starts = dict(zip(names, weights.skin_part_face_starts, strict=True))
-        face_counts = dict(zip(names, weights.skin_part_face_counts, strict=True))
+        head = skin.parts["head"]
         faces = np.asarray(model.faces)
         keep = np.ones(len(faces), bool)
-        keep[face_starts["head"]: face_starts["head"] + face_counts["head"]] = False
+        keep[head.face_start: head.face_start + head.face_count] = False
         self._faces = faces[keep].astype(np.int32)
-        self._colors = self._body_colors(model, shirt)
+        self._colors = self._body_colors(skin, shirt)
 
         rest_vertices, _, rest_transforms = self._skin.skin(rig_pose.rest_pose(), normals=False)
-        head_piece = rest_vertices[starts["head"]: starts["head"] + counts["head"]]
+        head_piece = rest_vertices[head.vertex_start: head.vertex_start + head.vertex_count]
         self._head, self._neck = joint_index("Head"), joint_index("Neck")
         head_rest = rest_transforms[self._head]
         # our head is centred on x = 0 of its own frame; the mannequin's head piece sets where that is
@@ -95,9 +90,8 @@ class MannequinAvatar:
         self._neck_ids = np.flatnonzero(self._neck_blend < 1.0)
 
     @staticmethod
-    def _body_colors(model, shirt) -> np.ndarray:
-        joints = model._skin_joint_indices
-        weights = model._skin_weights
+    def _body_colors(skin: BoundSkin, shirt) -> np.ndarray:
+        joints, weights = skin.joint_indices, skin.weights
         dominant = joints[np.arange(len(joints)), np.argmax(weights, axis=1)]
         names = np.asarray(JOINT_NAMES)[dominant]
         colors = np.tile(np.asarray(shirt, np.float32), (len(names), 1))

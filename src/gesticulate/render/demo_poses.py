@@ -12,8 +12,9 @@ from typing import Literal
 import numpy as np
 
 from gesticulate.rig import pose as rig_pose
+from gesticulate.rig.mannequin_internals import hand_mean
 from gesticulate.rig.rotations import axis_angle_to_matrix
-from gesticulate.rig.skeleton import HAND_JOINTS, joint_index, mannequin, posed_joint_index
+from gesticulate.rig.skeleton import HAND_JOINTS, joint_index, posed_joint_index
 
 HandShape = Literal["relaxed", "open", "fist", "point"]
 HAND_SHAPES: tuple[str, ...] = ("relaxed", "open", "fist", "point")
@@ -50,17 +51,12 @@ def arm_rotations(side: int, upper_arm: np.ndarray, forearm: np.ndarray, palm: n
     }
 
 
-def _hand_mean() -> np.ndarray:
-    """(30, 3) axis-angle the rig adds to every hand pose (zero = relaxed hand)."""
-    return mannequin()._calibration.hand_mean
-
-
 @lru_cache(maxsize=1)
 def _flat_segments() -> dict[str, np.ndarray]:
     """Direction of the bone each finger joint moves, with the hands flat and the body at rest."""
     joints = np.broadcast_to(np.eye(3), (51, 3, 3)).copy()
     for i, name in enumerate(HAND_JOINTS):
-        joints[posed_joint_index(name)] = axis_angle_to_matrix(-_hand_mean()[i])
+        joints[posed_joint_index(name)] = axis_angle_to_matrix(-hand_mean()[i])
     positions = rig_pose.joint_positions(rig_pose.compose(np.zeros(3), np.eye(3), joints))
     out = {}
     for name in HAND_JOINTS:  # joint k moves the bone k -> k+1; the last one continues bone 2 -> 3
@@ -94,7 +90,7 @@ def hand_rotations(shape: HandShape, side: int) -> dict[str, np.ndarray]:
     thumb["point"] = thumb["fist"]
     for k, aa in enumerate(thumb[shape], start=1):
         target[f"{prefix}_Thumb{k}"] = np.array(aa, float)
-    return {name: axis_angle_to_matrix(aa - _hand_mean()[HAND_JOINTS.index(name)]) for name, aa in target.items()}
+    return {name: axis_angle_to_matrix(aa - hand_mean()[HAND_JOINTS.index(name)]) for name, aa in target.items()}
 
 
 def compose_pose(rotations: dict[str, np.ndarray], translation=(0.0, 0.0, 0.0)) -> np.ndarray:

@@ -14,23 +14,22 @@ from scipy import sparse
 
 from gesticulate.render.mesh import vertex_normals
 from gesticulate.rig import pose as rig_pose
+from gesticulate.rig.mannequin_internals import MannequinChanged, bound_skin
 from gesticulate.rig.skeleton import mannequin
 
 
 class Skinner:
     """Skins pose vectors to mannequin vertices; falls back to `rig.pose.skin` if the
-    mannequin's bound skin is not reachable (its attributes are private to mannequin-x)."""
+    mannequin's bound skin is not reachable (it is private to mannequin-x)."""
 
     def __init__(self) -> None:
         model = mannequin()
         try:
-            rest = np.asarray(model._identity["skin_vertices"], np.float64)
-            bind = np.asarray(model._identity["skin_bind_positions"], np.float64)
-            joints = np.asarray(model._skin_joint_indices)
-            weights = np.asarray(model._skin_weights, np.float64)
-        except (AttributeError, KeyError, TypeError):
+            skin = bound_skin()
+        except MannequinChanged:
             self._weights = None
             return
+        rest, bind, joints, weights = skin.rest_vertices, skin.bind_positions, skin.joint_indices, skin.weights
         n_vertices, n_influences = joints.shape
         rows = np.repeat(np.arange(n_vertices), n_influences)
         self._weights = sparse.csr_matrix(

@@ -22,8 +22,8 @@ from torch.utils.data import DataLoader, Sampler
 
 from gesticulate.audio.features import LogMelConfig
 from gesticulate.data.corpus import Corpus
-from gesticulate.data.windows import TrainingWindows, WindowConfig, pad_to, window_item
 from gesticulate.data.feature_cache import scene_features
+from gesticulate.data.windows import TrainingWindows, WindowConfig, pad_to, window_item
 from gesticulate.training.lip_targets import LipKeypointStats, scene_lip_keypoints
 
 

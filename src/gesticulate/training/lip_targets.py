@@ -17,7 +17,6 @@ from pathlib import Path
 import numpy as np
 
 from gesticulate.data.corpus import Corpus
-from gesticulate.bundle.layout import LIP_STATS_FILE
 from gesticulate.io import atomic_write
 
 MIN_SCALE = 1e-5  # metres: a face that never moves its lips must not divide by zero

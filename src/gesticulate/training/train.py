@@ -11,7 +11,6 @@ continues its run. Ablations train beside the full model (OUT/body-wo-P, ...).
 
 from __future__ import annotations
 
-import hashlib
 import json
 import logging
 import shutil
@@ -25,7 +24,7 @@ from torch import nn
 
 from gesticulate.audio.features import LogMelConfig
 from gesticulate.bundle import BundleError, finished_steps, model_dir, train_command, write_bundle_files
-from gesticulate.bundle.layout import RUN_DIR, TRAINING_FILE, fingerprint
+from gesticulate.bundle.layout import LIP_STATS_FILE, RUN_DIR, TRAINING_FILE, fingerprint
 from gesticulate.bundle.write import write_feature_stats, write_training_record
 from gesticulate.data.corpus import Corpus
 from gesticulate.data.feature_cache import cache_corpus, corpus_feature_stats
@@ -46,7 +45,6 @@ from gesticulate.models.config import config_to_dict
 from gesticulate.models.kinds import FULL
 from gesticulate.training.datasets import ModelWindows, WindowInputs, train_loader, val_loader
 from gesticulate.training.lip_targets import (
-    LIP_STATS_FILE,
     LipKeypointStats,
     has_lip_keypoints,
     lip_keypoint_stats,
