@@ -24,8 +24,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from gesticulate.analysis import joint_speed, motion_figures
-from gesticulate.bundle.layout import CONFIG_FILE
-from gesticulate.bundle.layout import model_dir as bundle_model_dir
+from gesticulate.bundle.layout import CONFIG_FILE, model_dir as bundle_model_dir
 from gesticulate.data.corpus import Corpus
 from gesticulate.data.windows import evaluation_chunks
 from gesticulate.evaluation import metrics
