@@ -1,5 +1,6 @@
-"""The synthetic corpus generator: layout, determinism, held-out voices, and that the motion
-follows the audio (mouth with the voice, body stiller while listening)."""
+"""The synthetic corpus generator: layout, determinism, held-out voices, people whose traits
+persist across scenes and takes, and that the motion follows the audio (mouth with the voice,
+body stiller while listening)."""
 
 from __future__ import annotations
 
@@ -14,7 +15,7 @@ import pytest
 import soundfile as sf
 
 from gesticulate.data.layout import SAMPLE_RATE, SAMPLES_PER_FRAME, scene_names, scene_paths, split_scenes, take_paths
-from gesticulate.rig.blendshapes import FACE_DIM
+from gesticulate.rig.blendshapes import FACE_DIM, blendshape_index
 from gesticulate.rig.metadata import RigMetadata
 from gesticulate.rig.pose import POSE_DIM, joint_positions
 from gesticulate.rig.skeleton import joint_index
@@ -161,9 +162,12 @@ def test_face_behaviour(corpus: Path) -> None:
 
 
 def test_body_is_smooth_and_hands_stay_out_of_the_torso(corpus: Path) -> None:
-    body = np.concatenate([np.load(scene_paths(corpus, n)["body"]) for n in scene_names(corpus)[:2]])
-    pos = joint_positions(body)
-    speed = np.linalg.norm(np.diff(pos, axis=0), axis=-1) * 30
+    _smooth_and_outside_the_torso([np.load(scene_paths(corpus, n)["body"]) for n in scene_names(corpus)[:2]])
+
+
+def _smooth_and_outside_the_torso(scenes: list[np.ndarray]) -> None:
+    pos = np.concatenate([joint_positions(body) for body in scenes])
+    speed = np.concatenate([np.linalg.norm(np.diff(joint_positions(body), axis=0), axis=-1) * 30 for body in scenes])
     assert speed.max() < MAX_JOINT_SPEED
     for side in "LR":
         w = pos[:, joint_index(f"{side}_Wrist")]
@@ -272,3 +276,161 @@ def test_gesture_vocabulary_keeps_hands_out_of_the_body() -> None:
     p = pos[:, hands]
     inside = (np.abs(p[..., 0]) < 0.12) & (p[..., 1] > -0.45) & (p[..., 1] < 0.05) & (p[..., 2] < 0.13)
     assert not inside.any()
+
+
+# --- people ---------------------------------------------------------------------------------------
+
+PEOPLE_SCENES, PEOPLE_MINUTES, PEOPLE_SEED = 7, 0.25, 5
+
+
+@pytest.fixture(scope="module")
+def people(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    from gesticulate.synth import synthesize_people
+
+    out = tmp_path_factory.mktemp("people")
+    corpora = synthesize_people(out, 2, PEOPLE_SCENES, PEOPLE_MINUTES, PEOPLE_SEED, takes=2)
+    assert list(corpora) == ["ada", "bram"] and all(len(v) == PEOPLE_SCENES for v in corpora.values())
+    return out
+
+
+def _tracked_face(directory: Path, name: str, take: int = 0) -> np.ndarray:
+    paths = scene_paths(directory, name)
+    face = np.load(paths["face"] if take == 0 else take_paths(directory, name, take)["face"])
+    keep = np.ones(len(face), bool)
+    keep[np.load(paths["missing"])] = False
+    return face[keep]
+
+
+def test_people_layout_passes_data_check(people: Path, tmp_path: Path) -> None:
+    from typer.testing import CliRunner
+
+    from gesticulate.cli import app
+    from gesticulate.data.check import check_corpus
+
+    for person in ("ada", "bram"):
+        assert check_corpus(people / person) == []
+        assert RigMetadata.load(people / person).is_mannequin
+        names = scene_names(people / person)
+        assert len(names) == PEOPLE_SCENES
+        for name in split_scenes(names)["test"]:
+            assert take_paths(people / person, name, 1)["body"].exists()
+    result = CliRunner().invoke(app, ["data", "check", str(people)])
+    assert result.exit_code == 0 and "no problem (2 people)" in result.output, result.output
+    broken = tmp_path / "people"
+    shutil.copytree(people, broken)
+    np.save(broken / "bram" / "scene01_body_pose.npy", np.zeros((3, 3), np.float32))  # break one person
+    result = CliRunner().invoke(app, ["data", "check", str(broken)])
+    assert result.exit_code == 1 and "bram" in result.output and "ada" not in result.output
+
+
+def test_people_directory_lists_persons(people: Path, corpus: Path, tmp_path: Path) -> None:
+    from gesticulate.data.layout import CorpusError
+    from gesticulate.data.people import open_people, person_corpora
+
+    assert person_corpora(people) == {"ada": people / "ada", "bram": people / "bram"}
+    assert person_corpora(corpus) == {}  # a corpus itself (its takes/ and partner/ are not people)
+    with pytest.raises(CorpusError, match="corpus itself"):
+        open_people(corpus)
+    with pytest.raises(CorpusError, match="not a directory"):
+        person_corpora(tmp_path / "nowhere")
+    opened = open_people(people, validate=False)
+    assert list(opened) == ["ada", "bram"] and opened["ada"].directory == people / "ada"
+
+
+def test_person_traits_persist_across_scenes(people: Path) -> None:
+    from dataclasses import asdict
+
+    from gesticulate.synth.people import person
+
+    for name in ("ada", "bram"):
+        me = person(name)
+        info = json.loads((people / name / INFO_FILE).read_text())
+        assert info["person"] == json.loads(json.dumps(asdict(me)))
+        scenes = info["scenes"]
+        assert {s["self"]["voice"] for s in scenes.values()} == {me.voice}
+        assert {(s["self"]["rate"], s["self"]["pitch"], s["self"]["level_db"]) for s in scenes.values()} == {
+            (me.rate, me.pitch, me.level_db)}
+        assert len({s["partner"]["voice"] for s in scenes.values()}) > 1, "partners vary from scene to scene"
+        assert all(s["person"] == name and s["session"]["posture"] in me.postures for s in scenes.values())
+        for scene, s in scenes.items():  # the resting lids are the person's, drooping a little more on some days
+            lid = np.median(_tracked_face(people / name, scene)[:, blendshape_index("eyeBlinkLeft")])
+            assert lid == pytest.approx(s["session"]["lid"], abs=1e-6)
+            assert me.lid * 0.8 - 1e-6 <= lid <= me.lid * 1.25 + 1e-6
+
+
+def test_people_move_smoothly_and_outside_the_torso(people: Path) -> None:
+    for name in ("ada", "bram"):
+        directory = people / name
+        test = split_scenes(scene_names(directory))["test"]
+        _smooth_and_outside_the_torso([np.load(scene_paths(directory, n)["body"]) for n in scene_names(directory)]
+                                      + [np.load(take_paths(directory, n, 1)["body"]) for n in test])
+
+
+def test_dominant_hand_moves_more(people: Path) -> None:
+    from gesticulate.synth.people import person
+
+    for name in ("ada", "bram"):
+        travel = {}
+        for side in "LR":
+            wrist = joint_index(f"{side}_Wrist")
+            travel[side] = sum(
+                np.linalg.norm(np.diff(joint_positions(np.load(scene_paths(people / name, n)["body"]))[:, wrist], axis=0),
+                               axis=-1).sum()
+                for n in scene_names(people / name))
+        other = "L" if person(name).dominant == "R" else "R"
+        assert travel[person(name).dominant] > 1.1 * travel[other], (name, travel)
+
+
+def test_takes_share_the_person_and_audio_but_differ_in_motion(people: Path) -> None:
+    info = json.loads((people / "ada" / INFO_FILE).read_text())["scenes"]
+    test = split_scenes(scene_names(people / "ada"))["test"]
+    for name in test:
+        body0, body1 = np.load(scene_paths(people / "ada", name)["body"]), np.load(take_paths(people / "ada", name, 1)["body"])
+        assert body0.shape == body1.shape and not np.allclose(body0, body1), "another take draws other gestures"
+        face0, face1 = _tracked_face(people / "ada", name), np.load(take_paths(people / "ada", name, 1)["face"])
+        mood = info[name]["session"]["mood"]
+        for face in (face0, face1):  # the same day: the same resting lids and baseline smile in every take
+            assert np.median(face[:, blendshape_index("eyeBlinkLeft")]) == pytest.approx(info[name]["session"]["lid"])
+            assert face[:, blendshape_index("mouthSmileLeft")].min() == pytest.approx(mood, abs=1e-6)
+    # a take is the scene's audio animated again: the self's mouth follows the same voice in every take
+    audio, _ = sf.read(scene_paths(people / "ada", test[0])["audio"], dtype="float32")
+    from gesticulate.synth import sanity_figures
+
+    assert sanity_figures(people / "ada").mouth_loudness_correlation > MOUTH_LOUDNESS_MIN
+    jaw = [np.load(p)[:, blendshape_index("jawOpen")] for p in
+           (scene_paths(people / "ada", test[0])["face"], take_paths(people / "ada", test[0], 1)["face"])]
+    tracked = np.ones(len(jaw[0]), bool)
+    tracked[np.load(scene_paths(people / "ada", test[0])["missing"])] = False
+    assert len(audio) == len(jaw[0]) * SAMPLES_PER_FRAME
+    assert np.corrcoef(jaw[0][tracked], jaw[1][tracked])[0, 1] > 0.9, "the lips speak the same words"
+
+
+def test_people_refuses_bad_input(people: Path, corpus: Path, tmp_path: Path) -> None:
+    from gesticulate.synth import PEOPLE, synthesize_people
+
+    with pytest.raises(ValueError, match="people must be 1 to"):
+        synthesize_people(tmp_path / "x", len(PEOPLE) + 1, 7, 0.05, 0)
+    with pytest.raises(FileExistsError, match="other people"):
+        synthesize_people(people, 1, PEOPLE_SCENES, PEOPLE_MINUTES, PEOPLE_SEED)  # bram's corpus would mix in
+    with pytest.raises(FileExistsError, match="corpus itself"):
+        synthesize_people(corpus, 1, 7, 0.05, 0)
+
+
+def test_person_validation_and_strangers() -> None:
+    from dataclasses import replace
+
+    from gesticulate.synth.people import PEOPLE, person, stranger
+
+    assert len(PEOPLE) >= 4 and len({p.voice for p in PEOPLE}) == len(PEOPLE)
+    assert {p.dominant for p in PEOPLE} == {"L", "R"}
+    assert not {p.voice for p in PEOPLE} & set(HELD_OUT_VOICES)
+    with pytest.raises(ValueError, match="unknown gesture type"):
+        replace(PEOPLE[0], repertoire={"juggle": 1.0})
+    with pytest.raises(ValueError, match="unknown hand shape"):
+        replace(PEOPLE[0], hand_shapes={"beat": ("claw",)})
+    with pytest.raises(KeyError, match="unknown voice"):
+        replace(PEOPLE[0], voice="espeak/nobody")
+    with pytest.raises(KeyError, match="unknown person"):
+        person("zed")
+    a, b = stranger(np.random.default_rng(0), "flite/slt"), stranger(np.random.default_rng(1), "flite/slt")
+    assert a != b and a == stranger(np.random.default_rng(0), "flite/slt")

@@ -6,12 +6,12 @@ Built in control space (`controls`) as layers over time, then turned into the 31
   trunk    breathing, sway, a slight lean in while listening, the head: nods, following the
            eyes when they look away, idle motion (larger while speaking)
   fidgets  finger taps while listening
-Every layer is smooth (eased keyframes, smoothed noise), so the pose never jumps.
+Every layer is smooth (eased keyframes, smoothed noise), so the pose never jumps. Who moves
+(handedness, gesture habits, posture, head habits) is the plan's `Person`; how they stand at the
+start is the `Session`'s.
 """
 
 from __future__ import annotations
-
-from dataclasses import dataclass
 
 import numpy as np
 from scipy.ndimage import uniform_filter1d
@@ -24,54 +24,31 @@ from gesticulate.synth.curves import bump, keyframes, min_jerk, slow_noise
 from gesticulate.synth.gesture_plan import Unit, plan_units
 from gesticulate.synth.gestures import REST_POSTURES, ArmPose
 from gesticulate.synth.handshapes import handshape
+from gesticulate.synth.people import Person
+from gesticulate.synth.session import Session, weighted_choice
 from gesticulate.synth.timing import activity, frame_times
 
-RIGHT_HANDED_P = 0.8
-EXPRESSIVENESS = (0.6, 1.0)
 POSTURE_SHIFT_PER_S = 1.0 / 25.0  # while listening
 POSTURE_SHIFT_TIME = (1.0, 1.6)  # s
-BREATH_PERIOD = (3.5, 5.0)  # s at rest
 BREATH_SLOWER_SPEAKING = 0.7  # speech stretches the breathing cycle
 ACTIVITY_WINDOW = 1.0  # s: how quickly the body settles from speaking to listening
 TALKING_HALF_THE_TIME = 0.5  # voicing this fraction of the window counts as fully speaking
 POSTURE_SHIFT_CLEAR = (0.5, 1.0, 2.0)  # s kept clear of gestures, of own turns, of the last shift
-SWAY = 0.004  # m of sway (root)
+SWAY = 0.004  # m of sway (root), x the person's
 SWAY_SMOOTHNESS = 90.0  # frames
-HEAD_IDLE = {"head_yaw": (0.015, 0.06), "head_pitch": (0.012, 0.035), "head_roll": (0.012, 0.03)}  # rad (listen, speak)
+HEAD_IDLE = {"head_yaw": (0.015, 0.06), "head_pitch": (0.012, 0.035), "head_roll": (0.012, 0.03)}  # rad (listen, speak), x the person's
 HEAD_SMOOTHNESS = 25.0  # frames
 SPINE_IDLE = {"spine_yaw": (0.005, 0.03), "spine_roll": (0.005, 0.015)}
-LEAN_IN = (0.02, 0.06)  # rad forward lean while listening
-HEAD_FOLLOWS_GAZE = (0.3, 0.5)  # fraction of the eyes' turn the head makes
 GAZE_TO_RAD = 0.6  # an eyeLook of 1 is about this many rad
 HEAD_TURN_TIME = 0.25  # s for the head to follow the eyes
-HEAD_BEAT_P = 0.3  # a small head beat on a stressed syllable
+HEAD_BEAT_P = 0.3  # a small head beat on a stressed syllable (x the person's nods)
 HEAD_BEAT = (0.015, 0.035)
 NOD_DECAY = 0.7  # each further nod of a series is smaller
-FINGER_TAPS_PER_S = 0.02
+FINGER_TAPS_PER_S = 0.02  # x the person's fidget
 FINGER_TAP_RATE = (2.5, 4.0)  # Hz
 FINGER_TAP_TIME = (1.0, 2.5)  # s
 WEIGHT_SHIFT = 0.015  # m of root shift per unit of weight on one leg
-
-
-@dataclass(frozen=True)
-class Person:
-    """Traits of the self that stay put through a take."""
-
-    dominant: str
-    expressiveness: float
-    breath_period: float
-    lean: float
-    head_follow: float
-
-
-def _draw_person(rng: np.random.Generator) -> Person:
-    return Person(
-        dominant="R" if rng.random() < RIGHT_HANDED_P else "L",
-        expressiveness=float(rng.uniform(*EXPRESSIVENESS)),
-        breath_period=float(rng.uniform(*BREATH_PERIOD)),
-        lean=float(rng.uniform(*LEAN_IN)),
-        head_follow=float(rng.uniform(*HEAD_FOLLOWS_GAZE)),
-    )
+STANCE_SHIFT = 0.5  # +- weight change of a posture shift around the person's favourite stance
 
 
 def _side_vector(pose: ArmPose, shape: str) -> np.ndarray:
@@ -79,22 +56,23 @@ def _side_vector(pose: ArmPose, shape: str) -> np.ndarray:
     return np.concatenate([pose.vector(), [hand[k] for k in HAND]])
 
 
-def _posture(name: str, flip: bool) -> dict[str, np.ndarray]:
+def _posture(name: str, person: Person) -> dict[str, np.ndarray]:
+    """A rest posture; where one hand waits in front, it is the dominant one."""
     left, right, shape = REST_POSTURES[name]
-    if flip:
+    if person.dominant == "R":
         left, right = right, left
     return {"L": _side_vector(left, shape), "R": _side_vector(right, shape)}
 
 
-def animate_body(pl: Plan, loudness: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+def animate_body(pl: Plan, loudness: np.ndarray, rng: np.random.Generator, session: Session) -> np.ndarray:
     """(frames, 315) body poses for one take."""
     t = frame_times(pl.frames)
-    person = _draw_person(rng)
+    person = pl.person
     speaking = uniform_filter1d(activity(pl.placed, SELF, pl.frames), max(1, int(ACTIVITY_WINDOW * FPS)))
     speaking = np.clip(speaking / TALKING_HALF_THE_TIME, 0.0, 1.0)
-    units = plan_units(rng, pl, loudness, person.dominant, person.expressiveness)
+    units = plan_units(rng, pl, loudness, person, session)
     c = np.zeros((pl.frames, N_CONTROLS))
-    rest, weight = _rest_layer(rng, pl, t, units)
+    rest, weight = _rest_layer(rng, pl, t, units, session)
     arms = _gesture_layer(t, units, rest)
     width = len(ARM) + len(HAND)
     for k, side in enumerate(SIDES):
@@ -106,11 +84,12 @@ def animate_body(pl: Plan, loudness: np.ndarray, rng: np.random.Generator) -> np
     return to_pose(c)
 
 
-def _rest_layer(rng: np.random.Generator, pl: Plan, t: np.ndarray, units: list[Unit]) -> tuple[np.ndarray, np.ndarray]:
+def _rest_layer(rng: np.random.Generator, pl: Plan, t: np.ndarray, units: list[Unit],
+                session: Session) -> tuple[np.ndarray, np.ndarray]:
     """(T, 2 * 15) resting arm controls (L then R) and (T,) weight shift, with posture shifts."""
-    names = list(REST_POSTURES)
-    current = _posture(names[int(rng.integers(len(names)))], bool(rng.random() < 0.5))
-    w = float(rng.uniform(-0.5, 0.5))
+    person = pl.person
+    current = _posture(session.posture, person)
+    w = session.weight
     keys_t, keys_v, keys_w = [0.0], [np.concatenate([current["L"], current["R"]])], [w]
     gesture, turn, spacing = POSTURE_SHIFT_CLEAR
     busy = [(u.prep_start - gesture, u.retract_end + gesture) for u in units]
@@ -120,8 +99,8 @@ def _rest_layer(rng: np.random.Generator, pl: Plan, t: np.ndarray, units: list[U
         d = rng.uniform(*POSTURE_SHIFT_TIME)
         if s <= keys_t[-1] + spacing or s + d >= pl.duration or any(a < s + d and s < b for a, b in busy):
             continue
-        nxt = _posture(names[int(rng.integers(len(names)))], bool(rng.random() < 0.5))
-        w_next = float(rng.uniform(-1.0, 1.0))
+        nxt = _posture(weighted_choice(rng, person.postures), person)
+        w_next = float(np.clip(person.stance + rng.uniform(-STANCE_SHIFT, STANCE_SHIFT), -1.0, 1.0))
         keys_t += [s, s + d]
         keys_v += [keys_v[-1], np.concatenate([nxt["L"], nxt["R"]])]
         keys_w += [keys_w[-1], w_next]
@@ -214,15 +193,16 @@ def _trunk(c: np.ndarray, rng: np.random.Generator, pl: Plan, t: np.ndarray, per
     rate = (1.0 / person.breath_period) * (1.0 - (1.0 - BREATH_SLOWER_SPEAKING) * speaking)
     phase = 2 * np.pi * np.cumsum(rate) / FPS + rng.uniform(0, 2 * np.pi)
     c[:, INDEX["breath"]] = 0.5 - 0.5 * np.cos(phase)
-    sway = slow_noise(rng, n, SWAY_SMOOTHNESS, 3)
-    c[:, INDEX["root_x"]] = SWAY * sway[:, 0] + WEIGHT_SHIFT * c[:, INDEX["weight"]]
-    c[:, INDEX["root_z"]] = SWAY * sway[:, 1]
-    c[:, INDEX["root_yaw"]] = 2.0 * SWAY * sway[:, 2]
+    sway = SWAY * person.sway * slow_noise(rng, n, SWAY_SMOOTHNESS, 3)
+    c[:, INDEX["root_x"]] = sway[:, 0] + WEIGHT_SHIFT * c[:, INDEX["weight"]]
+    c[:, INDEX["root_z"]] = sway[:, 1]
+    c[:, INDEX["root_yaw"]] = 2.0 * sway[:, 2]
     for name, pair in SPINE_IDLE.items():
         c[:, INDEX[name]] = mix(pair) * slow_noise(rng, n, HEAD_SMOOTHNESS * 2)[:, 0]
     c[:, INDEX["spine_pitch"]] = person.lean * (1.0 - speaking)
     for name, pair in HEAD_IDLE.items():
-        c[:, INDEX[name]] = mix(pair) * slow_noise(rng, n, HEAD_SMOOTHNESS)[:, 0]
+        c[:, INDEX[name]] = person.head_idle * mix(pair) * slow_noise(rng, n, HEAD_SMOOTHNESS)[:, 0]
+    c[:, INDEX["head_roll"]] += person.head_tilt
     # the head follows the eyes when they look away
     keys_t, keys_v = [0.0], [(0.0, 0.0)]
     for g in pl.gaze:
@@ -236,8 +216,8 @@ def _trunk(c: np.ndarray, rng: np.random.Generator, pl: Plan, t: np.ndarray, per
     c[:, INDEX["head_pitch"]] += -look[:, 1]  # looking up tips the head back
     c[:, INDEX["head_pitch"]] += _nod_curve(pl, t)
     for s in pl.syllables:
-        if s.stressed and rng.random() < HEAD_BEAT_P:
-            c[:, INDEX["head_pitch"]] += rng.uniform(*HEAD_BEAT) * bump(t, s.time - 0.1, 0.1, 0.0, 0.2)
+        if s.stressed and rng.random() < min(1.0, HEAD_BEAT_P * person.nods):
+            c[:, INDEX["head_pitch"]] += person.nod_size * rng.uniform(*HEAD_BEAT) * bump(t, s.time - 0.1, 0.1, 0.0, 0.2)
     for u in units:
         env = bump(t, u.stroke_start, u.apexes[0] - u.stroke_start, u.hold_end - u.apexes[0],
                    u.retract_end - u.hold_end)
@@ -248,7 +228,7 @@ def _trunk(c: np.ndarray, rng: np.random.Generator, pl: Plan, t: np.ndarray, per
 def _finger_taps(c: np.ndarray, rng: np.random.Generator, pl: Plan, t: np.ndarray, units: list[Unit]) -> None:
     """A few fingers tapping now and then while listening (a fidget), never during a gesture."""
     busy = [(u.prep_start, u.retract_end) for u in units] + [(s.start - 0.5, s.end + 0.5) for s in pl.self_turns]
-    for s in sorted(rng.uniform(0.0, pl.duration, rng.poisson(FINGER_TAPS_PER_S * pl.duration))):
+    for s in sorted(rng.uniform(0.0, pl.duration, rng.poisson(FINGER_TAPS_PER_S * pl.person.fidget * pl.duration))):
         d = rng.uniform(*FINGER_TAP_TIME)
         if any(a < s + d and s < b for a, b in busy):
             continue

@@ -1,4 +1,9 @@
-"""`synthesize_corpus`: a synthetic dyadic corpus in the official layout, plus rig.json.
+"""`synthesize_corpus`: a synthetic dyadic corpus in the official layout, plus rig.json;
+`synthesize_people`: one such corpus per person (DIR/<name>/), as the official release has.
+
+Without people, the self of every scene is a stranger met once, and two voices are held out for
+the test scenes. With people, each corpus is one person in every scene (their own voice, test =
+the same person in other conversations, as in the paper), so no voice is held out there.
 
 Each scene is made by a fresh Python process (`synth.worker`), as many at a time as there are
 cores. Fresh, because espeak-ng's synthesiser carries state from one utterance to the next inside
@@ -22,13 +27,16 @@ from pathlib import Path
 import numpy as np
 
 from gesticulate.data.layout import FPS, N_TEST, N_VAL, split_scenes
+from gesticulate.data.people import is_corpus, person_corpora
 from gesticulate.io import atomic_write_text
 from gesticulate.rig.metadata import MANNEQUIN
+from gesticulate.synth.people import PEOPLE, Person, person
 from gesticulate.synth.scene import SceneSpec
-from gesticulate.synth.voices import HELD_OUT_VOICES, TRAIN_VOICES
+from gesticulate.synth.voices import HELD_OUT_VOICES, TRAIN_VOICES, VOICES
 
 INFO_FILE = "synth.json"
 _VOICES = 3  # SeedSequence key of the voice casting
+_PEOPLE = 4  # SeedSequence key of the person corpora's seeds
 DEMO_SELF = "piper/joe"  # the neural voice, the most natural of the engines
 DEMO_PARTNERS = ("flite/slt", "flite/awb", "espeak/en-us+f2")
 
@@ -45,11 +53,15 @@ def splits(names: list[str]) -> dict[str, str]:
     return {n: split for split, members in split_scenes(names).items() for n in members}
 
 
-def cast(names: list[str], split_of: dict[str, str], seed: int) -> dict[str, tuple[str, str]]:
-    """(self voice, partner voice) of each scene. The self of a test scene speaks with a held-out
+def cast(names: list[str], split_of: dict[str, str], seed: int, me: Person | None = None) -> dict[str, tuple[str, str]]:
+    """(self voice, partner voice) of each scene. A person speaks with their own voice, their
+    partners with any other. Without a person, the self of a test scene speaks with a held-out
     voice (in turn), their partner with any other voice; other scenes use training voices only."""
     rng = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(_VOICES,)))
     out: dict[str, tuple[str, str]] = {}
+    if me is not None:
+        others = [v.name for v in VOICES if v.name != me.voice]
+        return {name: (me.voice, others[int(rng.integers(len(others)))]) for name in names}
     held = 0
     for name in names:
         if split_of[name] == "test":
@@ -63,8 +75,8 @@ def cast(names: list[str], split_of: dict[str, str], seed: int) -> dict[str, tup
     return out
 
 
-def corpus_specs(scenes: int, minutes: float, seed: int, takes: int = 1) -> list[SceneSpec]:
-    """What each scene of a corpus will be (names, split, voices, length, takes)."""
+def corpus_specs(scenes: int, minutes: float, seed: int, takes: int = 1, person_name: str = "") -> list[SceneSpec]:
+    """What each scene of a corpus will be (names, split, voices, length, takes, the self)."""
     if scenes < 1:
         raise ValueError(f"scenes must be at least 1, got {scenes}")
     frames = int(round(minutes * 60 * FPS))
@@ -74,11 +86,25 @@ def corpus_specs(scenes: int, minutes: float, seed: int, takes: int = 1) -> list
         raise ValueError(f"takes must be at least 1 (take 0 is the scene itself), got {takes}")
     names = [scene_name(i, scenes) for i in range(scenes)]
     split_of = splits(names)
-    voices = cast(names, split_of, seed)
+    voices = cast(names, split_of, seed, person(person_name) if person_name else None)
     return [
-        SceneSpec(name, i, seed, frames, split_of[name], *voices[name], takes if split_of[name] == "test" else 1)
+        SceneSpec(name, i, seed, frames, split_of[name], *voices[name], takes if split_of[name] == "test" else 1,
+                  person_name)
         for i, name in enumerate(names)
     ]
+
+
+def cast_people(count: int) -> tuple[Person, ...]:
+    """The first `count` people of the cast."""
+    if not 1 <= count <= len(PEOPLE):
+        raise ValueError(f"people must be 1 to {len(PEOPLE)} (the cast: {', '.join(p.name for p in PEOPLE)}), "
+                         f"got {count}")
+    return PEOPLE[:count]
+
+
+def person_seed(seed: int, index: int) -> int:
+    """The seed of the corpus of the `index`-th person of a people directory made with `seed`."""
+    return int(np.random.SeedSequence(seed, spawn_key=(_PEOPLE, index)).generate_state(1)[0])
 
 
 def _stale_files(out: Path, specs: list[SceneSpec]) -> list[Path]:
@@ -110,6 +136,37 @@ def default_workers() -> int:
         return max(1, os.cpu_count() or 1)
 
 
+def _run_all(jobs: list[tuple[SceneSpec, Path]], workers: int | None,
+             progress: Callable[[int, int], None] | None) -> dict[tuple[Path, str], dict]:
+    """Every scene of every corpus in one pool, so the cores stay busy across corpora."""
+    info: dict[tuple[Path, str], dict] = {}
+    workers = min(workers or default_workers(), len(jobs))
+    if progress:
+        progress(0, len(jobs))
+    with ThreadPoolExecutor(max_workers=workers) as pool:
+        running = {pool.submit(run_scene, spec, out): (out, spec.name) for spec, out in jobs}
+        for done, job in enumerate(as_completed(running), start=1):
+            info[running[job]] = job.result()
+            if progress:
+                progress(done, len(jobs))
+    return info
+
+
+def _check_empty(out: Path, specs: list[SceneSpec]) -> None:
+    stale = _stale_files(out, specs)
+    if stale:
+        raise FileExistsError(f"{out} holds {len(stale)} files of another corpus (e.g. {stale[0].name}) that this one "
+                              "would not overwrite; write to an empty directory or remove them")
+
+
+def _summary(specs: list[SceneSpec], seed: int, minutes: float, takes: int, info: dict[str, dict]) -> dict:
+    """synth.json: how the corpus was made, who the self is, and every scene."""
+    me = specs[0].person
+    who = {"person": asdict(person(me))} if me else {"held_out_voices": list(HELD_OUT_VOICES)}
+    return {"generator": "gesticulate.synth", "seed": seed, "minutes_per_scene": minutes, "takes": takes, **who,
+            "scenes": {name: info[name] for name in sorted(info)}}
+
+
 def synthesize_corpus(
     out_dir: str | Path,
     scenes: int,
@@ -118,39 +175,61 @@ def synthesize_corpus(
     takes: int = 1,
     progress: Callable[[int, int], None] | None = None,
     workers: int | None = None,
+    person_name: str = "",
 ) -> list[str]:
     """Write a synthetic corpus of `scenes` conversations of `minutes` each; returns the scene names.
 
     Test scenes (the official split's last 4) get `takes - 1` extra motion takes of the same audio.
+    `person_name` (one of people.PEOPLE) makes it that person's corpus; else each self is a stranger.
     """
     out = Path(out_dir)
-    specs = corpus_specs(scenes, minutes, seed, takes)
-    stale = _stale_files(out, specs)
-    if stale:
-        raise FileExistsError(f"{out} holds {len(stale)} files of another corpus (e.g. {stale[0].name}) that this one "
-                              "would not overwrite; write to an empty directory or remove them")
+    specs = corpus_specs(scenes, minutes, seed, takes, person_name)
+    _check_empty(out, specs)
     out.mkdir(parents=True, exist_ok=True)
-    workers = min(workers or default_workers(), len(specs))
-    info: dict[str, dict] = {}
-    if progress:
-        progress(0, len(specs))
-    with ThreadPoolExecutor(max_workers=workers) as pool:
-        jobs = {pool.submit(run_scene, spec, out): spec.name for spec in specs}
-        for done, job in enumerate(as_completed(jobs), start=1):
-            info[jobs[job]] = job.result()
-            if progress:
-                progress(done, len(specs))
+    info = _run_all([(spec, out) for spec in specs], workers, progress)
     MANNEQUIN.save(out)
-    summary = {
-        "generator": "gesticulate.synth",
-        "seed": seed,
-        "minutes_per_scene": minutes,
-        "takes": takes,
-        "held_out_voices": list(HELD_OUT_VOICES),
-        "scenes": {name: info[name] for name in sorted(info)},
-    }
+    summary = _summary(specs, seed, minutes, takes, {name: v for (_, name), v in info.items()})
     atomic_write_text(out / INFO_FILE, json.dumps(summary, indent=2) + "\n")
     return [spec.name for spec in specs]
+
+
+def synthesize_people(
+    out_dir: str | Path,
+    people: int,
+    scenes: int,
+    minutes: float,
+    seed: int,
+    takes: int = 1,
+    progress: Callable[[int, int], None] | None = None,
+    workers: int | None = None,
+) -> dict[str, list[str]]:
+    """Write OUT/<name>/ for each of the first `people` people of the cast, each a complete corpus of
+    `scenes` conversations (its own split, takes, rig.json, synth.json); returns {name: scene names}.
+
+    Person k's corpus is `synthesize_corpus(OUT/<name>, ..., seed=person_seed(seed, k), person_name=name)`.
+    """
+    out = Path(out_dir)
+    cast_ = cast_people(people)
+    if is_corpus(out):
+        raise FileExistsError(f"{out} is a corpus itself; a people directory holds one corpus per person: "
+                              "write to an empty directory")
+    others = sorted(set(person_corpora(out)) - {p.name for p in cast_}) if out.is_dir() else []
+    if others:
+        raise FileExistsError(f"{out} holds corpora of other people ({', '.join(others)}) that this one would not "
+                              "overwrite; write to an empty directory or remove them")
+    plans = {p.name: (person_seed(seed, k), corpus_specs(scenes, minutes, person_seed(seed, k), takes, p.name))
+             for k, p in enumerate(cast_)}
+    for name, (_, specs) in plans.items():
+        _check_empty(out / name, specs)
+    for name in plans:
+        (out / name).mkdir(parents=True, exist_ok=True)
+    info = _run_all([(spec, out / name) for name, (_, specs) in plans.items() for spec in specs], workers, progress)
+    for name, (person_corpus_seed, specs) in plans.items():
+        MANNEQUIN.save(out / name)
+        scenes_info = {scene: v for (d, scene), v in info.items() if d == out / name}
+        summary = _summary(specs, person_corpus_seed, minutes, takes, scenes_info)
+        atomic_write_text(out / name / INFO_FILE, json.dumps(summary, indent=2) + "\n")
+    return {name: [spec.name for spec in specs] for name, (_, specs) in plans.items()}
 
 
 def synthesize_conversation(

@@ -3,7 +3,8 @@
 Layers, each written into its own channels (or added, then clipped to [0, 1]): lip sync from the
 self's phones (`visemes`), louder speech opening the jaw further; blinks; gaze (eyeLook*), on the
 partner (straight ahead) unless averted; brows; smiles and smirks with the cheeks and eyes that
-come with them; a little idle motion so the face is never frozen.
+come with them; a little idle motion so the face is never frozen. How wide the mouth opens, how
+the brows share a raise and how the lids rest are the person's (and the session's).
 """
 
 from __future__ import annotations
@@ -14,13 +15,15 @@ from gesticulate.rig.blendshapes import FACE_DIM, blendshape_index
 from gesticulate.synth.behaviour import Plan
 from gesticulate.synth.conversation import SELF
 from gesticulate.synth.curves import bump, keyframes, slow_noise
+from gesticulate.synth.session import Session
 from gesticulate.synth.timing import frame_times
 from gesticulate.synth.visemes import SHAPE, mouth_shapes, write_mouth
 
 JAW_LOUDNESS = (0.6, 0.4)  # jaw opening x (a + b * relative loudness): louder speech opens wider
 JAW_LOUDNESS_RANGE = (0.4, 1.5)
+JAW_TAKE = (0.97, 1.03)  # a take's jaw opening around the person's
 BLINK_CLOSE, BLINK_HOLD, BLINK_OPEN = 0.07, 0.03, 0.13  # s
-LID_REST = (0.03, 0.1)  # resting lid droop (eyeBlink), per take
+BLINK_ASYMMETRY = 0.97  # the right lid closes a little less far
 SACCADE = 0.05  # s for the eyes to jump to a new target
 MICROSACCADE_EVERY = (0.4, 1.5)  # s between small shifts while looking at the partner (eyes <-> mouth)
 MICROSACCADE_SIZE = 0.04
@@ -39,12 +42,12 @@ def _add(face: np.ndarray, name: str, values: np.ndarray) -> None:
     face[:, blendshape_index(name)] += values
 
 
-def animate_face(pl: Plan, loudness: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+def animate_face(pl: Plan, loudness: np.ndarray, rng: np.random.Generator, session: Session) -> np.ndarray:
     """(frames, 52) face coefficients in [0, 1] for one take."""
     t = frame_times(pl.frames)
     face = np.zeros((pl.frames, FACE_DIM))
     _lips(face, pl, t, loudness, rng)
-    _eyes(face, pl, t, rng)
+    _eyes(face, pl, t, rng, session.lid)
     _brows(face, pl, t, rng)
     _smiles(face, pl, t)
     return np.clip(face, 0.0, 1.0).astype(np.float32)
@@ -53,7 +56,8 @@ def animate_face(pl: Plan, loudness: np.ndarray, rng: np.random.Generator) -> np
 def _lips(face: np.ndarray, pl: Plan, t: np.ndarray, loudness: np.ndarray, rng: np.random.Generator) -> None:
     phones = [ph for p in pl.lines(SELF) for ph in p.phones()]
     shapes = mouth_shapes(sorted(phones, key=lambda p: p.start), t, pl.duration)
-    gain = np.clip(JAW_LOUDNESS[0] + JAW_LOUDNESS[1] * loudness, *JAW_LOUDNESS_RANGE) * rng.uniform(0.85, 1.15)
+    gain = np.clip(JAW_LOUDNESS[0] + JAW_LOUDNESS[1] * loudness, *JAW_LOUDNESS_RANGE) * pl.person.jaw \
+        * rng.uniform(*JAW_TAKE)
     shapes[:, SHAPE.index("jaw")] *= gain
     write_mouth(face, shapes)
     idle = IDLE_LIPS * np.clip(slow_noise(rng, pl.frames, 60.0)[:, 0], 0, None)
@@ -61,14 +65,12 @@ def _lips(face: np.ndarray, pl: Plan, t: np.ndarray, loudness: np.ndarray, rng: 
     _add(face, "mouthClose", idle * rng.uniform(0.5, 1.0))
 
 
-def _eyes(face: np.ndarray, pl: Plan, t: np.ndarray, rng: np.random.Generator) -> None:
-    lid = rng.uniform(*LID_REST)
+def _eyes(face: np.ndarray, pl: Plan, t: np.ndarray, rng: np.random.Generator, lid: float) -> None:
     blink = np.zeros(len(t))
     for b in pl.blinks:
         blink = np.maximum(blink, bump(t, b, BLINK_CLOSE, BLINK_HOLD, BLINK_OPEN) * rng.uniform(0.85, 1.0))
-    asym = rng.uniform(0.95, 1.0)
     _set(face, "eyeBlinkLeft", lid + (1 - lid) * blink)
-    _set(face, "eyeBlinkRight", lid + (1 - lid) * blink * asym)
+    _set(face, "eyeBlinkRight", lid + (1 - lid) * blink * BLINK_ASYMMETRY)
 
     keys_t, keys_v = [0.0], [(0.0, 0.0)]
     cursor = 0.0
@@ -112,8 +114,7 @@ def _brows(face: np.ndarray, pl: Plan, t: np.ndarray, rng: np.random.Generator) 
         else:
             knit = np.maximum(knit, -b.amplitude * env)
     idle = IDLE_BROWS * np.clip(slow_noise(rng, pl.frames, 45.0)[:, 0], 0, None)
-    outer = rng.uniform(0.6, 1.0)
-    side = rng.uniform(0.85, 1.0, 2)
+    outer, side = pl.person.brow_outer, pl.person.brow_sides
     _set(face, "browInnerUp", raise_ + idle)
     _set(face, "browOuterUpLeft", outer * side[0] * raise_)
     _set(face, "browOuterUpRight", outer * side[1] * raise_)

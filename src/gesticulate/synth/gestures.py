@@ -106,10 +106,12 @@ WEIGHTS: dict[str, dict[str, float]] = {
 }
 
 
-def draw_gesture(rng: np.random.Generator, act: str) -> GestureType | None:
+def draw_gesture(rng: np.random.Generator, act: str, repertoire: dict[str, float] | None = None) -> GestureType | None:
+    """A gesture type for a line of this act, the act's weights times the person's preferences (1 where
+    `repertoire` does not name the type); None for acts that go without gestures."""
     weights = WEIGHTS.get(act)
     if not weights:
         return None
     names = list(weights)
-    p = np.array([weights[n] for n in names], float)
+    p = np.array([weights[n] * (repertoire or {}).get(n, 1.0) for n in names], float)
     return GESTURES[names[rng.choice(len(names), p=p / p.sum())]]
