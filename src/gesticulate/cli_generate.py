@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import functools
-import inspect
 import typing
 from collections.abc import Callable
 from pathlib import Path
@@ -12,36 +10,26 @@ from typing import Optional
 import typer
 from rich.console import Console
 
-from gesticulate.cli_common import fail
+from gesticulate.cli_common import fail, option, with_options
 from gesticulate.generation import defaults
 from gesticulate.generation.settings import SamplingSettings, cli_knobs
 
 console = Console(stderr=True)
 
 
+def _settings(**values) -> SamplingSettings:
+    try:
+        return SamplingSettings(**values)
+    except ValueError as err:
+        fail(str(err))
+
+
 def with_sampling_options(command: Callable) -> Callable:
     """`command(..., settings)` as a typer command with one option per knob of SamplingSettings
-    (`--guidance-face`, ...: defaults, limits and help from the dataclass), packed into `settings`."""
+    (`--guidance-face`, ...: defaults, limits and help from the dataclass)."""
     hints = typing.get_type_hints(SamplingSettings)
-    knobs = cli_knobs()
-    options = [inspect.Parameter(f.name, inspect.Parameter.KEYWORD_ONLY, annotation=hints[f.name],
-                                 default=typer.Option(f.default, "--" + f.name.replace("_", "-"), help=f.metadata["help"],
-                                                      **f.metadata["limits"]))
-               for f in knobs]
-    own = [p for p in inspect.signature(command, eval_str=True).parameters.values() if p.name != "settings"]
-
-    @functools.wraps(command)
-    def wrapper(**kwargs):
-        values = {f.name: kwargs.pop(f.name) for f in knobs}
-        try:
-            settings = SamplingSettings(**values)
-        except ValueError as err:
-            fail(str(err))
-        return command(settings=settings, **kwargs)
-
-    wrapper.__signature__ = inspect.Signature(own + options)
-    wrapper.__annotations__ = {p.name: p.annotation for p in own + options}
-    return wrapper
+    options = [option(f.name, hints[f.name], f.default, f.metadata["help"], **f.metadata["limits"]) for f in cli_knobs()]
+    return with_options(command, "settings", _settings, after=options)
 
 
 def generate_motion(

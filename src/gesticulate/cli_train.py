@@ -3,13 +3,15 @@
 from __future__ import annotations
 
 import logging
+import inspect
 from pathlib import Path
+from typing import Optional
 
 import typer
 from rich.console import Console
 from rich.logging import RichHandler
 
-from gesticulate.cli_common import fail
+from gesticulate.cli_common import fail, option, with_options
 from gesticulate.models.kinds import KINDS
 
 console = Console()
@@ -23,17 +25,6 @@ train_app = typer.Typer(
     ),
     no_args_is_help=True,
 )
-
-def _devices(value: str) -> int | str:
-    return int(value) if value.isdigit() else value
-
-
-def _threads(threads: int | None) -> None:
-    if threads is not None:
-        import torch
-
-        torch.set_num_threads(threads)
-
 
 def _rank() -> int:
     from lightning.pytorch.utilities.rank_zero import rank_zero_only
@@ -72,27 +63,47 @@ def _report(results) -> None:
                           f"-> {r.directory}")
 
 
-DATA = typer.Option(..., "--data", "--corpus", help="Corpus directory (official layout).")
+FORCE = typer.Option(False, "--force", help="Retrain a finished model from scratch.")
 OUT = typer.Option(..., "--out", help="Bundle directory: OUT/<model>/ gets the model, OUT/<model>/run/ its "
                                       "checkpoints and logs.")
-PRESET = typer.Option("small", "--preset", help="Model sizes and recipe: 'small' (2 CPU cores) or 'paper'.")
-DEVICES = typer.Option("auto", "--devices", help="'auto', a device count (several GPUs = DDP) or ids like '0,1'.")
-ACCELERATOR = typer.Option("auto", "--accelerator", help="'auto', 'cpu', 'gpu' or 'mps'.")
-STRATEGY = typer.Option("auto", "--strategy", help="Lightning strategy; 'auto' is DDP on several devices.")
-PRECISION = typer.Option("32-true", "--precision", help="Lightning precision: '32-true', or 'bf16-mixed' on "
-                                                        "recent GPUs.")
-THREADS = typer.Option(None, "--threads", min=1, help="torch CPU threads (default: torch's; 1 is faster on a "
-                                                      "busy shared CPU).")
-WORKERS = typer.Option(0, "--workers", min=0, help="DataLoader worker processes (0 or 1 on a 2-core machine).")
-SEED = typer.Option(0, "--seed", help="Random seed of the windows and the initial weights.")
-FORCE = typer.Option(False, "--force", help="Retrain a finished model from scratch.")
+# what every training command reads and writes
+BUNDLE_OPTIONS = [
+    inspect.Parameter("data", inspect.Parameter.KEYWORD_ONLY, annotation=Path,
+                      default=typer.Option(..., "--data", "--corpus", help="Corpus directory (official layout).")),
+    inspect.Parameter("out", inspect.Parameter.KEYWORD_ONLY, annotation=Path, default=OUT),
+    option("preset", str, "small", "Model sizes and recipe: 'small' (2 CPU cores) or 'paper'."),
+]
+# where and how a run trains
+RUN_OPTIONS = [
+    option("devices", str, "auto", "'auto', a device count (several GPUs = DDP) or ids like '0,1'."),
+    option("accelerator", str, "auto", "'auto', 'cpu', 'gpu' or 'mps'."),
+    option("strategy", str, "auto", "Lightning strategy; 'auto' is DDP on several devices."),
+    option("precision", str, "32-true", "Lightning precision: '32-true', or 'bf16-mixed' on recent GPUs."),
+    option("workers", int, 0, "DataLoader worker processes (0 or 1 on a 2-core machine).", min=0),
+    option("threads", Optional[int], None, "torch CPU threads (default: torch's; 1 is faster on a busy shared CPU).",
+           min=1),
+    option("seed", int, 0, "Random seed of the windows and the initial weights."),
+]
+
+
+def _training(data: Path, out: Path, preset: str, devices: str, accelerator: str, strategy: str, precision: str,
+              workers: int, threads: int | None, seed: int) -> dict:
+    """The shared options as keyword arguments of train_model / train_all."""
+    if threads is not None:
+        import torch
+
+        torch.set_num_threads(threads)
+    return dict(data_dir=data, out_dir=out, preset=preset, devices=int(devices) if devices.isdigit() else devices,
+                accelerator=accelerator, strategy=strategy, precision=precision, num_workers=workers, seed=seed)
+
+
+def _training_command(command):
+    """A training command: the bundle options first, its own, then the run options."""
+    return with_options(command, "training", _training, before=BUNDLE_OPTIONS, after=RUN_OPTIONS)
 
 
 def _kind_command(kind: str):
     def command(
-        data: Path = DATA,
-        out: Path = OUT,
-        preset: str = PRESET,
         steps: int = typer.Option(None, "--steps", min=1, help="Optimizer steps (default: the preset's recipe)."),
         batch_size: int = typer.Option(None, "--batch-size", min=1, help="Batch size per device (default: the "
                                                                          "recipe's)."),
@@ -100,24 +111,16 @@ def _kind_command(kind: str):
         resume: bool = typer.Option(True, "--resume/--no-resume", help="Resume from OUT/<model>/run/checkpoints/"
                                                                        "last.ckpt, or start over."),
         force: bool = FORCE,
-        devices: str = DEVICES,
-        accelerator: str = ACCELERATOR,
-        strategy: str = STRATEGY,
-        precision: str = PRECISION,
-        workers: int = WORKERS,
-        threads: int = THREADS,
-        seed: int = SEED,
+        *,
+        training: dict,
     ) -> None:
         from gesticulate.training import train_model
 
-        _threads(threads)
-        result = _run(train_model, kind, data, out, preset, steps=steps, batch_size=batch_size, ablation=ablation,
-                      resume=resume, force=force, devices=_devices(devices), accelerator=accelerator,
-                      strategy=strategy, precision=precision, num_workers=workers, seed=seed)
-        _report([result])
+        _report([_run(train_model, kind, steps=steps, batch_size=batch_size, ablation=ablation, resume=resume,
+                      force=force, **training)])
 
     command.__doc__ = f"Train {KINDS[kind].help}."
-    return command
+    return _training_command(command)
 
 
 for _kind in KINDS:
@@ -125,28 +128,18 @@ for _kind in KINDS:
 
 
 @train_app.command("all")
+@_training_command
 def train_all_command(
-    data: Path = DATA,
-    out: Path = OUT,
-    preset: str = PRESET,
     steps_scale: float = typer.Option(1.0, "--steps-scale", min=1e-6, help="Stretch every recipe (steps, warm-up, "
                                                                           "LR milestones) by S."),
     force: bool = FORCE,
-    devices: str = DEVICES,
-    accelerator: str = ACCELERATOR,
-    strategy: str = STRATEGY,
-    precision: str = PRECISION,
-    workers: int = WORKERS,
-    threads: int = THREADS,
-    seed: int = SEED,
+    *,
+    training: dict,
 ) -> None:
     """Train lip, face, vq, guide and body in that order (finished ones are skipped): a complete bundle in OUT."""
     from gesticulate.training import train_all
 
-    _threads(threads)
-    results = _run(train_all, data, out, preset, steps_scale=steps_scale, force=force, devices=_devices(devices),
-                   accelerator=accelerator, strategy=strategy, precision=precision, num_workers=workers, seed=seed)
-    _report(results)
+    _report(_run(train_all, steps_scale=steps_scale, force=force, **training))
 
 
 @train_app.command("release")

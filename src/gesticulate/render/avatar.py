@@ -13,6 +13,7 @@ import numpy as np
 from gesticulate.render.mesh import Mesh
 from gesticulate.render.skinning import skinner
 from gesticulate.rig import face as rig_face, pose as rig_pose
+from gesticulate.rig.head_mesh import smoothstep
 from gesticulate.rig.mannequin_internals import BoundSkin, bound_skin
 from gesticulate.rig.skeleton import JOINT_NAMES, joint_index, mannequin
 
@@ -43,11 +44,6 @@ _HAND_PREFIXES = ("L_Wrist", "R_Wrist", "L_Hand", "R_Hand", "L_Index", "R_Index"
                   "L_Ring", "R_Ring", "L_Pinky", "R_Pinky", "L_Thumb", "R_Thumb")
 _LEG_JOINTS = ("Pelvis", "L_Hip", "R_Hip", "L_Knee", "R_Knee")
 _FOOT_JOINTS = ("L_Ankle", "R_Ankle", "L_Foot", "R_Foot")
-
-
-def _smoothstep(edge0: float, edge1: float, x: np.ndarray) -> np.ndarray:
-    t = np.clip((x - edge0) / (edge1 - edge0), 0.0, 1.0)
-    return t * t * (3.0 - 2.0 * t)
 
 
 class MannequinAvatar:
@@ -85,7 +81,7 @@ class MannequinAvatar:
         g = rig_face.face_rig().geometry
         follow_head = np.ones(g.n_vertices)
         skin = g.parts["skin"]
-        follow_head[skin] = _smoothstep(-0.165, -0.075, g.vertices[skin, 1])
+        follow_head[skin] = smoothstep(-0.165, -0.075, g.vertices[skin, 1])
         self._neck_blend = follow_head[rig_face.head_vertex_ids(head_detail)]
         self._neck_ids = np.flatnonzero(self._neck_blend < 1.0)
 

@@ -6,6 +6,8 @@ The order below is the order of the face vector the models learn (`FACE_DIM` num
 
 from __future__ import annotations
 
+from gesticulate.rig.names import index_of
+
 ARKIT_BLENDSHAPES: tuple[str, ...] = (
     # eyes
     "eyeBlinkLeft", "eyeLookDownLeft", "eyeLookInLeft", "eyeLookOutLeft", "eyeLookUpLeft",
@@ -32,9 +34,5 @@ FACE_DIM = len(ARKIT_BLENDSHAPES)
 
 
 def blendshape_index(name: str) -> int:
-    """Index of an ARKit blendshape in the face vector."""
-    try:
-        return ARKIT_BLENDSHAPES.index(name)
-    except ValueError:
-        raise KeyError(f"unknown blendshape {name!r}; the face vector holds the 52 ARKit names: "
-                       f"{', '.join(ARKIT_BLENDSHAPES)}") from None
+    """Index of an ARKit blendshape in the face vector (the 52 ARKit names)."""
+    return index_of(ARKIT_BLENDSHAPES, name, "blendshape")

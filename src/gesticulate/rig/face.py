@@ -22,6 +22,7 @@ import numpy as np
 
 from gesticulate.rig import head_mesh as hm
 from gesticulate.rig.blendshapes import ARKIT_BLENDSHAPES, FACE_DIM, blendshape_index
+from gesticulate.rig.names import index_of
 
 JAW_OPEN_ANGLE = np.radians(19.0)  # jaw rotation at jawOpen = 1
 GAZE_HORIZONTAL = np.radians(32.0)  # eyeLookIn/Out = 1
@@ -104,10 +105,7 @@ assert tuple(BLENDSHAPE_EFFECTS) == ARKIT_BLENDSHAPES
 
 
 def lip_keypoint_index(name: str) -> int:
-    try:
-        return LIP_KEYPOINT_NAMES.index(name)
-    except ValueError:
-        raise KeyError(f"unknown lip keypoint {name!r}; keypoints are {', '.join(LIP_KEYPOINT_NAMES)}") from None
+    return index_of(LIP_KEYPOINT_NAMES, name, "lip keypoint")
 
 
 # --- blendshape deltas ------------------------------------------------------------------------------

@@ -137,7 +137,8 @@ def cast_rays(origin: np.ndarray, directions: np.ndarray, near: float = 0.02, fa
     return 0.5 * (lo + hi)
 
 
-def _smoothstep(edge0: float, edge1: float, x: np.ndarray) -> np.ndarray:
+def smoothstep(edge0: float, edge1: float, x: np.ndarray) -> np.ndarray:
+    """0 below edge0, 1 beyond edge1, a smooth cubic between (edges may run either way)."""
     t = np.clip((x - edge0) / (edge1 - edge0), 0.0, 1.0)
     return t * t * (3.0 - 2.0 * t)
 
@@ -274,7 +275,7 @@ def _mouth_grid() -> _MouthGrid:
     a1, b1 = ax1 * cos_phi, ay1 * sin_phi
     r1, psi1 = np.hypot(a1, b1), np.arctan2(b1, a1)
     psi1 = np.where(psi1 < 0, psi1 + 2 * np.pi, psi1)
-    psi = psi1 + (phi - psi1) * _smoothstep(0.0, 0.3, s)
+    psi = psi1 + (phi - psi1) * smoothstep(0.0, 0.3, s)
     rho = r1 + (np.pi - 0.002 - r1) * s**1.25
     a = np.concatenate([a_lip, rho * np.cos(psi)])
     b = np.concatenate([b_lip, rho * np.sin(psi)])
@@ -295,12 +296,12 @@ def _shape_lips_and_hair(grid: _MouthGrid) -> np.ndarray:
     grid.points[:] += (LIP_BULGE * profile * corner_fade)[..., None] * grid.directions
 
     x, y, z = grid.points[..., 0], grid.points[..., 1], grid.points[..., 2]
-    hairline = 0.088 - 0.13 * _smoothstep(0.05, -0.075, z)
+    hairline = 0.088 - 0.13 * smoothstep(0.05, -0.075, z)
     side = np.abs(x) > 0.05  # sideburns down to the top of the ears, then round behind them
-    hairline = np.minimum(hairline, np.where(side, 0.088 - 0.045 * _smoothstep(0.06, 0.03, z), 1.0))
-    hairline = np.maximum(hairline, np.where(side, 0.055 * _smoothstep(-0.045, -0.015, z), -1.0))
-    hair = _smoothstep(-0.004, 0.012, y - hairline) * (grid.lip_param > 8)
-    grid.points[:] += (0.005 * _smoothstep(0.0, 1.0, hair))[..., None] * grid.directions
+    hairline = np.minimum(hairline, np.where(side, 0.088 - 0.045 * smoothstep(0.06, 0.03, z), 1.0))
+    hairline = np.maximum(hairline, np.where(side, 0.055 * smoothstep(-0.045, -0.015, z), -1.0))
+    hair = smoothstep(-0.004, 0.012, y - hairline) * (grid.lip_param > 8)
+    grid.points[:] += (0.005 * smoothstep(0.0, 1.0, hair))[..., None] * grid.directions
     return hair
 
 
@@ -350,8 +351,8 @@ def _skin(builder: _Builder) -> dict[str, np.ndarray]:
     param = np.concatenate([-np.arange(BAG_LOOPS, 0, -1)[:, None] + no_bag, grid.lip_param])
     sharpness = 2.5 + 9.5 * np.exp(-beyond / 0.012)
     upper = 0.5 + 0.5 * np.tanh(sharpness * np.sin(grid.phi)) / np.tanh(sharpness)
-    jaw = (1.0 - upper) * _smoothstep(JAW_PIVOT[2] - 0.005, JAW_PIVOT[2] + 0.035, rows[..., 2])
-    jaw *= 1.0 - _smoothstep(-0.08, -0.13, rows[..., 1])
+    jaw = (1.0 - upper) * smoothstep(JAW_PIVOT[2] - 0.005, JAW_PIVOT[2] + 0.035, rows[..., 2])
+    jaw *= 1.0 - smoothstep(-0.08, -0.13, rows[..., 1])
     lip = np.where(param <= 1.0, 1.0, np.exp(-((beyond / 0.006) ** 2)))
     vermilion = grid.points[LIP_LOOPS - 1] - grid.points[0]
     return {  # the two extra vertices: the bag's back point, the back pole

@@ -11,6 +11,8 @@ from functools import lru_cache
 
 from mannequin import Mannequin
 
+from gesticulate.rig.names import index_of
+
 # Order of the mannequin's joints (= SMPL-X order with L_Hand/R_Hand inserted after the wrists).
 JOINT_NAMES: tuple[str, ...] = (
     "Pelvis", "L_Hip", "R_Hip", "Spine1", "L_Knee", "R_Knee", "Spine2", "L_Ankle", "R_Ankle",
@@ -31,18 +33,12 @@ POSED_JOINTS: tuple[str, ...] = BODY_JOINTS + HAND_JOINTS
 
 def joint_index(name: str) -> int:
     """Index of a joint in JOINT_NAMES (the order of forward kinematics outputs)."""
-    try:
-        return JOINT_NAMES.index(name)
-    except ValueError:
-        raise KeyError(f"unknown joint {name!r}; joints are {', '.join(JOINT_NAMES)}") from None
+    return index_of(JOINT_NAMES, name, "joint")
 
 
 def posed_joint_index(name: str) -> int:
     """Index of a joint among POSED_JOINTS (the order of rotations in the pose vector)."""
-    try:
-        return POSED_JOINTS.index(name)
-    except ValueError:
-        raise KeyError(f"{name!r} is not a posed joint; posed joints are {', '.join(POSED_JOINTS)}") from None
+    return index_of(POSED_JOINTS, name, "posed joint")
 
 
 @lru_cache(maxsize=1)

@@ -64,10 +64,15 @@ class TrainingModule(L.LightningModule):
         return {"optimizer": optimizer, "lr_scheduler": {"scheduler": scheduler, "interval": "step"}}
 
 
+def _keyframe_mask(batch: Batch) -> Tensor:
+    """(B, K) True for the keyframes inside each window."""
+    keys = batch["keyframes"]
+    return torch.arange(keys.shape[1], device=keys.device)[None] < batch["keyframe_length"][:, None]
+
+
 class LipModule(TrainingModule):
     """Audio -> lip keypoints, over frames that are inside the window and have a face."""
 
-    model: LipRegressor
     network = LipRegressor
 
     def losses(self, batch: Batch) -> dict[str, Tensor]:
@@ -76,7 +81,6 @@ class LipModule(TrainingModule):
 
 
 class FaceModule(TrainingModule):
-    model: FaceDiffusion
     network = FaceDiffusion
 
     def losses(self, batch: Batch) -> dict[str, Tensor]:
@@ -86,7 +90,6 @@ class FaceModule(TrainingModule):
 class BodyModule(TrainingModule):
     """Body diffusion; the guide poses are the ground-truth 1 fps keyframes, as in the paper."""
 
-    model: BodyDiffusion
     network = BodyDiffusion
 
     def losses(self, batch: Batch) -> dict[str, Tensor]:
@@ -97,19 +100,16 @@ class BodyModule(TrainingModule):
 class VQModule(TrainingModule):
     """RVQ-VAE over the 1 fps keyframes of always-full 600-frame windows."""
 
-    model: GuidePoseVQ
     network = GuidePoseVQ
 
     def losses(self, batch: Batch) -> dict[str, Tensor]:
-        keys = batch["keyframes"]
-        mask = torch.arange(keys.shape[1], device=keys.device)[None] < batch["keyframe_length"][:, None]
-        return self.model.training_loss(keys, None if bool(mask.all()) else mask)
+        mask = _keyframe_mask(batch)
+        return self.model.training_loss(batch["keyframes"], None if bool(mask.all()) else mask)
 
 
 class GuideModule(TrainingModule):
     """Guide transformer on the tokens the frozen, trained VQ gives the window's keyframes."""
 
-    model: GuideTransformer
     network = GuideTransformer
 
     def __init__(self, model: GuideTransformer, recipe: Recipe, frozen: dict[str, nn.Module]) -> None:
@@ -122,11 +122,9 @@ class GuideModule(TrainingModule):
         return self
 
     def losses(self, batch: Batch) -> dict[str, Tensor]:
-        keys = batch["keyframes"]
-        tokens = self.vq.encode(keys)
+        tokens = self.vq.encode(batch["keyframes"])
         frames = batch["mask"].shape[1]
-        keyframe_mask = torch.arange(keys.shape[1], device=keys.device)[None] < batch["keyframe_length"][:, None]
-        return self.model.training_loss(tokens, self.audio(batch), frames, batch["mask"], keyframe_mask)
+        return self.model.training_loss(tokens, self.audio(batch), frames, batch["mask"], _keyframe_mask(batch))
 
 
 def module_class(kind: ModelKind) -> type[TrainingModule]:

@@ -20,7 +20,7 @@ import math
 from dataclasses import dataclass, replace
 from typing import Literal
 
-from gesticulate.models.kinds import KINDS
+from gesticulate.models.kinds import kind as model_kind
 
 Schedule = Literal["constant", "cosine", "multistep"]
 
@@ -101,8 +101,8 @@ RECIPES = {"small": _SMALL, "paper": _PAPER}
 
 
 def recipe(kind: str, preset: str = "small") -> Recipe:
-    if kind not in KINDS:
-        raise ValueError(f"unknown model kind {kind!r}; choose from {', '.join(KINDS)}")
+    """The recipe of a model kind in a preset (ValueError naming the choices for an unknown one)."""
+    model_kind(kind)
     if preset not in RECIPES:
         raise ValueError(f"unknown preset {preset!r}; choose from {', '.join(RECIPES)}")
     return RECIPES[preset][kind]

@@ -53,7 +53,7 @@ from gesticulate.training.lip_targets import (
     scene_lip_keypoints,
 )
 from gesticulate.training.modules import TrainingModule, audio_input, module_class
-from gesticulate.training.recipes import RECIPES, Recipe, recipe as default_recipe
+from gesticulate.training.recipes import Recipe, recipe as default_recipe
 from gesticulate.training.trainer import TrainSettings, fit
 
 log = logging.getLogger("gesticulate.training")
@@ -105,9 +105,7 @@ def _resolve_ablation(kind: ModelKind, ablation: str, corpus: Corpus) -> str:
     return without
 
 
-def _recipe(kind: str, preset: str, base: Recipe | None, steps: int | None, steps_scale: float,
-            batch_size: int | None) -> Recipe:
-    r = base if base is not None else default_recipe(kind, preset)
+def _recipe(r: Recipe, steps: int | None, steps_scale: float, batch_size: int | None) -> Recipe:
     if steps_scale != 1.0:
         r = r.scaled(steps_scale)
     if steps is not None:
@@ -233,15 +231,15 @@ def train_model(
     Lightning's ("bf16-mixed" speeds up recent GPUs). `window` sets
     the training window lengths (the paper's: 400-600 frames, keyframes every 30).
     """
-    if kind not in KINDS:
-        raise TrainingError(f"unknown model {kind!r}; choose from {', '.join(KINDS)}")
-    if preset not in RECIPES:
-        raise TrainingError(f"unknown preset {preset!r}; choose from {', '.join(RECIPES)}")
+    try:
+        default = default_recipe(kind, preset)  # checks both names
+    except ValueError as err:
+        raise TrainingError(str(err)) from None
     what = KINDS[kind]
     data_dir, out_dir = Path(data_dir), Path(out_dir)
     corpus = Corpus(data_dir)
     requested, ablation = ablation, _resolve_ablation(what, ablation, corpus)
-    r = _recipe(kind, preset, recipe, steps, steps_scale, batch_size)
+    r = _recipe(recipe or default, steps, steps_scale, batch_size)
     directory = model_dir(out_dir, kind, requested)  # a forced "w/o L" face is still this bundle's face
     run_dir = directory / RUN_DIR
     if rank_zero_only.rank == 0:
