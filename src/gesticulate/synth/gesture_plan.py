@@ -4,7 +4,7 @@ hold and retraction after; beats repeat on the following stresses. Listening bri
 occasional self-touch. The person decides how often, how big, how fast, with which hand and
 which gestures and hand shapes; a take re-draws the choices within that. People tend to make the
 same gesture with the same words (McNeill's catchments), so each line has a habitual gesture of
-the person's, which a take makes more often than not.
+the person's, which a take's first gesture of the line is more often than not.
 """
 
 from __future__ import annotations
@@ -38,7 +38,7 @@ SELF_TOUCH_HOLD = (2.0, 5.0)
 STROKE_AMPLITUDE = (0.5, 0.5)  # a + b * loudness
 STROKE_AMPLITUDE_RANGE = (0.4, 1.2)
 CHAIN_WITHIN = 1.0  # s: a unit this soon after the last one starts from its pose, not from rest
-HABIT_P = 0.7  # a unit of a line takes the person's habitual gesture for that line
+HABIT_P = 0.7  # the first unit of a line is the person's habitual gesture for that line
 _RESTS = np.array([pose.vector() for pair in REST_POSTURES.values() for pose in pair[:2]])
 
 
@@ -135,7 +135,9 @@ def plan_units(rng: np.random.Generator, pl: Plan, loudness: np.ndarray, person:
             if rng.random() >= start_p:
                 i += 1
                 continue
-            g = habit if rng.random() < HABIT_P else draw_gesture(rng, p.act, person.repertoire)
+            first = habit is not None and rng.random() < HABIT_P
+            g = habit if first else draw_gesture(rng, p.act, person.repertoire)
+            habit = None  # the words' gesture comes once; the beats after it vary
             if g is None:
                 break
             g = _own(g, person)
