@@ -14,13 +14,25 @@ import numpy as np
 import pytest
 import soundfile as sf
 
-from gesticulate.data.layout import SAMPLE_RATE, SAMPLES_PER_FRAME, scene_names, scene_paths, split_scenes, take_paths
+from gesticulate.data.layout import (
+    SAMPLE_RATE,
+    SAMPLES_PER_FRAME,
+    scene_names,
+    scene_paths,
+    split_scenes,
+    take_paths,
+)
 from gesticulate.rig.blendshapes import FACE_DIM, blendshape_index
 from gesticulate.rig.metadata import RigMetadata
 from gesticulate.rig.pose import POSE_DIM, joint_positions
 from gesticulate.rig.skeleton import joint_index
 from gesticulate.synth import (
-    HELD_OUT_VOICES, TRAIN_VOICES, VOICES, partner_motion, sanity_figures, synthesize_corpus,
+    HELD_OUT_VOICES,
+    TRAIN_VOICES,
+    VOICES,
+    partner_motion,
+    sanity_figures,
+    synthesize_corpus,
 )
 from gesticulate.synth.corpus import INFO_FILE, corpus_specs, run_scene
 from gesticulate.synth.phones import Phone
@@ -137,8 +149,8 @@ def test_motion_follows_audio(corpus: Path) -> None:
 
 
 def test_face_behaviour(corpus: Path) -> None:
-    from gesticulate.rig.blendshapes import blendshape_index as bi
     from gesticulate.analysis import mouth_opening, speaking
+    from gesticulate.rig.blendshapes import blendshape_index as bi
 
     blinks, minutes, away_talking, away_listening, open_silent = 0, 0.0, [], [], []
     for name in scene_names(corpus):

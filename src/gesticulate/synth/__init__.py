@@ -11,10 +11,14 @@ Besides the official layout, a synthetic corpus holds the partner's motion (`par
 extra ground-truth takes of its test scenes (takes/) and what each scene is (synth.json).
 """
 
-from gesticulate.synth.corpus import synthesize_conversation, synthesize_corpus, synthesize_people
+from gesticulate.analysis import SanityFigures, sanity_figures
+from gesticulate.synth.corpus import (
+    synthesize_conversation,
+    synthesize_corpus,
+    synthesize_people,
+)
 from gesticulate.synth.partner import partner_motion
 from gesticulate.synth.people import PEOPLE
-from gesticulate.analysis import SanityFigures, sanity_figures
 from gesticulate.synth.voices import HELD_OUT_VOICES, TRAIN_VOICES, VOICES
 
 __all__ = [

@@ -17,7 +17,12 @@ import numpy as np
 from gesticulate.data.layout import FPS
 from gesticulate.synth.behaviour import Plan
 from gesticulate.synth.conversation import SELF
-from gesticulate.synth.gestures import GESTURES, REST_POSTURES, GestureType, draw_gesture
+from gesticulate.synth.gestures import (
+    GESTURES,
+    REST_POSTURES,
+    GestureType,
+    draw_gesture,
+)
 from gesticulate.synth.handshapes import handshape
 from gesticulate.synth.people import Person
 from gesticulate.synth.session import Session

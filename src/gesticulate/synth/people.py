@@ -21,7 +21,13 @@ import numpy as np
 
 from gesticulate.synth.gestures import GESTURES, REST_POSTURES
 from gesticulate.synth.handshapes import HANDSHAPES
-from gesticulate.synth.voices import PERSON_LEVEL_DB, PERSON_PITCH, PERSON_RATE, Speaker, voice
+from gesticulate.synth.voices import (
+    PERSON_LEVEL_DB,
+    PERSON_PITCH,
+    PERSON_RATE,
+    Speaker,
+    voice,
+)
 
 RIGHT_HANDED_P = 0.8
 EXPRESSIVENESS = (0.6, 1.0)  # a stranger's typical gesture size (x the designed poses)
