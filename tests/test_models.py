@@ -260,6 +260,33 @@ def test_body_loss_ignores_padding():
     torch.testing.assert_close(loss(x), loss(y), rtol=0, atol=1e-5)
 
 
+def test_training_guide_poses_are_like_the_sampled_ones():
+    """Exact keyframes by default; with config.guide_* they are jittered, passed through the VQ, noised and
+    partly hidden, never taken from padding."""
+    t = 95
+    x = torch.arange(t, dtype=torch.float32)[None, :, None].expand(2, t, BODY).clone()  # each frame holds its index
+    mask = lengths_mask([t, 70], t)
+    exact, valid = BodyDiffusion(body_cfg()).training_guide_poses(x, mask)
+    torch.testing.assert_close(exact[:, :, 0], torch.tensor([[0.0, 30, 60, 90]] * 2))
+    assert valid.tolist() == [[True] * 4, [True, True, True, False]]  # frame 90 of the short clip is padding
+
+    jitter = BodyDiffusion(dataclasses.replace(body_cfg(), guide_jitter=5))
+    frames = torch.stack([jitter.training_guide_poses(x, mask)[0][..., 0] for _ in range(50)])
+    offset = frames[:, 0] - torch.tensor([0.0, 30, 60, 90])
+    assert offset.abs().max() <= 5 and offset.std() > 1  # within the jitter, and it moves
+    assert frames[:, 1].max() <= 69  # never past the clip's last frame
+
+    calls = []
+    vq = lambda g: (calls.append(g.shape), g + 100.0)[1]  # noqa: E731 - a stand-in "reconstruction"
+    through = BodyDiffusion(dataclasses.replace(body_cfg(), guide_vq_prob=1.0, guide_noise=0.1, guide_keyframe_drop=0.5))
+    guide, kept = through.training_guide_poses(x, mask, vq, torch.Generator().manual_seed(0))
+    assert calls == [(2, 4, BODY)]
+    assert (guide[0, :, 0] - torch.tensor([100.0, 130, 160, 190])).abs().max() < 0.5  # reconstructed, then noised
+    assert 0 < (~kept[0]).sum() < 4  # some keyframes hidden, not all
+    out = through.training_loss(x, feats(2, t), mask, vq=vq)
+    assert torch.isfinite(out["loss"])
+
+
 def test_tiny_face_model_overfits_one_example():
     face = FaceDiffusion(dataclasses.replace(face_cfg(), cond_drop_prob=0.0))
     t = 30

@@ -58,8 +58,8 @@ def write_random_bundle(directory: str | Path, *, body_dim: int = MANNEQUIN.body
     models = {}
     for kind, ablation in [(k, "full") for k in KINDS] + (list(PAPER_ABLATIONS) if ablations else []):
         what = KINDS[kind]
-        frozen = {dep: models[dep] for dep in what.needs(ablation)}
-        models[model_dir("", kind, ablation).name] = what.make(what.preset_config(cfg, ablation), frozen)
+        config = what.preset_config(cfg, ablation)
+        models[model_dir("", kind, ablation).name] = what.make(config, {dep: models[dep] for dep in what.needs(config)})
     with torch.no_grad():
         for model in models.values():
             for p in model.parameters():

@@ -9,6 +9,7 @@ Training loss = masked x0 MSE + lambda_vel (2.0) x velocity MSE.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import replace
 
 import torch
@@ -17,7 +18,11 @@ from torch import Tensor
 from gesticulate.models.audio_encoder import build_audio_encoder
 from gesticulate.models.conditional_diffusion import ConditionalDiffusion
 from gesticulate.models.config import BodyDiffusionConfig
+from gesticulate.models.draws import rand, randint, randn
 from gesticulate.models.film_transformer import Conditioning, FiLMTransformer
+
+
+Reconstruct = Callable[[Tensor], Tensor]  # guide poses (B, K, D) -> the VQ-VAE's reconstruction of them
 
 
 def num_guide_poses(num_frames: int, stride: int = 30) -> int:
@@ -75,21 +80,50 @@ class BodyDiffusion(ConditionalDiffusion):
         return self._encode(self.condition_features(audio, num_frames, mask), guide_poses, mask, cond_drop, guide_drop, guide_mask)
 
     def forward(self, x_t: Tensor, t: Tensor, audio: Tensor | None, guide_poses: Tensor | None,
-                mask: Tensor | None = None, cond_drop: Tensor | None = None, guide_drop: Tensor | None = None) -> Tensor:
+                mask: Tensor | None = None, cond_drop: Tensor | None = None, guide_drop: Tensor | None = None,
+                guide_mask: Tensor | None = None) -> Tensor:
         """x_t (B, T, body_dim), t (B,) -> predicted clean body motion (B, T, body_dim)."""
-        cond = self.encode_condition(audio, guide_poses, x_t.shape[1], mask, cond_drop, guide_drop)
+        cond = self.encode_condition(audio, guide_poses, x_t.shape[1], mask, cond_drop, guide_drop, guide_mask)
         return self.denoiser(x_t, t, cond, mask)
 
+    def training_guide_poses(self, body: Tensor, mask: Tensor | None = None, vq: Reconstruct | None = None,
+                             generator: torch.Generator | None = None) -> tuple[Tensor, Tensor | None]:
+        """Guide poses (B, K, body_dim) for training from the clip itself, and which of them count (B, K):
+        the exact keyframes, or (config.guide_*) jittered, VQ-reconstructed, noised ones with some hidden."""
+        c, (b, frames, _) = self.config, body.shape
+        positions = guide_positions(num_guide_poses(frames, c.guide_stride), c.guide_stride, body.device)
+        last = (mask.sum(1).long() - 1).clamp_min(0) if mask is not None else torch.full((b,), frames - 1)
+        valid = positions[None] <= last.to(body.device)[:, None]
+        frame = positions[None].expand(b, -1)
+        if c.guide_jitter:
+            shift = randint(2 * c.guide_jitter + 1, tuple(frame.shape), generator, body.device) - c.guide_jitter
+            frame = torch.minimum((frame + shift).clamp_min(0), last.to(body.device)[:, None])
+        guide = torch.gather(body, 1, frame[..., None].expand(-1, -1, body.shape[-1]))
+        if c.guide_vq_prob and vq is not None:
+            through = self.dropped(b, c.guide_vq_prob, body.device, generator)
+            guide = torch.where(through[:, None, None], vq(guide), guide)
+        if c.guide_noise:
+            guide = guide + c.guide_noise * randn(tuple(guide.shape), generator, body.device, guide.dtype)
+        if c.guide_keyframe_drop:
+            valid = valid & (rand(tuple(valid.shape), generator, body.device) >= c.guide_keyframe_drop)
+        return guide, valid if (mask is not None or c.guide_keyframe_drop) else None
+
     def training_loss(self, body: Tensor, audio: Tensor | None, mask: Tensor | None = None,
-                      guide_poses: Tensor | None = None, generator: torch.Generator | None = None) -> dict[str, Tensor]:
-        """body (B, T, body_dim) normalised; mask (B, T) valid frames; guide poses default to body[:, ::stride]."""
+                      guide_poses: Tensor | None = None, generator: torch.Generator | None = None,
+                      vq: Reconstruct | None = None) -> dict[str, Tensor]:
+        """body (B, T, body_dim) normalised; mask (B, T) valid frames; guide poses default to the clip's own
+        (`training_guide_poses`; vq: the trained VQ-VAE's reconstruction, for config.guide_vq_prob)."""
         b = body.shape[0]
+        guide_mask = None
         if guide_poses is None and self.config.use_guide_poses:
-            guide_poses, _ = extract_guide_poses(body, self.config.guide_stride)
+            if self.config.augments_guide_poses:
+                guide_poses, guide_mask = self.training_guide_poses(body, mask, vq, generator)
+            else:
+                guide_poses, _ = extract_guide_poses(body, self.config.guide_stride)
         t, x_t = self.noised(body, generator)
         cond_drop = self.dropped(b, self.config.cond_drop_prob, body.device, generator)
         guide_drop = self.dropped(b, self.config.guide_drop_prob, body.device, generator)
-        x0 = self(x_t, t, audio, guide_poses, mask, cond_drop, guide_drop)
+        x0 = self(x_t, t, audio, guide_poses, mask, cond_drop, guide_drop, guide_mask)
         return self.x0_loss(x0, body, mask, self.config.lambda_vel)
 
     @torch.no_grad()

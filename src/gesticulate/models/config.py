@@ -99,6 +99,18 @@ class BodyDiffusionConfig:
     cond_drop_prob: float = 0.2
     guide_drop_prob: float = 0.2  # independent of the audio drop, as in the official training
     lambda_vel: float = 2.0
+    # Guide poses in training like the ones sampling gives (beyond the paper, which trains on the exact
+    # keyframes and so learns to hold each one and jump between them): each taken up to guide_jitter
+    # frames off its nominal frame, passed through the trained VQ-VAE for a guide_vq_prob share of the
+    # windows, noised by guide_noise (normalised units), and each one hidden with guide_keyframe_drop.
+    guide_jitter: int = 0
+    guide_vq_prob: float = 0.0
+    guide_noise: float = 0.0
+    guide_keyframe_drop: float = 0.0
+
+    @property
+    def augments_guide_poses(self) -> bool:
+        return bool(self.guide_jitter or self.guide_vq_prob or self.guide_noise or self.guide_keyframe_drop)
 
 
 @dataclass

@@ -38,9 +38,9 @@ class ModelKind:
     config: type
     preset_field: str  # the ModelPreset attribute holding its config
     help: str
-    # trained kinds it is built on, frozen (lip inside face, vq under guide), each with the config flag that
-    # switches it off in an ablation (None: always needed)
-    depends_on: Mapping[str, str | None] = field(default_factory=dict)
+    # trained kinds it is built on, frozen (lip inside face, vq under guide), each with the config fields
+    # that must all be true for a config to need it (none: always needed)
+    depends_on: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
     # ablation -> the config flags it sets; "full" is always allowed and sets none
     ablations: Mapping[str, Mapping[str, bool]] = field(default_factory=dict)
     paper_ablations: tuple[str, ...] = ()  # the rows of the paper's Tables 1 and 2 (trained beside the full model)
@@ -64,10 +64,9 @@ class ModelKind:
     def ablation_names(self) -> tuple[str, ...]:
         return (FULL, *self.ablations)
 
-    def needs(self, ablation: str = FULL) -> tuple[str, ...]:
-        """The kinds this one trains on top of, for an ablation (the face "w/o L" needs no lip regressor)."""
-        flags = self.ablations.get(ablation, {})
-        return tuple(dep for dep, flag in self.depends_on.items() if flag is None or flags.get(flag, True))
+    def needs(self, config: Any) -> tuple[str, ...]:
+        """The kinds a model of this config trains on top of (the face "w/o L" needs no lip regressor)."""
+        return tuple(dep for dep, flags in self.depends_on.items() if all(getattr(config, f) for f in flags))
 
     def make(self, config: Any, frozen: Mapping[str, nn.Module] | None = None) -> nn.Module:
         """A fresh network of this kind; `frozen` holds the trained models it depends on."""
@@ -95,7 +94,7 @@ _KINDS = (
               in_pipeline=False, learns_lip_keypoints=True),
     ModelKind("face", "gesticulate.models.face_diffusion:FaceDiffusion", FaceDiffusionConfig, "face",
               "the face diffusion model; needs OUT/lip unless --ablation 'w/o L' (automatic on corpora without our rig)",
-              depends_on={"lip": "use_lip_regressor"},
+              depends_on={"lip": ("use_lip_regressor",)},
               ablations={"w/o L": {"use_lip_regressor": False}, "w/o A": {"use_audio": False},
                          "uncond": {"use_audio": False, "use_lip_regressor": False}},
               paper_ablations=("w/o L",),
@@ -105,9 +104,11 @@ _KINDS = (
     ModelKind("vq", "gesticulate.models.rvq:GuidePoseVQ", RVQConfig, "rvq", "the residual VQ-VAE over 1 fps guide poses",
               whole_windows=True),
     ModelKind("guide", "gesticulate.models.guide_transformer:GuideTransformer", GuideTransformerConfig, "guide", "the guide-pose transformer; needs OUT/vq",
-              depends_on={"vq": None}, whole_windows=True, build=_guide),
+              depends_on={"vq": ()}, whole_windows=True, build=_guide),
     ModelKind("body", "gesticulate.models.body_diffusion:BodyDiffusion", BodyDiffusionConfig, "body",
-              "the body diffusion model, conditioned on audio and guide poses",
+              "the body diffusion model, conditioned on audio and guide poses; needs OUT/vq when trained on its "
+              "reconstructions (guide_vq_prob)",
+              depends_on={"vq": ("use_guide_poses", "guide_vq_prob")},
               ablations={"w/o P": {"use_guide_poses": False}, "w/o A": {"use_audio": False},
                          "uncond": {"use_audio": False, "use_guide_poses": False}},
               paper_ablations=("uncond", "w/o P", "w/o A"),

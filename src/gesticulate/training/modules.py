@@ -31,11 +31,20 @@ class TrainingModule(L.LightningModule):
     network: type[nn.Module]
 
     def __init__(self, model: nn.Module, recipe: Recipe, frozen: dict[str, nn.Module] | None = None) -> None:
-        """frozen: the trained models the network is built on (the guide's VQ; the face's lip regressor is inside)."""
+        """frozen: the trained models the network is built on and does not hold itself (the guide's and the
+        body's VQ-VAE; the face holds its lip regressor); they stay frozen and in eval mode."""
         super().__init__()
         self.model = model
         self.recipe = recipe
         self.audio_key = audio_input(model)
+        inside = set(map(id, model.modules()))
+        self.frozen = nn.ModuleDict({k: m.requires_grad_(False).eval() for k, m in (frozen or {}).items()
+                                     if id(m) not in inside})
+
+    def train(self, mode: bool = True) -> "TrainingModule":
+        super().train(mode)
+        self.frozen.eval()  # the VQ's EMA codebooks must not move
+        return self
 
     def audio(self, batch: Batch) -> Tensor | None:
         return None if self.audio_key is None else batch[self.audio_key]
@@ -88,13 +97,21 @@ class FaceModule(TrainingModule):
 
 
 class BodyModule(TrainingModule):
-    """Body diffusion; the guide poses are the ground-truth 1 fps keyframes, as in the paper."""
+    """Body diffusion; the guide poses are the ground-truth 1 fps keyframes, as in the paper, or made like
+    the ones sampling gives (BodyDiffusionConfig.guide_*: the frozen VQ-VAE reconstructs them)."""
 
     network = BodyDiffusion
 
+    def _reconstruct(self, guide: Tensor) -> Tensor:
+        vq = self.frozen["vq"]
+        with torch.no_grad():
+            return vq.decode(vq.encode(guide))
+
     def losses(self, batch: Batch) -> dict[str, Tensor]:
-        guide = batch["keyframes"] if self.model.config.use_guide_poses else None
-        return self.model.training_loss(batch["body"], self.audio(batch), batch["mask"], guide)
+        c = self.model.config
+        guide = batch["keyframes"] if c.use_guide_poses and not c.augments_guide_poses else None
+        return self.model.training_loss(batch["body"], self.audio(batch), batch["mask"], guide,
+                                        vq=self._reconstruct if "vq" in self.frozen else None)
 
 
 class VQModule(TrainingModule):
@@ -112,17 +129,8 @@ class GuideModule(TrainingModule):
 
     network = GuideTransformer
 
-    def __init__(self, model: GuideTransformer, recipe: Recipe, frozen: dict[str, nn.Module]) -> None:
-        super().__init__(model, recipe)
-        self.vq = frozen["vq"].requires_grad_(False).eval()
-
-    def train(self, mode: bool = True) -> "GuideModule":
-        super().train(mode)
-        self.vq.eval()  # its EMA codebooks must not move
-        return self
-
     def losses(self, batch: Batch) -> dict[str, Tensor]:
-        tokens = self.vq.encode(batch["keyframes"])
+        tokens = self.frozen["vq"].encode(batch["keyframes"])
         frames = batch["mask"].shape[1]
         return self.model.training_loss(tokens, self.audio(batch), frames, batch["mask"], _keyframe_mask(batch))
 

@@ -16,6 +16,7 @@ import logging
 import shutil
 from dataclasses import dataclass, field, replace
 from pathlib import Path
+from typing import Any
 
 import torch
 from lightning.pytorch.callbacks import Callback
@@ -79,7 +80,7 @@ class TrainResult:
     metrics: dict[str, float] = field(default_factory=dict)
 
 
-def _resolve_ablation(kind: ModelKind, ablation: str, corpus: Corpus) -> str:
+def _resolve_ablation(kind: ModelKind, ablation: str, corpus: Corpus, configs: ModelPreset) -> str:
     """The ablation actually trained; a model that needs the lip regressor, on a corpus without lip keypoints,
     can only be trained without it ("w/o L")."""
     if ablation not in ABLATIONS:
@@ -94,9 +95,13 @@ def _resolve_ablation(kind: ModelKind, ablation: str, corpus: Corpus) -> str:
             f"{no_lip_keypoints_reason(corpus)}, so the lip regressor cannot be trained on it. Train the face "
             "model without it instead: `gesticulate train face` does so (the paper's \"w/o L\") on such a corpus.")
     lip_kinds = {k.name for k in KINDS.values() if k.learns_lip_keypoints}
-    if not lip_kinds & set(kind.needs(ablation)):
+
+    def needs_lips(a: str) -> bool:
+        return bool(lip_kinds & set(kind.needs(kind.preset_config(configs, a))))
+
+    if not needs_lips(ablation):
         return ablation
-    without = next(a for a in kind.ablations if not lip_kinds & set(kind.needs(a)) and a != "uncond")
+    without = next(a for a in kind.ablations if not needs_lips(a) and a != "uncond")
     if ablation != FULL:
         raise TrainingError(f"{no_lip_keypoints_reason(corpus)}: a {kind.name} model {ablation!r} (with the lip "
                             f"regressor) cannot be trained on it; {without!r} can.")
@@ -117,10 +122,11 @@ def _recipe(r: Recipe, steps: int | None, steps_scale: float, batch_size: int | 
     return r
 
 
-def _dependencies(kind: ModelKind, ablation: str, out_dir: Path) -> dict[str, str | None]:
-    """The bundle models `kind` trains on top of, with their current fingerprints (None: not there)."""
+def _dependencies(kind: ModelKind, config: Any, out_dir: Path) -> dict[str, str | None]:
+    """The bundle models a `kind` model of `config` trains on top of, with their current fingerprints (None: not
+    there)."""
     out = {}
-    for dep in kind.needs(ablation):
+    for dep in kind.needs(config):
         directory = model_dir(out_dir, dep)
         out[dep] = fingerprint(directory) if finished_steps(directory) is not None else None
     return out
@@ -145,15 +151,15 @@ def _dependency(out_dir: Path, data_dir: Path, kind: ModelKind, needed_by: str) 
     return model
 
 
-def _build(kind: ModelKind, configs: ModelPreset, ablation: str, out_dir: Path, data_dir: Path,
+def _build(kind: ModelKind, config: Any, out_dir: Path, data_dir: Path,
            corpus: Corpus) -> tuple[nn.Module, dict[str, nn.Module]]:
     """The fresh network to train, and the frozen models it is built on."""
-    frozen = {dep: _dependency(out_dir, data_dir, KINDS[dep], kind.name) for dep in kind.needs(ablation)}
+    frozen = {dep: _dependency(out_dir, data_dir, KINDS[dep], kind.name) for dep in kind.needs(config)}
     for dep, model in frozen.items():
         pose_dim = getattr(model.config, "pose_dim", corpus.body_dim)
         if pose_dim != corpus.body_dim:
             raise TrainingError(f"{model_dir(out_dir, dep)} is for {pose_dim}-d poses, the corpus has {corpus.body_dim}")
-    return kind.make(kind.preset_config(configs, ablation), frozen), frozen
+    return kind.make(config, frozen), frozen
 
 
 def _check_run_config(run_dir: Path, model: nn.Module, depends_on: dict) -> None:
@@ -238,7 +244,10 @@ def train_model(
     what = KINDS[kind]
     data_dir, out_dir = Path(data_dir), Path(out_dir)
     corpus = Corpus(data_dir)
-    requested, ablation = ablation, _resolve_ablation(what, ablation, corpus)
+    configs = configs or model_preset(preset, body_dim=corpus.body_dim, face_dim=corpus.face_dim,
+                                      num_lip_keypoints=num_lip_keypoints())
+    requested, ablation = ablation, _resolve_ablation(what, ablation, corpus, configs)
+    config = what.preset_config(configs, ablation)
     r = _recipe(recipe or default, steps, steps_scale, batch_size)
     directory = model_dir(out_dir, kind, requested)  # a forced "w/o L" face is still this bundle's face
     run_dir = directory / RUN_DIR
@@ -248,7 +257,7 @@ def train_model(
         except BundleError as err:
             raise TrainingError(str(err)) from None
     done = finished_steps(directory)
-    depends_on = _dependencies(what, ablation, out_dir)
+    depends_on = _dependencies(what, config, out_dir)
     if done is not None and done >= r.steps and not force:
         if _recorded_dependencies(directory) == depends_on:
             log.info("%s: finished already (%d steps); skipped (force=True retrains it)", directory, done)
@@ -261,9 +270,7 @@ def train_model(
             shutil.rmtree(run_dir)
         (directory / TRAINING_FILE).unlink(missing_ok=True)  # not finished until this run is
 
-    configs = configs or model_preset(preset, body_dim=corpus.body_dim, face_dim=corpus.face_dim,
-                                      num_lip_keypoints=num_lip_keypoints())
-    model, frozen = _build(what, configs, ablation, out_dir, data_dir, corpus)
+    model, frozen = _build(what, config, out_dir, data_dir, corpus)
     needs_features = audio_input(model) == "features"
     if needs_features:
         names = corpus.split["train"] + corpus.split["val"]
