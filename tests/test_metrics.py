@@ -95,3 +95,24 @@ def test_beat_consistency_known_answers() -> None:
         audio[k * 24_000 : k * 24_000 + 2000, 0] = 0.5 * np.sin(np.arange(2000) * 0.3)
     audio[:, 1] = 0.5 * rng.standard_normal(len(audio)).astype(np.float32)
     np.testing.assert_allclose(audio_onsets(audio), [0.5, 1.0, 1.5, 2.0, 2.5], atol=0.02)
+
+
+def test_keyframe_speed_peak_finds_a_body_that_jumps_between_keyframes() -> None:
+    from gesticulate.analysis import keyframe_speed_peak
+    from gesticulate.rig import pose, rotations
+
+    def body(angle: np.ndarray) -> np.ndarray:  # the left arm raised by `angle` (T,) radians
+        out = np.repeat(pose.rest_pose()[None], len(angle), 0)
+        axis = np.zeros((len(angle), 3))
+        axis[:, 2] = -angle
+        out[:, pose.POSE_LAYOUT.joint_slice("L_Shoulder")] = rotations.axis_angle_to_6d(axis)
+        return out
+
+    t = np.arange(600)
+    smooth = body(0.5 + 0.4 * np.sin(2 * np.pi * t / 47))  # a rhythm unrelated to the keyframes
+    keys = np.random.default_rng(0).uniform(0, 1, 21)
+    phase = (t % 30) / 30
+    ease = np.clip((phase - 0.4) / 0.2, 0, 1)  # holds each keyframe, then jumps to the next mid-way
+    held = body(keys[t // 30] + (keys[t // 30 + 1] - keys[t // 30]) * ease)
+    assert keyframe_speed_peak([smooth]) < 2.0
+    assert keyframe_speed_peak([held]) > 10 * keyframe_speed_peak([smooth])

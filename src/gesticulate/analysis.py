@@ -68,6 +68,28 @@ def joint_speed(body: np.ndarray) -> np.ndarray:
     return np.concatenate([v[:1], v]) if len(v) else np.zeros(len(body))
 
 
+def keyframe_speed_profile(bodies: Iterable[np.ndarray], period: int = 30) -> np.ndarray:
+    """(period,) mean joint speed at each frame offset from the guide-pose keyframes (frames 0, 30, ...),
+    over clips that start on a keyframe. A body that holds each keyframe and jumps between them peaks
+    between keyframes; natural motion has no such rhythm."""
+    total, count = np.zeros(period), 0
+    for body in bodies:
+        speed = joint_speed(body)
+        whole = len(speed) // period * period
+        total += speed[:whole].reshape(-1, period).sum(0)
+        count += whole // period
+    return total / max(count, 1)
+
+
+def keyframe_speed_peak(bodies: Iterable[np.ndarray], period: int = 30) -> float:
+    """The keyframe speed profile's peak over its minimum: 1 = no keyframe rhythm at all, infinite for a
+    body that stands still at some offset in every period (NaN for one that never moves)."""
+    profile = keyframe_speed_profile(bodies, period)
+    if profile.max() <= 0:
+        return float("nan")
+    return float(profile.max() / profile.min()) if profile.min() > 0 else float("inf")
+
+
 def motion_figures(clips: Iterable[tuple[np.ndarray, np.ndarray | None, np.ndarray | None, np.ndarray | None]]
                    ) -> SanityFigures:
     """Figures (a) and (b) over clips of (audio (N, 2), face (T, 52), body (T, 315), tracked (T,) or None).
