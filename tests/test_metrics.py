@@ -116,3 +116,21 @@ def test_keyframe_speed_peak_finds_a_body_that_jumps_between_keyframes() -> None
     held = body(keys[t // 30] + (keys[t // 30 + 1] - keys[t // 30]) * ease)
     assert keyframe_speed_peak([smooth]) < 2.0
     assert keyframe_speed_peak([held]) > 10 * keyframe_speed_peak([smooth])
+
+
+def test_frames_without_a_face_count_for_nothing() -> None:
+    rng = np.random.default_rng(0)
+    gt, pred = rng.standard_normal((4, 200, 3)), rng.standard_normal((2, 4, 200, 3))
+    lost = gt.copy()
+    lost[:, 50:60] = 1e6  # what a lost face may hold
+    lost[:, 50:60] = np.nan  # ... and how the evaluation marks it
+    kept = np.concatenate([gt[:, :50], gt[:, 60:]], axis=1)
+    assert metrics.fd_g(lost, pred) == pytest.approx(metrics.fd_g(kept, pred))
+    assert np.isfinite(metrics.fd_k(lost, pred)) and np.isfinite(metrics.div_k(lost))
+    row = metrics.table1(gt, np.stack([lost, lost]))
+    assert all(np.isfinite(v) for v in row.values())
+    keypoints = rng.standard_normal((10, 4, 3)) * 0.01
+    holed = keypoints.copy()
+    holed[3] = np.nan
+    errors = lip_errors(keypoints, holed, upper=0, lower=1, left=2, right=3)
+    assert errors == {"horizontal": 0.0, "vertical": 0.0, "mesh_l2": 0.0}

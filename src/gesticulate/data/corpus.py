@@ -67,6 +67,12 @@ class Corpus:
         mask[np.load(scene_paths(self.directory, name)["missing"])] = True
         return mask
 
+    def tracked_face(self, name: str, start: int = 0, stop: int | None = None) -> np.ndarray:
+        """Face of frames [start, stop) as float64, NaN where it is missing: measures leave those frames out."""
+        face = np.array(self.face(name)[start:stop], np.float64)
+        face[self.missing_face(name)[start:stop]] = np.nan
+        return face
+
     def audio(self, name: str, start: int = 0, stop: int | None = None) -> np.ndarray:
         """Audio of frames [start, stop) as (n*1600, 2) float32, read from disk without the rest."""
         stop = self.frames(name) if stop is None else stop

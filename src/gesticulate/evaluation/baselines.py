@@ -55,7 +55,7 @@ class SegmentBank:
     def motion(self, segment: Segment) -> tuple[np.ndarray, np.ndarray]:
         stop = segment.start + self.frames
         return (np.asarray(self.corpus.body(segment.scene)[segment.start : stop]),
-                np.asarray(self.corpus.face(segment.scene)[segment.start : stop]))
+                self.corpus.tracked_face(segment.scene, segment.start, stop))
 
     def random(self, samples: int, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
         """(S, T, D_body), (S, T, D_face) of random segments."""

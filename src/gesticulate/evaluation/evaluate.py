@@ -79,7 +79,8 @@ def _behaviour(audio: list[np.ndarray], onsets: list[np.ndarray], m: MethodMotio
     s, n_chunks = len(m.body if m.body is not None else m.face), len(audio)
     clips = [(i, n) for i in range(s) for n in range(n_chunks)]
     figures = motion_figures((audio[n], None if m.face is None else m.face[i, n],
-                              None if m.body is None else m.body[i, n], None) for i, n in clips)
+                              None if m.body is None else m.body[i, n],
+                              None if m.face is None else np.isfinite(m.face[i, n]).all(-1)) for i, n in clips)
     row = {}
     if m.body is not None:
         row["listener/speaker"] = figures.listener_speaker_motion_ratio
@@ -150,7 +151,9 @@ def evaluate(model_dir, data_dir, *, samples: int = 5, steps: int | None = None,
     # round robin over the test scenes: the first chunk of each, then the second, ...
     todo = sorted(evaluation_chunks(corpus, "test", CHUNK), key=lambda c: (c[1], c[0]))[:chunks]
     audio = [corpus.audio(n, s, s + CHUNK) for n, s in todo]
-    takes = [[(b[s:s + CHUNK], f[s:s + CHUNK]) for b, f in corpus.takes(n)] for n, s in todo]
+    # take 0's missing face frames hold no face (NaN: the measures leave them out); the extra takes have none missing
+    takes = [[(b[s:s + CHUNK], corpus.tracked_face(n, s, s + CHUNK) if r == 0 else f[s:s + CHUNK])
+              for r, (b, f) in enumerate(corpus.takes(n))] for n, s in todo]
     n_takes = min(len(t) for t in takes)
     gt_takes = MethodMotion(np.stack([np.stack([t[r][0] for t in takes]) for r in range(n_takes)]),
                             np.stack([np.stack([t[r][1] for t in takes]) for r in range(n_takes)]))

@@ -24,8 +24,8 @@ def lip_errors(gt: np.ndarray, pred: np.ndarray, *, upper: int, lower: int, left
     def horizontal(k: np.ndarray) -> np.ndarray:
         return np.abs(k[..., left, 0] - k[..., right, 0])
 
-    return {
-        "horizontal": float(((horizontal(gt) - horizontal(pred)) ** 2).mean()),
-        "vertical": float(((vertical(gt) - vertical(pred)) ** 2).mean()),
-        "mesh_l2": float(((gt - pred) ** 2).sum(-1).mean()),
+    return {  # frames without a face (NaN) left out
+        "horizontal": float(np.nanmean((horizontal(gt) - horizontal(pred)) ** 2)),
+        "vertical": float(np.nanmean((vertical(gt) - vertical(pred)) ** 2)),
+        "mesh_l2": float(np.nanmean(((gt - pred) ** 2).sum(-1))),
     }

@@ -2,6 +2,7 @@
 
 Motion sets are arrays (S, N, T, D): S samples generated from the same audio, N clips, T frames,
 D dims, in de-normalised space. Ground truth is (N, T, D) or (S', N, T, D) for several takes.
+Frames holding NaN (a face the capture lost) count for nothing in any measure.
 """
 
 from __future__ import annotations
@@ -24,16 +25,20 @@ def as_samples(x: np.ndarray) -> np.ndarray:
     return x
 
 
+def _finite_rows(rows: np.ndarray) -> np.ndarray:
+    return rows[np.isfinite(rows).all(-1)]
+
+
 def static_features(x: np.ndarray) -> np.ndarray:
     """Every frame's pose/expression as one row."""
     x = as_samples(x)
-    return x.reshape(-1, x.shape[-1])
+    return _finite_rows(x.reshape(-1, x.shape[-1]))
 
 
 def kinetic_features(x: np.ndarray) -> np.ndarray:
-    """Every frame's velocity x[t+1] - x[t] as one row."""
+    """Every frame's velocity x[t+1] - x[t] as one row (where both frames are there)."""
     x = as_samples(x)
-    return np.diff(x, axis=2).reshape(-1, x.shape[-1])
+    return _finite_rows(np.diff(x, axis=2).reshape(-1, x.shape[-1]))
 
 
 def frechet_distance(a: np.ndarray, b: np.ndarray) -> float:
@@ -80,7 +85,7 @@ def div_g(x: np.ndarray, pairs: int = DIV_G_PAIRS, seed: int = 0) -> float:
 
 def div_k(x: np.ndarray) -> float:
     """Variance over time of every (sample, clip, dim) sequence, averaged: the amount of motion."""
-    return float(as_samples(x).var(axis=2).mean())
+    return float(np.nanmean(_nanvar(as_samples(x), axis=2)))
 
 
 def div_sample(x: np.ndarray) -> float:
@@ -88,7 +93,14 @@ def div_sample(x: np.ndarray) -> float:
     x = as_samples(x)
     if len(x) < 2:
         raise ValueError("Div_sample needs at least two samples of the same audio")
-    return float(x.var(axis=0).mean())
+    return float(np.nanmean(_nanvar(x, axis=0)))
+
+
+def _nanvar(x: np.ndarray, axis: int) -> np.ndarray:
+    """Variance over the finite entries (NaN where there are none, without numpy's warning)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        return np.nanvar(x, axis=axis)
 
 
 def table1(gt: np.ndarray, pred: np.ndarray, seed: int = 0) -> dict[str, float]:
