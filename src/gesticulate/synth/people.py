@@ -15,7 +15,9 @@ face.py describe (1.0 = that average), so each rate from the literature stays wr
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -118,47 +120,19 @@ def _person(name: str, **traits) -> Person:
     return Person(name, **(neutral | traits))
 
 
-# The cast. Voices avoid HELD_OUT_VOICES, so a single corpus's held-out voices stay unheard in them.
-PEOPLE: tuple[Person, ...] = (
-    _person("ada", voice="flite/slt", rate=1.05, pitch=1.03, level_db=-20.0, dominant="R",
-            expressiveness=(0.85, 1.05), gesture_rate=0.8, repertoire={"open_palm": 2.5, "frame": 2.0, "sweep": 1.5},
-            hand_shapes={"beat": ("open_palm",)}, both_hands=0.45, tempo=1.1, postures={"one_in_front": 3, "clasped": 1},
-            stance=0.4, lean=0.05, breath_period=3.8, sway=1.3, nod_size=1.25, nods=1.3, head_idle=1.25,
-            head_tilt=0.05, mood=(0.08, 0.16), smiles=1.4, smirk=0.25, brows=1.4, brow_outer=0.95, blinks=1.2,
-            lid=0.04, jaw=1.1),
-    _person("bram", voice="piper/joe", rate=0.94, pitch=0.96, level_db=-22.0, dominant="L",
-            expressiveness=(0.55, 0.75), gesture_rate=0.5, repertoire={"beat": 2.0, "point": 2.0, "self_point": 2.0},
-            hand_shapes={"beat": ("pinch",)}, both_hands=0.1, dominance=0.92, tempo=0.85, self_touch=2.0,
-            postures={"sides": 3, "clasped": 1}, stance=-0.5, lean=0.02, breath_period=4.8, sway=0.7, fidget=2.0,
-            nod_size=0.7, nods=0.7, head_follow=0.3, head_idle=0.75, head_tilt=-0.03, mood=(0.0, 0.04), smiles=0.6,
-            smirk=0.8, smirk_left=0.15, brows=0.6, brow_outer=0.65, brow_sides=(0.9, 1.0), blinks=0.8, lid=0.09,
-            jaw=0.9, aversion=1.3),
-    _person("chen", voice="espeak/en-us+m3", rate=1.08, pitch=1.0, level_db=-19.0, dominant="R",
-            expressiveness=(0.7, 0.95), gesture_rate=0.7, repertoire={"count": 3.0, "point": 1.5, "wrist_flick": 1.5},
-            hand_shapes={"beat": ("point",)}, tempo=1.05, postures={"clasped": 4, "one_in_front": 1}, stance=0.15,
-            lean=0.035, breath_period=4.2, nod_size=1.0, nods=1.1, head_follow=0.45, head_tilt=0.0, mood=(0.03, 0.08),
-            smiles=1.0, smirk=0.5, smirk_left=0.8, brows=1.0, brow_outer=0.75, brow_sides=(1.0, 0.85), blinks=1.4,
-            lid=0.06, jaw=1.0, aversion=0.8),
-    _person("dara", voice="espeak/en-us+f2", rate=1.1, pitch=1.05, level_db=-21.0, dominant="R",
-            expressiveness=(0.9, 1.1), gesture_rate=0.85, repertoire={"shrug": 2.5, "wrist_flick": 2.0, "wave": 2.0},
-            hand_shapes={"beat": ("flat",), "point": ("flat",)}, both_hands=0.35, tempo=1.1,
-            postures={"one_in_front": 2, "sides": 2}, stance=-0.2, lean=0.06, breath_period=3.6, sway=1.4,
-            nod_size=1.15, nods=1.5, head_follow=0.5, head_idle=1.4, head_tilt=-0.05, mood=(0.1, 0.18), smiles=1.6,
-            smirk=0.4, smirk_left=0.5, brows=1.3, brow_outer=0.9, brow_sides=(0.95, 1.0), blinks=1.0, lid=0.03,
-            jaw=1.15, aversion=1.1),
-    _person("emil", voice="flite/awb", rate=0.9, pitch=0.98, level_db=-23.0, dominant="R",
-            expressiveness=(0.65, 0.9), gesture_rate=0.6, repertoire={"sweep": 2.5, "beat": 1.5, "chin_touch": 2.0},
-            hand_shapes={"beat": ("cupped",)}, tempo=0.9, self_touch=2.5, postures={"clasped": 2, "sides": 1},
-            stance=0.3, lean=0.045, breath_period=4.5, fidget=0.5, nod_size=0.85, nods=0.9, head_follow=0.35,
-            head_idle=0.9, head_tilt=0.03, mood=(0.02, 0.07), smiles=0.8, smirk=0.6, smirk_left=0.3, brows=0.8,
-            brow_outer=0.7, blinks=0.9, lid=0.08, jaw=0.95, aversion=1.2),
-    _person("fay", voice="espeak/en-029+f4", rate=1.0, pitch=1.02, level_db=-20.5, dominant="L",
-            expressiveness=(0.8, 1.05), gesture_rate=0.75, repertoire={"open_palm": 2.0, "frame": 2.0, "count": 1.5},
-            hand_shapes={"beat": ("relaxed",)}, both_hands=0.3, dominance=0.85, tempo=1.0,
-            postures={"one_in_front": 3, "sides": 1}, stance=-0.35, lean=0.03, breath_period=4.0, nod_size=1.1,
-            nods=1.2, head_follow=0.4, head_tilt=0.02, mood=(0.05, 0.12), smiles=1.2, smirk=0.35, smirk_left=0.6,
-            brows=1.15, brow_outer=0.85, brow_sides=(0.88, 1.0), blinks=1.1, lid=0.05, jaw=1.05, aversion=0.9),
-)
+def _cast() -> tuple[Person, ...]:
+    """The cast (people.json: each person's traits that differ from the neutral ones). Voices avoid
+    HELD_OUT_VOICES, so a single corpus's held-out voices stay unheard in them."""
+    data = json.loads((Path(__file__).with_name("people.json")).read_text())
+    def typed(key: str, value):  # JSON has lists where the traits hold tuples
+        if key == "hand_shapes":
+            return {gesture: tuple(shapes) for gesture, shapes in value.items()}
+        return tuple(value) if isinstance(value, list) else value
+
+    return tuple(_person(name, **{k: typed(k, v) for k, v in traits.items()}) for name, traits in data.items())
+
+
+PEOPLE: tuple[Person, ...] = _cast()
 PEOPLE_BY_NAME: dict[str, Person] = {p.name: p for p in PEOPLE}
 
 
