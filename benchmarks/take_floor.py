@@ -5,7 +5,7 @@ the other takes vs take 0 beside Random's (random training segments of the same 
                                     [--corpus DIR]
 
 Chunks, takes and the Random baseline are taken as `gesticulate evaluate` takes them
-(evaluation/evaluate.py), and FD is the evaluation's own (evaluation/metrics.py). Random draws as
+(evaluation/evaluate.py; lost face frames left out), and FD is the evaluation's own (evaluation/metrics.py). Random draws as
 many samples as there are other takes, so both sides of the comparison have the same number of
 frames. --corpus DIR keeps the people directory there (and reuses it when it already holds people);
 the sanity figures of each person's corpus are printed too.
@@ -28,38 +28,24 @@ from gesticulate.evaluation.baselines import SegmentBank
 from gesticulate.evaluation.evaluate import CHUNK
 from gesticulate.synth import sanity_figures, synthesize_people
 
-PARTS = ("body", "face")
-COLUMNS = ("body", "face", "face, missing frames in")
+COLUMNS = ("body", "face")
 
 
 def take_floor(corpus: Corpus, seed: int = 0) -> dict[str, float]:
-    """FD_g of the other takes and of Random vs take 0 over the corpus' test chunks.
-
-    "face" leaves out the frames whose face is missing (tracker junk) in take 0 and in the Random
-    segments, as training does; "face, missing frames in" keeps them, as evaluate.py does today
-    (the extra takes are clean, so the junk counts against them).
-    """
+    """FD_g of the other takes and of Random vs take 0 over the corpus' test chunks; as in the evaluation,
+    frames whose face the capture lost (take 0's, the Random segments') count for nothing."""
     chunks = evaluation_chunks(corpus, "test", CHUNK)
-    takes = [[(b[s:s + CHUNK], f[s:s + CHUNK]) for b, f in corpus.takes(n)] for n, s in chunks]
+    takes = [[(b[s:s + CHUNK], corpus.tracked_face(n, s, s + CHUNK) if r == 0 else f[s:s + CHUNK])
+              for r, (b, f) in enumerate(corpus.takes(n))] for n, s in chunks]
     n_takes = min(len(t) for t in takes)
     if n_takes < 2:
         raise SystemExit(f"{corpus.directory}: its test scenes have no extra takes (synthesise with --takes 2 or more)")
-    gt = {k: np.stack([np.stack([t[r][i] for t in takes]) for r in range(n_takes)]) for i, k in enumerate(PARTS)}
-    tracked = ~np.stack([corpus.missing_face(n)[s:s + CHUNK] for n, s in chunks])
-    # the Random baseline's draw (SegmentBank.random), keeping which segments it took
+    gt = {k: np.stack([np.stack([t[r][i] for t in takes]) for r in range(n_takes)]) for i, k in enumerate(COLUMNS)}
     bank, rng = SegmentBank(corpus, CHUNK), np.random.default_rng(seed)
-    segments = [bank.segments[i] for _ in chunks for i in rng.choice(len(bank.segments), n_takes - 1, replace=False)]
-    body, face = (np.stack(m) for m in zip(*(bank.motion(s) for s in segments)))
-    random_tracked = ~np.stack([corpus.missing_face(s.scene)[s.start:s.start + CHUNK] for s in segments])
-    return {
-        "chunks": len(chunks),
-        "body GT (other takes)": metrics.fd_g(gt["body"][0], gt["body"][1:]),
-        "body Random": metrics.fd_g(gt["body"][0], body),
-        "face GT (other takes)": metrics.fd_g(gt["face"][0][tracked][None], gt["face"][1:][:, tracked]),
-        "face Random": metrics.fd_g(gt["face"][0][tracked][None], face[random_tracked][None]),
-        "face, missing frames in GT (other takes)": metrics.fd_g(gt["face"][0], gt["face"][1:]),
-        "face, missing frames in Random": metrics.fd_g(gt["face"][0], face),
-    }
+    random = dict(zip(COLUMNS, (np.stack(m, 1) for m in zip(*(bank.random(n_takes - 1, rng) for _ in chunks)))))
+    return {"chunks": len(chunks),
+            **{f"{k} {row}": metrics.fd_g(gt[k][0], other) for k in COLUMNS
+               for row, other in (("GT (other takes)", gt[k][1:]), ("Random", random[k]))}}
 
 
 def main() -> None:

@@ -155,9 +155,13 @@ class GuideTransformer(nn.Module):
         if keyframe_mask is None and mask is not None:
             keyframe_mask = mask[:, :: self.config.guide_stride][:, :k]
         w = torch.ones_like(ce) if keyframe_mask is None else repeat(keyframe_mask.to(ce.dtype), "b k -> b (k q)", q=q)
-        loss = (ce * w).sum() / w.sum().clamp_min(1.0)
-        acc = ((logits.argmax(-1) == flat).to(ce.dtype) * w).sum() / w.sum().clamp_min(1.0)
-        return {"loss": loss, "accuracy": acc.detach()}
+        mean = lambda x: (x * w).sum() / w.sum().clamp_min(1.0)  # noqa: E731 - over valid tokens
+        with torch.no_grad():  # the figures to hold against chance (ln C): plain cross-entropy, per residual level too
+            plain = F.cross_entropy(rearrange(logits, "b s c -> b c s"), flat.long(), reduction="none")
+            hit = (logits.argmax(-1) == flat).to(ce.dtype)
+            levels = {f"ce_level{i}": (plain * w).reshape(b, k, q)[..., i].sum() / w.reshape(b, k, q)[..., i].sum()
+                      .clamp_min(1.0) for i in range(q)}
+        return {"loss": mean(ce), "ce": mean(plain), "accuracy": mean(hit), **levels}
 
     # --- sampling ------------------------------------------------------------------------------
 
