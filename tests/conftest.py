@@ -26,6 +26,17 @@ def make_corpus(directory: Path, body_dim: int, face_dim: int, scenes: int = 8, 
     return directory
 
 
+def make_people(directory: Path, names: tuple[str, ...], body_dim: int, face_dim: int, scenes: int = 7,
+                frames: int = 650) -> Path:
+    """A people directory: DIR/<name>/, a tiny corpus each (make_corpus), each person's motion offset its own way
+    so that pooled statistics differ from any one person's."""
+    for i, name in enumerate(names):
+        d = make_corpus(directory / name, body_dim, face_dim, scenes=scenes, frames=frames, seed=10 + i)
+        for path in d.glob("*_body_pose.npy"):
+            np.save(path, (np.load(path) + 0.5 * i).astype(np.float32))
+    return directory
+
+
 @pytest.fixture(scope="module")
 def one_thread():
     """Tiny models gain nothing from intra-op threads, and spinning threads crawl on a shared CPU."""

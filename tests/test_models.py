@@ -460,3 +460,120 @@ def test_models_run_on_gpu_with_a_cpu_generator():
     assert guide.sample(audio, top_p=0.9, generator=g, guidance_scale=1.5).device.type == "cuda"
     vq = GuidePoseVQ(rvq_cfg()).to(dev)
     vq.training_loss(torch.randn(4, 20, BODY, device=dev))["loss"].backward()
+
+
+# --- person-conditioned models (one model of several people, beyond the paper) ---------------------
+
+PEOPLE = 3
+
+
+def _person_models(num_people: int, seed: int = 5) -> dict[str, torch.nn.Module]:
+    """Each model built from the same seed."""
+    builders = {"face": lambda: FaceDiffusion(face_cfg(num_people=num_people)),
+                "body": lambda: BodyDiffusion(body_cfg(num_people=num_people)),
+                "guide": lambda: GuideTransformer(dataclasses.replace(guide_cfg(), num_people=num_people))}
+    return {kind: (torch.manual_seed(seed), build())[1] for kind, build in builders.items()}
+
+
+def _randomise(model: torch.nn.Module) -> torch.nn.Module:
+    """Every weight matters, the zero-initialised FiLM gates and output layers included."""
+    with torch.no_grad():
+        for p in model.parameters():
+            p.add_(torch.randn_like(p) * 0.3)
+    return model.eval()
+
+
+def test_person_free_models_keep_their_parameters_and_init_draws():
+    """num_people = 0 creates nothing new; a person-conditioned model adds only its person embedding, last, so
+    every other weight draws what it drew before."""
+    from pathlib import Path
+
+    from safetensors.torch import load_file
+
+    from gesticulate.generation.defaults import DEFAULT_MODEL
+
+    for kind in ("face", "body", "guide"):  # the bundled default model loads its keys exactly
+        fresh = load_model(Path(DEFAULT_MODEL) / kind)
+        assert fresh.config.num_people == 0
+        assert set(fresh.state_dict()) == set(load_file(Path(DEFAULT_MODEL) / kind / "model.safetensors"))
+    plain, people = _person_models(0), _person_models(PEOPLE)
+    for kind, model in plain.items():
+        assert not any("person" in k for k in model.state_dict())
+        state, with_people = model.state_dict(), people[kind].state_dict()
+        added = set(with_people) - set(state)
+        assert added == {"denoiser.person_embedding.weight" if kind != "guide" else "person_embedding.weight"}
+        assert all(torch.equal(v, with_people[k]) for k, v in state.items())
+
+
+def test_the_person_changes_the_output_and_is_required():
+    t = 40
+    audio, x, steps = feats(2, t), torch.randn(2, t, FACE), torch.tensor([300, 300])
+    face = _randomise(FaceDiffusion(face_cfg(num_people=PEOPLE)))
+    p0, p2 = torch.tensor([0, 0]), torch.tensor([2, 2])
+    with torch.no_grad():
+        assert not torch.allclose(face(x, steps, audio, person=p0), face(x, steps, audio, person=p2), atol=1e-4)
+        torch.testing.assert_close(face(x, steps, audio, person=torch.tensor([0, 2]))[1],
+                                   face(x, steps, audio, person=p2)[1])
+    with pytest.raises(ValueError, match="person-conditioned.*pass person"):
+        face(x, steps, audio)
+    with pytest.raises(ValueError, match="out of range"):
+        face(x, steps, audio, person=torch.tensor([0, PEOPLE]))
+    with pytest.raises(ValueError, match="not person-conditioned"):
+        FaceDiffusion(face_cfg())(x, steps, audio, person=p0)
+    motion = torch.randn(2, t, BODY)
+    body = _randomise(BodyDiffusion(body_cfg(num_people=PEOPLE)))
+    out = body.training_loss(motion, audio, person=p0)
+    assert torch.isfinite(out["loss"])
+    with pytest.raises(ValueError, match="pass person"):
+        body.training_loss(motion, audio)
+    guide = _randomise(GuideTransformer(dataclasses.replace(guide_cfg(), num_people=PEOPLE)))
+    codes = torch.randint(0, 32, (2, 7), generator=torch.Generator().manual_seed(0))
+    with torch.no_grad():
+        assert not torch.allclose(guide(codes, audio, person=p0), guide(codes, audio, person=p2), atol=1e-4)
+    assert torch.isfinite(guide.training_loss(torch.randint(0, 32, (2, 2, 4)), audio, person=p0)["loss"])
+    with pytest.raises(ValueError, match="pass person"):
+        guide(codes, audio)
+
+
+def test_guidance_drops_the_audio_but_keeps_the_person():
+    """The null conditioning still carries who moves: the unconditional pass alone (scale 0) differs by person."""
+    t = 40
+    audio = feats(2, t)
+    p0, p1 = torch.tensor([0, 0]), torch.tensor([1, 1])
+    face = _randomise(FaceDiffusion(face_cfg(num_people=PEOPLE)))
+    drop = torch.ones(2, dtype=torch.bool)
+    with torch.no_grad():
+        uncond = face.encode_condition(audio, t, cond_drop=drop, person=p1)
+        assert torch.equal(uncond.pooled[0], face.denoiser.null_pooled)
+        assert torch.equal(uncond.person, face.denoiser.person_embedding(p1))
+    def run(model, person, **kw):
+        return model.sample(audio, t, steps=3, generator=torch.Generator().manual_seed(0), person=person, **kw)
+
+    body = _randomise(BodyDiffusion(body_cfg(num_people=PEOPLE)))
+    guide_poses = torch.randn(2, 2, BODY)
+    for scale in (0.0, 3.0):
+        assert not torch.allclose(run(face, p0, guidance_scale=scale), run(face, p1, guidance_scale=scale), atol=1e-4)
+        a = body.sample(audio, t, guide_poses, guidance_scale=scale, steps=3, person=p0,
+                        generator=torch.Generator().manual_seed(0))
+        b = body.sample(audio, t, guide_poses, guidance_scale=scale, steps=3, person=p1,
+                        generator=torch.Generator().manual_seed(0))
+        assert not torch.allclose(a, b, atol=1e-4)
+    guide = _randomise(GuideTransformer(dataclasses.replace(guide_cfg(), num_people=PEOPLE)))
+    with torch.no_grad():
+        h = guide.audio_encoder(audio, t)
+        null = guide._context(h, None, drop, p1)
+        torch.testing.assert_close(null.pooled, guide.null_pooled + guide.person_embedding(p1))
+    draws = [guide.sample(audio, 8, person=p, guidance_scale=0.0, generator=torch.Generator().manual_seed(1))
+             for p in (p0, p1)]
+    assert not torch.equal(*draws)
+
+
+def test_a_person_conditioned_model_round_trips(tmp_path):
+    model = _randomise(BodyDiffusion(body_cfg(num_people=PEOPLE)))
+    save_model(tmp_path / "body", model)
+    loaded = load_model(tmp_path / "body")
+    assert loaded.config.num_people == PEOPLE
+    x, steps, audio, guide = torch.randn(1, 30, BODY), torch.tensor([100]), feats(1, 30), torch.randn(1, 1, BODY)
+    with torch.no_grad():
+        assert torch.equal(model(x, steps, audio, guide, person=torch.tensor([2])),
+                           loaded(x, steps, audio, guide, person=torch.tensor([2])))

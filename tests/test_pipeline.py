@@ -402,3 +402,60 @@ def test_a_half_precision_release_generates_the_same_motion(bundle: Path, pipe: 
     full = pipe(audio, steps=STEPS, seed=3, sampler="ddim")
     half = Pipeline.from_pretrained(release)(audio, steps=STEPS, seed=3, sampler="ddim")
     assert np.abs(full.body - half.body).max() < 0.05 and np.abs(full.face - half.face).max() < 0.05
+
+
+# --- a person-conditioned bundle ----------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def people_bundle(tmp_path_factory) -> Path:
+    return write_random_bundle(tmp_path_factory.mktemp("bundle") / "people", people=("ada", "bram"))
+
+
+def test_a_random_bundle_of_people_lists_them(people_bundle: Path) -> None:
+    assert json.loads((people_bundle / "people.json").read_text()) == {"people": ["ada", "bram"]}
+    pipe = Pipeline.from_pretrained(people_bundle)
+    assert pipe.people == ("ada", "bram")
+    assert {pipe.bundle.face.config.num_people, pipe.bundle.body.config.num_people,
+            pipe.bundle.guide.config.num_people} == {2}
+
+
+def test_each_person_moves_their_own_way(people_bundle: Path) -> None:
+    pipe = Pipeline.from_pretrained(people_bundle)
+    audio = (0.1 * np.random.default_rng(5).standard_normal((2 * 48_000, 2))).astype(np.float32)
+    run = lambda **kw: pipe(audio, steps=STEPS, seed=3, samples=2, **kw)  # noqa: E731
+    ada, bram, default = run(person="ada"), run(person="bram"), run()
+    assert (ada.settings["person"], bram.settings["person"], default.settings["person"]) == ("ada", "bram", "ada")
+    assert np.array_equal(default.body, ada.body) and np.array_equal(default.face, ada.face)  # the first person
+    assert not np.allclose(ada.body, bram.body, atol=1e-3) and not np.allclose(ada.face, bram.face, atol=1e-3)
+    assert not np.allclose(ada.guide_poses, bram.guide_poses, atol=1e-3)
+
+
+def test_a_bad_person_is_refused_before_any_model_work(people_bundle: Path, pipe: Pipeline) -> None:
+    people = Pipeline.from_pretrained(people_bundle)
+    with pytest.raises(BundleError, match="no person 'zed'; choose from ada, bram"):
+        people("no-such-file.wav", person="zed")  # not an AudioError: nothing was read
+    with pytest.raises(BundleError, match="not person-conditioned"):
+        pipe("no-such-file.wav", person="ada")
+
+
+def test_a_bundle_missing_its_people_is_refused(people_bundle: Path, tmp_path: Path) -> None:
+    broken = shutil.copytree(people_bundle, tmp_path / "no-people")
+    (broken / "people.json").unlink()
+    with pytest.raises(BundleError, match="conditioned on 2 people.*no people.json"):
+        Pipeline.from_pretrained(broken)
+    (broken / "people.json").write_text(json.dumps({"people": ["ada"]}))
+    with pytest.raises(BundleError, match="lists 1"):
+        Pipeline.from_pretrained(broken)
+
+
+def test_cli_person_option(cli: typer.Typer, people_bundle: Path, tmp_path: Path) -> None:
+    wav = tmp_path / "talk.wav"
+    sf.write(wav, (0.1 * np.random.default_rng(1).standard_normal((48_000, 2))).astype(np.float32), 48_000)
+    runner = CliRunner()
+    ok = runner.invoke(cli, ["generate", str(wav), "--model", str(people_bundle), "--out", str(tmp_path / "o"),
+                             "--steps", "2", "--person", "bram"])
+    assert ok.exit_code == 0, ok.output
+    assert Motion.load(tmp_path / "o" / "talk.npz").settings["person"] == "bram"
+    bad = runner.invoke(cli, ["generate", str(wav), "--model", str(people_bundle), "--out", str(tmp_path / "o"),
+                              "--person", "zed"])
+    assert bad.exit_code == 2 and "choose from ada, bram" in bad.output and "Traceback" not in bad.output

@@ -394,3 +394,97 @@ def test_a_pretrained_speech_encoder_trains_on_the_waveform(rig_corpus, rig_conf
     assert model.audio_encoder.input_kind == "waveform"
     y = model.sample(torch.randn(1, 30 * 1600, 2) * 0.05, 30, torch.randn(1, 1, MANNEQUIN.body_dim), steps=2)
     assert torch.isfinite(y).all()
+
+
+# --- one model of several people (a people directory) ------------------------------------------------
+
+PEOPLE = ("ada", "bram")
+
+
+@pytest.fixture(scope="module")
+def people_dir(tmp_path_factory) -> Path:
+    """Two tiny corpora of our rig, one per person."""
+    from conftest import make_people
+
+    d = make_people(tmp_path_factory.mktemp("people") / "people", PEOPLE, MANNEQUIN.body_dim, MANNEQUIN.face_dim)
+    for name in PEOPLE:
+        for path in (d / name).glob("*_face_expression.npy"):
+            np.save(path, (1.0 / (1.0 + np.exp(-np.load(path)))).astype(np.float32))
+        MANNEQUIN.save(d / name)
+    return d
+
+
+@pytest.fixture(scope="module")
+def people_bundle(people_dir, rig_configs, tmp_path_factory) -> tuple[Path, list]:
+    out = tmp_path_factory.mktemp("people-bundle") / "out"
+    return out, train_all(people_dir, out, configs=rig_configs, **tiny())
+
+
+def test_people_windows_carry_who_moves_normalised_alike(people_dir):
+    from gesticulate.training.data import open_training_data
+    from gesticulate.training.train import _people_windows
+
+    data = open_training_data(people_dir)
+    assert data.people == PEOPLE and list(data.corpora) == list(PEOPLE)
+    windows = _people_windows(data, "train", WINDOW, WindowInputs(), seed=0)
+    items = [windows[i] for i in range(40)]
+    assert {int(it["person"]) for it in items} == {0, 1}
+    for i, it in enumerate(items[:6]):  # each window is its person's motion, z-scored with the pooled stats
+        corpus = data.corpora[PEOPLE[int(it["person"])]]
+        name, start, n = windows.windows[int(it["person"])].locate(i)
+        raw = np.asarray(corpus.body(name)[start : start + n])
+        assert np.allclose(it["body"][:n].numpy(), data.stats.normalise_body(raw), atol=1e-5)
+    bodies = [np.asarray(c.body(n)) for c in data.corpora.values() for n in c.split["train"]]
+    assert np.allclose(data.stats.pose_mean, np.concatenate(bodies).mean(0), atol=1e-4)
+    assert np.allclose(data.stats.pose_std, np.concatenate(bodies).std(0), atol=1e-4)
+    assert not np.allclose(data.stats.pose_mean, data.corpora["ada"].stats.pose_mean, atol=0.1)
+
+
+def test_a_people_directory_trains_one_person_conditioned_bundle(people_bundle, people_dir, rig_configs):
+    from gesticulate.bundle import load_bundle
+    from gesticulate.data.people import people_feature_stats
+    from gesticulate.pipeline import Pipeline
+    from gesticulate.training.data import open_training_data
+
+    out, results = people_bundle
+    assert [r.kind for r in results] == ["lip", "face", "vq", "guide", "body"] and not any(r.skipped for r in results)
+    assert json.loads((out / "people.json").read_text()) == {"people": list(PEOPLE)}
+    data = open_training_data(people_dir)
+    with np.load(out / "data_stats.npz") as stats:
+        assert np.allclose(stats["pose_mean"], data.stats.pose_mean)
+        assert np.allclose(stats["code_std"], data.stats.code_std)
+    mean, std = people_feature_stats(data.corpora, FEATURES)
+    with np.load(out / "feature_stats.npz") as fs:
+        assert np.allclose(fs["mean"], mean) and np.allclose(fs["std"], std)
+    for kind in ("face", "body", "guide"):
+        assert load_model(out / kind).config.num_people == len(PEOPLE)
+        assert json.loads((out / kind / "training.json").read_text())["people"] == list(PEOPLE)
+    for kind in ("lip", "vq"):  # what is said and the pose vocabulary are nobody's own
+        assert not hasattr(load_model(out / kind).config, "num_people")
+    assert load_bundle(out).people == PEOPLE
+    pipe = Pipeline.from_pretrained(out)
+    motion = pipe(np.zeros(48_000, np.float32), steps=2, person="bram")
+    assert motion.body.shape == (1, 30, MANNEQUIN.body_dim) and motion.settings["person"] == "bram"
+    again = train_all(people_dir, out, configs=rig_configs, **tiny())
+    assert all(r.skipped for r in again)  # finished models are skipped, as for a corpus
+
+
+def test_a_people_bundle_and_a_corpus_bundle_never_mix(people_bundle, rig_corpus, rig_configs):
+    with pytest.raises(TrainingError, match="people.json"):
+        train_model("vq", rig_corpus, people_bundle[0], configs=rig_configs, **tiny())
+
+
+def test_a_run_recorded_before_a_config_field_existed_resumes(tmp_path):
+    """model.json of a run started before num_people existed still matches the model it rebuilds."""
+    from gesticulate.training.train import RUN_CONFIG_FILE, _check_run_config
+
+    model = BodyDiffusion(tiny_configs(MANNEQUIN.body_dim, MANNEQUIN.face_dim).body)
+    _check_run_config(tmp_path, model, {})
+    recorded = json.loads((tmp_path / RUN_CONFIG_FILE).read_text())
+    del recorded["config"]["num_people"]
+    (tmp_path / RUN_CONFIG_FILE).write_text(json.dumps(recorded))
+    _check_run_config(tmp_path, model, {})  # no error
+    recorded["config"]["lambda_vel"] = 9.0
+    (tmp_path / RUN_CONFIG_FILE).write_text(json.dumps(recorded))
+    with pytest.raises(TrainingError, match="different model config"):
+        _check_run_config(tmp_path, model, {})

@@ -12,7 +12,8 @@ Any length: clips longer than the 20 s the models were trained on run as overlap
 samples in-paint the previous window's overlap, then crossfade; results go into preallocated
 (S, T, D) arrays, so memory grows only with the clip's own audio and motion arrays (model work is
 per window: benchmarks/long_audio_memory.py). The S samples of a clip run as
-one batch: they differ through their own noise and their own nucleus draws.
+one batch: they differ through their own noise and their own nucleus draws. A person-conditioned
+bundle (people.json) moves the person `settings.person` names, in guide, body and face alike.
 """
 
 from __future__ import annotations
@@ -87,6 +88,11 @@ class Pipeline:
         return cls(load_bundle(directory, device, face=face, body=body), device, **kwargs)
 
     @property
+    def people(self) -> tuple[str, ...]:
+        """Who a person-conditioned bundle can move (the `person` setting); () for a bundle of one person."""
+        return self.bundle.people
+
+    @property
     def rig(self) -> RigMetadata:
         return self.bundle.rig
 
@@ -109,12 +115,15 @@ class Pipeline:
         (classifier-free guidance scales, 1 = conditional model alone; guide: on the token logits, off by
         default as in the paper); top_p / temperature (nucleus sampling of the guide poses, the main
         diversity knob); steps / sampler (the diffusion solver); seed; parts ("body" or "face" alone: the
-        other stays the training mean, a neutral rest).
+        other stays the training mean, a neutral rest); person (who moves, for a person-conditioned bundle:
+        one of `people`, default the first; a BundleError names the choices).
         guide_poses: (K, body_dim) or (S, K, body_dim) raw poses at frames 0, 30, 60, ... to drive the
         body with instead of sampled ones (keyframes; K = ceil(frames / 30)).
         """
         opts = _settings(settings, overrides)
         samples = opts.samples
+        index = self.bundle.person_index(opts.person)  # a bad name is refused before any model work
+        person = None if index is None else torch.full((samples,), index, dtype=torch.long, device=self.device)
         t_start = time.perf_counter()
         timings: dict[str, float] = defaultdict(float)
         clock = _Clock(timings, self.device)
@@ -127,7 +136,7 @@ class Pipeline:
         stages = len(opts.parts) + (clip.track is not None)
         for i, win in enumerate(windows):
             self._window(clip, WindowInputs(wave, win.start, win.stop, samples, self.device), win, opts, gen, clock,
-                         lambda done: _report(progress, i * stages + done, len(windows) * stages))
+                         lambda done: _report(progress, i * stages + done, len(windows) * stages), person)
         with clock("denormalise"):
             st = self.bundle.stats
             _denormalise(clip.body, st.pose_mean, st.pose_std)
@@ -135,7 +144,8 @@ class Pipeline:
             if clip.guide is not None:
                 _denormalise(clip.guide, st.pose_mean, st.pose_std)
         timings["total"] = time.perf_counter() - t_start
-        settings = {**asdict(opts), "parts": list(opts.parts), "window": self.window, "overlap": self.overlap,
+        settings = {**asdict(opts), "parts": list(opts.parts), "person": None if index is None else self.people[index],
+                    "window": self.window, "overlap": self.overlap,
                     "fade": self.fade, "windows": len(windows), "frames": frames, "bundle": str(self.bundle.directory),
                     "guide_poses_given": guide_poses is not None,
                     "audio": _describe(audio), "partner": _describe(partner)}
@@ -172,8 +182,9 @@ class Pipeline:
         return np.ascontiguousarray(np.broadcast_to(normalised, (samples, keyframes, normalised.shape[-1])))
 
     def _window(self, clip: _Clip, inputs: WindowInputs, win: Window, opts: SamplingSettings, gen: torch.Generator,
-                clock: "_Clock", report: Callable[[int], None]) -> None:
-        """Guide poses, then body, then face for one window, joined into the clip's buffers."""
+                clock: "_Clock", report: Callable[[int], None], person: torch.Tensor | None = None) -> None:
+        """Guide poses, then body, then face for one window, joined into the clip's buffers; person (S,): who moves
+        (a person-conditioned bundle), None otherwise."""
         b, done = self.bundle, 0
         diffusion = dict(sampler=opts.sampler, steps=opts.steps, generator=gen, batch_size=opts.samples)
         used = {"guide": clip.track is not None, "body": "body" in opts.parts, "face": "face" in opts.parts}
@@ -183,7 +194,7 @@ class Pipeline:
         guide_poses = None
         if clip.track is not None:
             with clock("guide"):
-                guide_poses = self._guide_poses(clip.track, inputs, win, opts, gen)
+                guide_poses = self._guide_poses(clip.track, inputs, win, opts, gen, person)
                 first = win.start // self.stride
                 clip.guide[:, first : first + guide_poses.shape[1]] = guide_poses.cpu().numpy()
             done += 1
@@ -196,14 +207,14 @@ class Pipeline:
             with clock("body"):
                 body = b.body.sample(self._input(inputs, "body"), win.frames, guide_poses,
                                      guidance_scale=opts.guidance_body, **diffusion,
-                                     **_known(clip.body, win, self.device))
+                                     **_known(clip.body, win, self.device), **_who(person))
                 blend(clip.body, body.float().cpu().numpy(), win)
             done += 1
             report(done)
         if "face" in opts.parts:
             with clock("face"):
                 face = b.face.sample(self._input(inputs, "face"), win.frames, guidance_scale=opts.guidance_face,
-                                     **diffusion, **_known(clip.face, win, self.device))
+                                     **diffusion, **_known(clip.face, win, self.device), **_who(person))
                 blend(clip.face, face.float().cpu().numpy(), win)
             report(done + 1)
 
@@ -212,12 +223,13 @@ class Pipeline:
         return None if spec is None else inputs(spec)
 
     def _guide_poses(self, track: GuideTrack, inputs: WindowInputs, win: Window, opts: SamplingSettings,
-                     gen: torch.Generator) -> torch.Tensor:
+                     gen: torch.Generator, person: torch.Tensor | None = None) -> torch.Tensor:
         """Sample this window's guide tokens, continuing the overlap's, and decode them to guide poses."""
         first, count = win.start // self.stride, num_guide_poses(win.frames, self.stride)
         tokens = self.bundle.guide.sample(self._input(inputs, "guide"), count, num_frames=win.frames, top_p=opts.top_p,
                                           temperature=opts.temperature, generator=gen,
-                                          prefix=track.prefix(first, count), guidance_scale=opts.guidance_guide)
+                                          prefix=track.prefix(first, count), guidance_scale=opts.guidance_guide,
+                                          **_who(person))
         track.write(first, tokens)
         return track.poses(self.bundle.vq, first, count)
 
@@ -249,6 +261,12 @@ def _settings(settings: SamplingSettings | None, overrides: dict) -> SamplingSet
     if "parts" in overrides:
         overrides = {**overrides, "parts": tuple(overrides["parts"])}
     return replace(settings or SamplingSettings(), **overrides)
+
+
+def _who(person: torch.Tensor | None) -> dict[str, torch.Tensor]:
+    """The `person` argument of a person-conditioned bundle's models; nothing for the others (whose signatures
+    and calls stay as they were)."""
+    return {} if person is None else {"person": person}
 
 
 def _known(buffer: np.ndarray, win: Window, device: torch.device) -> dict[str, torch.Tensor]:

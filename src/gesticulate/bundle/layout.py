@@ -3,6 +3,8 @@
     DIR/rig.json              what the motion vectors mean (optional: without it, dims come from the models)
     DIR/data_stats.npz        motion normalisation statistics of the training corpus
     DIR/feature_stats.npz     the log-mel statistics inside every model
+    DIR/people.json           a person-conditioned bundle's people, in index order ({"people": [names]});
+                              its data_stats.npz pools all of theirs. Absent: not person-conditioned
     DIR/<kind>/               one trained model: config.json + model.safetensors, and
         training.json         the marker that it finished (steps, recipe, timings, last losses)
         run/                  its Lightning checkpoints (run/checkpoints/last.ckpt) and CSV logs
@@ -26,12 +28,14 @@ from gesticulate.rig.metadata import RIG_FILE
 
 FEATURE_STATS_FILE = "feature_stats.npz"
 LIP_STATS_FILE = "lip_keypoint_stats.npz"
+PEOPLE_FILE = "people.json"
 TRAINING_FILE = "training.json"
 RUN_DIR = "run"
-SHARED_FILES = (RIG_FILE, STATS_FILE, FEATURE_STATS_FILE)  # written once per bundle, by the first model trained
+# written once per bundle, by the first model trained
+SHARED_FILES = (RIG_FILE, STATS_FILE, FEATURE_STATS_FILE, PEOPLE_FILE)
 
-__all__ = ["CONFIG_FILE", "FEATURE_STATS_FILE", "LIP_STATS_FILE", "RIG_FILE", "RUN_DIR", "SHARED_FILES", "STATS_FILE",
-           "TRAINING_FILE", "WEIGHTS_FILE", "ablation_slug", "finished_steps", "fingerprint", "model_dir",
+__all__ = ["CONFIG_FILE", "FEATURE_STATS_FILE", "LIP_STATS_FILE", "PEOPLE_FILE", "RIG_FILE", "RUN_DIR", "SHARED_FILES",
+           "STATS_FILE", "TRAINING_FILE", "WEIGHTS_FILE", "ablation_slug", "finished_steps", "fingerprint", "model_dir",
            "train_command"]
 
 

@@ -7,12 +7,21 @@ for a missing model, the command that trains it.
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass
 from pathlib import Path
 
 import torch
 
-from gesticulate.bundle.layout import CONFIG_FILE, RIG_FILE, STATS_FILE, WEIGHTS_FILE, model_dir, train_command
+from gesticulate.bundle.layout import (
+    CONFIG_FILE,
+    PEOPLE_FILE,
+    RIG_FILE,
+    STATS_FILE,
+    WEIGHTS_FILE,
+    model_dir,
+    train_command,
+)
 from gesticulate.data.stats import Stats, load_stats
 from gesticulate.models import BodyDiffusion, FaceDiffusion, GuidePoseVQ, GuideTransformer, load_model
 from gesticulate.models.kinds import KINDS
@@ -35,6 +44,21 @@ class Bundle:
     guide: GuideTransformer | None
     stats: Stats
     rig: RigMetadata
+    people: tuple[str, ...] = ()  # who a person-conditioned bundle can move, in index order; () when it is not
+
+    def person_index(self, name: str | None) -> int | None:
+        """The index of person `name` (None: the first person; a bundle without people: None), or a BundleError
+        naming the choices."""
+        if not self.people:
+            if name is not None:
+                raise BundleError(f"{self.directory} is not person-conditioned (it has no {PEOPLE_FILE}): it moves "
+                                  f"the one person it was trained on; leave out person (got {name!r})")
+            return None
+        if name is None:
+            return 0
+        if name not in self.people:
+            raise BundleError(f"{self.directory} has no person {name!r}; choose from {', '.join(self.people)}")
+        return self.people.index(name)
 
     @property
     def body_dim(self) -> int:
@@ -104,6 +128,29 @@ def _rig(directory: Path, body_dim: int, face_dim: int) -> RigMetadata:
     return rig
 
 
+def read_people(directory: str | Path) -> tuple[str, ...]:
+    """The people of a person-conditioned bundle, in index order; () when it has no people.json."""
+    path = Path(directory) / PEOPLE_FILE
+    if not path.is_file():
+        return ()
+    try:
+        people = json.loads(path.read_text())["people"]
+    except (OSError, ValueError, KeyError, TypeError) as err:
+        raise BundleError(f"{path}: not a readable people file ({err}); it holds {{\"people\": [names]}}") from None
+    names_ok = isinstance(people, list) and all(isinstance(p, str) and p for p in people)
+    _check(names_ok and len(set(people)) == len(people), f"{path}: \"people\" must be a list of distinct names")
+    return tuple(people)
+
+
+def _check_people(directory: Path, people: tuple[str, ...], models: dict[str, torch.nn.Module]) -> None:
+    for kind, model in models.items():
+        n = model.config.num_people
+        _check(n == len(people), f"{directory}: the {kind} model is conditioned on {n} people, but the bundle's "
+                                 f"{PEOPLE_FILE} lists {len(people)}" if people else
+                                 f"{directory}: the {kind} model is conditioned on {n} people, but the bundle has no "
+                                 f"{PEOPLE_FILE} to say who they are")
+
+
 def load_bundle(directory: str | Path, device: torch.device | str = "cpu", *, face: str | None = None,
                 body: str | None = None) -> Bundle:
     """Load and cross-check every part of a bundle (models in eval mode on `device`).
@@ -124,4 +171,7 @@ def load_bundle(directory: str | Path, device: torch.device | str = "cpu", *, fa
     stats, rig = _stats(directory, body_dim, face_dim), _rig(directory, body_dim, face_dim)
     fps = {m.config.audio.fps for m in (face_model, body_model, guide) if m is not None}
     _check(fps == {rig.fps}, f"{directory}: the models run at {sorted(fps)} fps but the rig at {rig.fps} fps")
-    return Bundle(directory, face_model, body_model, vq, guide, stats, rig)
+    people = read_people(directory)
+    _check_people(directory, people, {k: m for k, m in (("face", face_model), ("body", body_model), ("guide", guide))
+                                      if m is not None})
+    return Bundle(directory, face_model, body_model, vq, guide, stats, rig, people)

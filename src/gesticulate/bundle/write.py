@@ -16,14 +16,16 @@ import torch
 
 from gesticulate.bundle.layout import (
     FEATURE_STATS_FILE,
+    PEOPLE_FILE,
     RIG_FILE,
     SHARED_FILES,
     STATS_FILE,
     TRAINING_FILE,
     WEIGHTS_FILE,
 )
-from gesticulate.bundle.load import BundleError
+from gesticulate.bundle.load import BundleError, read_people
 from gesticulate.data.corpus import Corpus
+from gesticulate.data.stats import Stats
 from gesticulate.io import atomic_write, atomic_write_text
 from gesticulate.rig.metadata import RigMetadata
 
@@ -62,8 +64,15 @@ def corpus_rig(corpus: Corpus) -> RigMetadata:
     return RigMetadata(name="unknown", fps=corpus.fps, body_dim=corpus.body_dim, face_dim=corpus.face_dim)
 
 
-def write_bundle_files(out_dir: str | Path, corpus: Corpus) -> None:
-    """rig.json and data_stats.npz, or check that the ones already there are this corpus'."""
+def write_people(out_dir: str | Path, people: tuple[str, ...] | list[str]) -> Path:
+    """people.json: the names of a person-conditioned bundle's people, in index order."""
+    return atomic_write_text(Path(out_dir) / PEOPLE_FILE, json.dumps({"people": list(people)}, indent=2) + "\n")
+
+
+def write_bundle_files(out_dir: str | Path, corpus: Corpus, *, stats: Stats | None = None,
+                       people: tuple[str, ...] = ()) -> None:
+    """rig.json, data_stats.npz (`stats`, default the corpus') and, for a model of several people, people.json;
+    or check that the ones already there are this data's (the same people in the same order, or none)."""
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     rig = corpus_rig(corpus)
@@ -74,7 +83,13 @@ def write_bundle_files(out_dir: str | Path, corpus: Corpus) -> None:
                                        f"this corpus is {rig.name} ({rig.body_dim}/{rig.face_dim})")
     else:
         rig.save(out_dir)
-    _write_or_check_arrays(out_dir, STATS_FILE, corpus.stats.as_dict())
+    old_people = read_people(out_dir)
+    if tuple(people) != old_people and ((out_dir / STATS_FILE).is_file() or old_people):
+        _refuse(out_dir, PEOPLE_FILE, f"lists {', '.join(old_people) or 'no people'}, this data is of "
+                                      f"{', '.join(people) or 'one corpus, no people'}")
+    if people and not old_people:  # a fresh bundle: before its stats, which a rerun then finds with their people
+        write_people(out_dir, people)
+    _write_or_check_arrays(out_dir, STATS_FILE, (corpus.stats if stats is None else stats).as_dict())
 
 
 def write_feature_stats(out_dir: str | Path, mean: np.ndarray, std: np.ndarray) -> None:

@@ -3,14 +3,28 @@
     DIR/<person>/sceneNN_audio.wav ...   each person's corpus in the official layout, own split
 
 The paper trains a model per person; `person_corpora` is how training and evaluation find them.
+One person-conditioned model of them all normalises every person alike: `people_stats` pools the
+motion statistics of all people's train scenes (kept in DIR/data_stats.npz with the names they
+are of), `people_feature_stats` the log-mel ones.
 """
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
 
 from gesticulate.data.corpus import Corpus
 from gesticulate.data.layout import CorpusError, scene_names
+from gesticulate.data.stats import STATS_FILE, Stats, pooled_stats
+from gesticulate.io import atomic_write
+
+if TYPE_CHECKING:
+    from gesticulate.audio.features import LogMelConfig
+
+PEOPLE_KEY = "people"  # in DIR/data_stats.npz: the names, in order, whose train scenes the stats pool
 
 
 def is_corpus(directory: str | Path) -> bool:
@@ -35,3 +49,36 @@ def open_people(directory: str | Path, *, validate: bool = True) -> dict[str, Co
         hint = " (it is a corpus itself: open it with Corpus)" if is_corpus(directory) else ""
         raise CorpusError(f"{directory}: no person corpus (sub-directory with sceneNN_audio.wav files){hint}")
     return {name: Corpus(path, validate=validate) for name, path in found.items()}
+
+
+def people_stats(directory: str | Path, corpora: Mapping[str, Corpus]) -> Stats:
+    """Motion and audio normalisation of all people's train scenes pooled: from DIR/data_stats.npz when it is of
+    these people, else computed (scene by scene) and saved there, so it is computed once."""
+    path, names = Path(directory) / STATS_FILE, list(corpora)
+    if path.is_file():
+        with np.load(path, allow_pickle=False) as raw:
+            if PEOPLE_KEY in raw.files and raw[PEOPLE_KEY].tolist() == names:
+                return Stats.from_dict(dict(raw), path)
+    scenes = ((np.asarray(c.body(n)), np.asarray(c.face(n)), ~c.missing_face(n), c.audio(n))
+              for c in corpora.values() for n in c.split["train"])
+    stats = Stats.from_dict(pooled_stats(scenes).as_dict(), path)  # float32, as it reads back
+    atomic_write(path, lambda p: np.savez(open(p, "wb"), **stats.as_dict(), **{PEOPLE_KEY: np.asarray(names)}))
+    return stats
+
+
+def people_feature_stats(corpora: Mapping[str, Corpus], config: LogMelConfig) -> tuple[np.ndarray, np.ndarray]:
+    """data.feature_cache.corpus_feature_stats over all people's train scenes at once (the log-mel statistics
+    inside a model of all of them)."""
+    from gesticulate.data.feature_cache import scene_features  # torch: only when features are asked for
+
+    n, total, squares = 0, np.zeros(config.n_mels), np.zeros(config.n_mels)
+    for corpus in corpora.values():
+        for name in corpus.split["train"]:
+            x = np.asarray(scene_features(corpus, name, config), dtype=np.float64).reshape(-1, config.n_mels)
+            n, total, squares = n + len(x), total + x.sum(0), squares + (x**2).sum(0)
+    if n < 2:
+        raise CorpusError(f"{', '.join(str(c.directory) for c in corpora.values())}: no audio features to compute "
+                          "statistics on")
+    mean = total / n
+    var = np.maximum(squares - n * mean**2, 0.0) / (n - 1)  # unbiased, like torch.std
+    return mean.astype(np.float32), np.maximum(np.sqrt(var), 1e-3).astype(np.float32)

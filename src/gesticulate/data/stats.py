@@ -76,6 +76,48 @@ def compute_stats(bodies: list[np.ndarray], faces: list[np.ndarray], audios: Ite
     )
 
 
+class _Moments:
+    """Per-dim mean and (population) std of rows added a block at a time, shifted by the first block's mean so
+    that float64 sums of squares lose nothing to cancellation."""
+
+    def __init__(self) -> None:
+        self.n, self.shift, self.total, self.squares = 0, None, 0.0, 0.0
+
+    def add(self, x: np.ndarray) -> None:
+        x = np.asarray(x, np.float64)
+        if not len(x):
+            return
+        if self.shift is None:
+            self.shift = x.mean(0)
+        d = x - self.shift
+        self.n, self.total, self.squares = self.n + len(x), self.total + d.sum(0), self.squares + (d**2).sum(0)
+
+    def mean_std(self) -> tuple[np.ndarray, np.ndarray]:
+        if not self.n:
+            raise CorpusError("no frames to compute normalisation statistics on")
+        offset = self.total / self.n
+        return self.shift + offset, np.sqrt(np.maximum(self.squares / self.n - offset**2, 0.0))
+
+
+def pooled_stats(scenes: Iterable[tuple[np.ndarray, np.ndarray, np.ndarray | None, np.ndarray]]) -> Stats:
+    """compute_stats over (body, face, face_valid, audio) scenes of several corpora, reduced scene by scene: the
+    one normalisation of a model trained on all of them (a people directory), never all in memory at once."""
+    body, face, n, total, squares = _Moments(), _Moments(), 0, np.zeros(2), np.zeros(2)
+    for b, f, valid, a in scenes:
+        body.add(b)
+        face.add(f if valid is None else np.asarray(f)[valid])
+        a = a.astype(np.float64)
+        n, total, squares = n + len(a), total + a.sum(0), squares + (a**2).sum(0)
+    (pose_mean, pose_std), (code_mean, code_std) = body.mean_std(), face.mean_std()
+    audio_mean = total / n
+    audio_var = (squares.sum() - n * (audio_mean**2).sum()) / (2 * n)
+    return Stats(
+        pose_mean=pose_mean, pose_std=np.maximum(pose_std, MIN_STD),
+        code_mean=code_mean, code_std=np.maximum(code_std, MIN_STD),
+        audio_mean=audio_mean, audio_std_flat=np.asarray([max(np.sqrt(max(audio_var, 0.0)), 1e-8)]),
+    )
+
+
 def _load_official(path: Path) -> dict:
     import torch
 

@@ -1,6 +1,7 @@
 """Training windows as in the paper: random 400-599 frames padded to 600, masks, 1 fps keyframes.
 
-Motion is z-scored with the corpus stats; audio is cut to the same frames (1600 samples each).
+Motion is z-scored with the corpus stats (or stats shared by several corpora: one model of several
+people); audio is cut to the same frames (1600 samples each).
 A window is re-drawn until it holds at least one frame with a face, as the official loader does.
 """
 
@@ -14,6 +15,7 @@ from torch.utils.data import Dataset
 
 from gesticulate.data.corpus import Corpus
 from gesticulate.data.layout import CorpusError
+from gesticulate.data.stats import Stats
 from gesticulate.timebase import SAMPLES_PER_FRAME
 
 
@@ -38,18 +40,20 @@ def pad_to(x: np.ndarray, frames: int) -> np.ndarray:
 
 class TrainingWindows(Dataset):
     """Random windows of one split. Item i draws from the scene that frame i falls in (sampling
-    proportional to length); the draw is seeded by (seed, epoch, i), so runs are reproducible."""
+    proportional to length); the draw is seeded by (seed, epoch, i), so runs are reproducible.
+    `stats`: the normalisation (default the corpus' own; pooled ones when several corpora train one model)."""
 
     def __init__(self, corpus: Corpus, split: str = "train", config: WindowConfig = WindowConfig(), seed: int = 0,
-                 length: int | None = None) -> None:
+                 length: int | None = None, stats: Stats | None = None) -> None:
         self.corpus, self.config, self.seed, self.epoch = corpus, config, seed, 0
         self.names = [n for n in corpus.split[split] if corpus.frames(n) >= config.max_frames]
         if not self.names:
             raise CorpusError(
                 f"{corpus.directory}: no {split} scene has the {config.max_frames} frames a training window needs"
             )
-        self.bodies = {n: corpus.stats.normalise_body(np.asarray(corpus.body(n))) for n in self.names}
-        self.faces = {n: corpus.stats.normalise_face(np.asarray(corpus.face(n))) for n in self.names}
+        self.stats = corpus.stats if stats is None else stats
+        self.bodies = {n: self.stats.normalise_body(np.asarray(corpus.body(n))) for n in self.names}
+        self.faces = {n: self.stats.normalise_face(np.asarray(corpus.face(n))) for n in self.names}
         self.face_valid = {n: ~corpus.missing_face(n) for n in self.names}
         self.cumulative = np.cumsum([len(self.bodies[n]) for n in self.names])
         self.length = int(self.cumulative[-1] // config.max_frames) if length is None else length
@@ -77,13 +81,14 @@ class TrainingWindows(Dataset):
     def __getitem__(self, index: int) -> dict[str, torch.Tensor]:
         name, start, n = self.locate(index)
         return window_item(self.corpus, name, self.bodies[name], self.faces[name], self.face_valid[name], start, n,
-                           self.config)
+                           self.config, self.stats)
 
 
 def window_item(corpus: Corpus, name: str, body: np.ndarray, face: np.ndarray, face_valid: np.ndarray,
-                start: int, n: int, config: WindowConfig) -> dict[str, torch.Tensor]:
-    """One padded window of normalised motion with its masks, keyframes and (optionally) audio."""
-    cfg, stop, stats = config, start + n, corpus.stats
+                start: int, n: int, config: WindowConfig, stats: Stats | None = None) -> dict[str, torch.Tensor]:
+    """One padded window of normalised motion with its masks, keyframes and (optionally) audio (normalised with
+    `stats`, default the corpus')."""
+    cfg, stop, stats = config, start + n, corpus.stats if stats is None else stats
     valid = face_valid[start:stop]
     keys = body[start:stop][:: cfg.keyframe_step]
     item = {

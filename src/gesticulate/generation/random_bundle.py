@@ -14,8 +14,10 @@ import numpy as np
 import torch
 
 from gesticulate.bundle.layout import STATS_FILE, model_dir
+from gesticulate.bundle.write import write_people
 from gesticulate.data.stats import Stats
 from gesticulate.models import KINDS, PAPER_ABLATIONS, ModelPreset, preset, save_model
+from gesticulate.models.config import with_people
 from gesticulate.rig.metadata import MANNEQUIN, RigMetadata
 
 
@@ -43,11 +45,12 @@ def preset_configs(name: str, body_dim: int, face_dim: int, num_lip_keypoints: i
 
 def write_random_bundle(directory: str | Path, *, body_dim: int = MANNEQUIN.body_dim, face_dim: int = MANNEQUIN.face_dim,
                         rig: RigMetadata | None = MANNEQUIN, seed: int = 0, size: str = "tiny", dim: int = 32,
-                        depth: int = 1, ablations: bool = False) -> Path:
+                        depth: int = 1, ablations: bool = False, people: tuple[str, ...] = ()) -> Path:
     """Write DIR/{lip,face,body,vq,guide}/, data_stats.npz and (unless rig is None) rig.json.
 
     size "tiny": tiny_configs(dim, depth); or a preset name ("small", "paper") at its full size;
-    ablations: also the paper's ablation models (DIR/face-wo-L, body-uncond, body-wo-P, body-wo-A).
+    ablations: also the paper's ablation models (DIR/face-wo-L, body-uncond, body-wo-P, body-wo-A);
+    people: names of the people of a person-conditioned bundle (its people.json), e.g. ("ada", "bram").
     """
     directory = Path(directory)
     torch.manual_seed(seed)
@@ -59,6 +62,7 @@ def write_random_bundle(directory: str | Path, *, body_dim: int = MANNEQUIN.body
     for kind, ablation in [(k, "full") for k in KINDS] + (list(PAPER_ABLATIONS) if ablations else []):
         what = KINDS[kind]
         config = what.preset_config(cfg, ablation)
+        config = with_people(config, len(people)) if people else config
         models[model_dir("", kind, ablation).name] = what.make(config, {dep: models[dep] for dep in what.needs(config)})
     with torch.no_grad():
         for model in models.values():
@@ -68,6 +72,11 @@ def write_random_bundle(directory: str | Path, *, body_dim: int = MANNEQUIN.body
             for name, buf in model.named_buffers():  # codebooks without k-means init start at zero
                 if name.endswith("_codebook.embed") and not buf.any():
                     buf.normal_()
+        if people:  # people as far apart as the rest of the random weights, so that each moves their own way
+            for model in models.values():
+                for name, p in model.named_parameters():
+                    if name.endswith("person_embedding.weight"):
+                        p.normal_(0.0, 1.0)
     for name, model in models.items():
         save_model(directory / name, model)
     rng = np.random.default_rng(seed)
@@ -77,4 +86,6 @@ def write_random_bundle(directory: str | Path, *, body_dim: int = MANNEQUIN.body
           audio_mean=np.zeros(2, np.float32), audio_std_flat=np.full(1, 0.05, np.float32)).save(directory / STATS_FILE)
     if rig is not None:
         rig.save(directory)
+    if people:
+        write_people(directory, people)
     return directory

@@ -33,6 +33,8 @@ class SamplingSettings:
     steps: int = knob(STEPS, "Diffusion solver steps.", min=1)
     sampler: str = knob(SAMPLER, f"Diffusion solver: {' or '.join(SAMPLERS)}.")
     seed: int = knob(0, "Random seed: the same seed gives the same motion.")
+    person: str | None = knob(None, "Which person of a person-conditioned bundle moves (its people.json names them; "
+                                    "default: its first person). A bundle of one person takes none.")
     parts: tuple[str, ...] = PARTS  # generate only "body" or only "face"; the other stays the training mean
 
     def __post_init__(self) -> None:
@@ -44,6 +46,8 @@ class SamplingSettings:
             raise ValueError(f"unknown sampler {self.sampler!r}; choose from {', '.join(SAMPLERS)}")
         if not 0.0 <= self.top_p <= 1.0 or self.temperature < 0:
             raise ValueError(f"need 0 <= top_p <= 1 and temperature >= 0, got {self.top_p}, {self.temperature}")
+        if self.person is not None and (not isinstance(self.person, str) or not self.person):
+            raise ValueError(f"person must be a person's name, got {self.person!r}")
 
 
 def cli_knobs() -> list:

@@ -49,7 +49,8 @@ class BodyDiffusion(ConditionalDiffusion):
         self.config = config
         cond_dim = self.audio_encoder.dim if self.audio_encoder is not None else None
         guide_dim = config.body_dim if config.use_guide_poses else None
-        self.denoiser = FiLMTransformer(config.denoiser, config.body_dim, cond_dim, guide_dim)
+        self.denoiser = FiLMTransformer(config.denoiser, config.body_dim, cond_dim, guide_dim,
+                                        num_people=config.num_people)
 
     @property
     def is_conditional(self) -> bool:
@@ -63,7 +64,8 @@ class BodyDiffusion(ConditionalDiffusion):
         return self.audio_encoder(audio, num_frames, mask)
 
     def _encode(self, feats: Tensor | None, guide_poses: Tensor | None, mask: Tensor | None,
-                cond_drop: Tensor | None, guide_drop: Tensor | None, guide_mask: Tensor | None) -> Conditioning:
+                cond_drop: Tensor | None, guide_drop: Tensor | None, guide_mask: Tensor | None,
+                person: Tensor | None = None, batch: int | None = None) -> Conditioning:
         positions = None
         if self.config.use_guide_poses:
             if guide_poses is None:
@@ -71,19 +73,24 @@ class BodyDiffusion(ConditionalDiffusion):
             positions = guide_positions(guide_poses.shape[1], self.config.guide_stride, guide_poses.device)
             if guide_mask is None and mask is not None:
                 guide_mask = mask[:, positions.clamp_max(mask.shape[1] - 1)] & (positions < mask.shape[1])
-        return self.denoiser.encode_condition(feats, mask, cond_drop, guide_poses, positions, guide_mask, guide_drop)
+        return self.denoiser.encode_condition(feats, mask, cond_drop, guide_poses, positions, guide_mask, guide_drop,
+                                              person=person, batch=batch)
 
     def encode_condition(self, audio: Tensor | None, guide_poses: Tensor | None, num_frames: int,
                          mask: Tensor | None = None, cond_drop: Tensor | None = None,
-                         guide_drop: Tensor | None = None, guide_mask: Tensor | None = None) -> Conditioning:
-        """Audio -> memory tokens; guide poses (B, K, body_dim) at frames 0, stride, ... -> guide tokens."""
-        return self._encode(self.condition_features(audio, num_frames, mask), guide_poses, mask, cond_drop, guide_drop, guide_mask)
+                         guide_drop: Tensor | None = None, guide_mask: Tensor | None = None,
+                         person: Tensor | None = None, batch: int | None = None) -> Conditioning:
+        """Audio -> memory tokens; guide poses (B, K, body_dim) at frames 0, stride, ... -> guide tokens;
+        person (B,) -> who moves (person-conditioned models)."""
+        return self._encode(self.condition_features(audio, num_frames, mask), guide_poses, mask, cond_drop, guide_drop,
+                            guide_mask, person, batch)
 
     def forward(self, x_t: Tensor, t: Tensor, audio: Tensor | None, guide_poses: Tensor | None,
                 mask: Tensor | None = None, cond_drop: Tensor | None = None, guide_drop: Tensor | None = None,
-                guide_mask: Tensor | None = None) -> Tensor:
+                guide_mask: Tensor | None = None, person: Tensor | None = None) -> Tensor:
         """x_t (B, T, body_dim), t (B,) -> predicted clean body motion (B, T, body_dim)."""
-        cond = self.encode_condition(audio, guide_poses, x_t.shape[1], mask, cond_drop, guide_drop, guide_mask)
+        cond = self.encode_condition(audio, guide_poses, x_t.shape[1], mask, cond_drop, guide_drop, guide_mask,
+                                     person, x_t.shape[0])
         return self.denoiser(x_t, t, cond, mask)
 
     def training_guide_poses(self, body: Tensor, mask: Tensor | None = None, vq: Reconstruct | None = None,
@@ -110,9 +117,10 @@ class BodyDiffusion(ConditionalDiffusion):
 
     def training_loss(self, body: Tensor, audio: Tensor | None, mask: Tensor | None = None,
                       guide_poses: Tensor | None = None, generator: torch.Generator | None = None,
-                      vq: Reconstruct | None = None) -> dict[str, Tensor]:
+                      vq: Reconstruct | None = None, person: Tensor | None = None) -> dict[str, Tensor]:
         """body (B, T, body_dim) normalised; mask (B, T) valid frames; guide poses default to the clip's own
-        (`training_guide_poses`; vq: the trained VQ-VAE's reconstruction, for config.guide_vq_prob)."""
+        (`training_guide_poses`; vq: the trained VQ-VAE's reconstruction, for config.guide_vq_prob); person (B,)
+        who moves (person-conditioned models; kept when audio and guide poses are dropped)."""
         b = body.shape[0]
         guide_mask = None
         if guide_poses is None and self.config.use_guide_poses:
@@ -123,20 +131,24 @@ class BodyDiffusion(ConditionalDiffusion):
         t, x_t = self.noised(body, generator)
         cond_drop = self.dropped(b, self.config.cond_drop_prob, body.device, generator)
         guide_drop = self.dropped(b, self.config.guide_drop_prob, body.device, generator)
-        x0 = self(x_t, t, audio, guide_poses, mask, cond_drop, guide_drop, guide_mask)
+        x0 = self(x_t, t, audio, guide_poses, mask, cond_drop, guide_drop, guide_mask, person)
         return self.x0_loss(x0, body, mask, self.config.lambda_vel)
 
     @torch.no_grad()
     def sample(self, audio: Tensor | None, num_frames: int, guide_poses: Tensor | None = None, *,
                batch_size: int | None = None, guidance_scale: float | Tensor = 1.0, sampler: str = "ddim",
                steps: int = 50, generator: torch.Generator | None = None, known: Tensor | None = None,
-               known_mask: Tensor | None = None, mask: Tensor | None = None) -> Tensor:
-        """Body (B, T, body_dim), normalised. Guidance drops audio and guide poses together (README s = 2)."""
+               known_mask: Tensor | None = None, mask: Tensor | None = None, person: Tensor | None = None) -> Tensor:
+        """Body (B, T, body_dim), normalised. Guidance drops audio and guide poses together (README s = 2), never
+        the person (B,) of a person-conditioned model: both passes are that person."""
         ref = audio if audio is not None else guide_poses
         b = ref.shape[0] if ref is not None else (batch_size or 1)
         device = ref.device if ref is not None else self.denoiser.input_proj.weight.device
         with self.eval_mode():
             feats = self.condition_features(audio, num_frames, mask)  # once per clip, not per step
-            return self.guided_sample(lambda drop: self._encode(feats, guide_poses, mask, drop, drop, None), b,
+            def encode(drop: Tensor | None) -> Conditioning:
+                return self._encode(feats, guide_poses, mask, drop, drop, None, person, b)
+
+            return self.guided_sample(encode, b,
                                       num_frames, device, guidance_scale=guidance_scale, sampler=sampler, steps=steps,
                                       generator=generator, known=known, known_mask=known_mask, mask=mask)

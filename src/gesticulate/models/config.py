@@ -15,6 +15,7 @@ from typing import Any, Literal, TypeVar
 from gesticulate.timebase import FPS, SAMPLE_RATE
 
 PRESETS = ("small", "paper")
+T = TypeVar("T")
 
 
 @dataclass
@@ -85,6 +86,7 @@ class FaceDiffusionConfig:
     lip_condition: Literal["keypoints", "features", "both"] = "both"
     cond_drop_prob: float = 0.2
     lambda_vel: float = 0.0
+    num_people: int = 0  # > 0: conditioned on who moves (a person embedding in every FiLM vector); 0: not
 
 
 @dataclass
@@ -99,6 +101,7 @@ class BodyDiffusionConfig:
     cond_drop_prob: float = 0.2
     guide_drop_prob: float = 0.2  # independent of the audio drop, as in the official training
     lambda_vel: float = 2.0
+    num_people: int = 0  # > 0: conditioned on who moves (a person embedding in every FiLM vector); 0: not
     # Guide poses in training like the ones sampling gives (beyond the paper, which trains on the exact
     # keyframes and so learns to hold each one and jump between them): each taken up to guide_jitter
     # frames off its nominal frame, passed through the trained VQ-VAE for a guide_vq_prob share of the
@@ -144,6 +147,7 @@ class GuideTransformerConfig:
     guide_stride: int = 30
     cond_drop_prob: float = 0.2
     label_smoothing: float = 0.1
+    num_people: int = 0  # > 0: conditioned on who moves (a person embedding in its FiLM vector); 0: not
 
 
 @dataclass
@@ -183,13 +187,18 @@ def preset(name: str, *, body_dim: int, face_dim: int, num_lip_keypoints: int) -
     return ModelPreset(lip=lip, face=face, rvq=rvq, guide=guide, body=body)
 
 
+def with_people(config: T, num_people: int) -> T:
+    """`config` conditioned on one of `num_people` people, when its model can be (face, body, guide); the lip
+    regressor and the VQ stay person-free (what is said, and the pose vocabulary, are nobody's own)."""
+    if "num_people" not in {f.name for f in fields(config)}:
+        return config
+    return dataclasses.replace(config, num_people=num_people)
+
+
 # --- JSON round trip -------------------------------------------------------------------------
 
 def config_to_dict(config: Any) -> dict:
     return dataclasses.asdict(config)
-
-
-T = TypeVar("T")
 
 
 def _dataclass_in(tp: Any) -> type | None:

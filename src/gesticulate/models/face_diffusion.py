@@ -42,7 +42,8 @@ class FaceDiffusion(ConditionalDiffusion):
                 cond_dim += 3 * self.lip_regressor.config.num_keypoints
             if config.lip_condition in ("features", "both"):
                 cond_dim += self.lip_regressor.feature_dim
-        self.denoiser = FiLMTransformer(config.denoiser, config.face_dim, cond_dim or None)
+        self.denoiser = FiLMTransformer(config.denoiser, config.face_dim, cond_dim or None,
+                                        num_people=config.num_people)
         self.config = config
 
     @property
@@ -74,17 +75,23 @@ class FaceDiffusion(ConditionalDiffusion):
         return torch.cat(parts, dim=-1)
 
     def encode_condition(self, audio: Tensor | None, num_frames: int, mask: Tensor | None = None,
-                         cond_drop: Tensor | None = None) -> Conditioning:
-        return self.denoiser.encode_condition(self.condition_features(audio, num_frames, mask), mask, cond_drop)
+                         cond_drop: Tensor | None = None, person: Tensor | None = None,
+                         batch: int | None = None) -> Conditioning:
+        return self.denoiser.encode_condition(self.condition_features(audio, num_frames, mask), mask, cond_drop,
+                                              person=person, batch=batch)
 
     def forward(self, x_t: Tensor, t: Tensor, audio: Tensor | None, mask: Tensor | None = None,
-                cond_drop: Tensor | None = None) -> Tensor:
-        """x_t (B, T, face_dim), t (B,) -> predicted clean face (B, T, face_dim)."""
-        return self.denoiser(x_t, t, self.encode_condition(audio, x_t.shape[1], mask, cond_drop), mask)
+                cond_drop: Tensor | None = None, person: Tensor | None = None) -> Tensor:
+        """x_t (B, T, face_dim), t (B,) -> predicted clean face (B, T, face_dim); person (B,): who moves
+        (person-conditioned models)."""
+        cond = self.encode_condition(audio, x_t.shape[1], mask, cond_drop, person, x_t.shape[0])
+        return self.denoiser(x_t, t, cond, mask)
 
     def training_loss(self, face: Tensor, audio: Tensor | None, mask: Tensor | None = None,
-                      face_valid: Tensor | None = None, generator: torch.Generator | None = None) -> dict[str, Tensor]:
-        """face (B, T, face_dim) normalised; mask (B, T) valid frames; face_valid (B, T) False where the face is missing.
+                      face_valid: Tensor | None = None, generator: torch.Generator | None = None,
+                      person: Tensor | None = None) -> dict[str, Tensor]:
+        """face (B, T, face_dim) normalised; mask (B, T) valid frames; face_valid (B, T) False where the face is
+        missing; person (B,) who moves (person-conditioned models; kept when the audio is dropped).
 
         Loss = masked x0 MSE (+ lambda_vel x velocity loss); the audio (+ lips) are dropped
         for a cond_drop_prob share of the samples so the model also learns the unconditional
@@ -97,20 +104,24 @@ class FaceDiffusion(ConditionalDiffusion):
         face = torch.where(loss_mask[..., None], face, torch.zeros_like(face))  # missing frames may hold anything
         t, x_t = self.noised(face, generator)
         drop = self.dropped(b, self.config.cond_drop_prob, face.device, generator)
-        return self.x0_loss(self(x_t, t, audio, mask, drop), face, loss_mask, self.config.lambda_vel)
+        return self.x0_loss(self(x_t, t, audio, mask, drop, person), face, loss_mask, self.config.lambda_vel)
 
     @torch.no_grad()
     def sample(self, audio: Tensor | None, num_frames: int, *, batch_size: int | None = None,
                guidance_scale: float | Tensor = 1.0, sampler: str = "ddim", steps: int = 50,
                generator: torch.Generator | None = None, known: Tensor | None = None,
-               known_mask: Tensor | None = None, mask: Tensor | None = None) -> Tensor:
-        """Face (B, T, face_dim) for the audio, normalised. README guidance for the face: 10."""
+               known_mask: Tensor | None = None, mask: Tensor | None = None, person: Tensor | None = None) -> Tensor:
+        """Face (B, T, face_dim) for the audio, normalised. README guidance for the face: 10.
+        person (B,): who moves, in both passes of guidance (person-conditioned models)."""
         if audio is not None:
             b, device = audio.shape[0], audio.device
         else:
             b, device = batch_size or 1, self.denoiser.input_proj.weight.device
         with self.eval_mode():
             feats = self.condition_features(audio, num_frames, mask)  # once per clip, not per step
-            return self.guided_sample(lambda drop: self.denoiser.encode_condition(feats, mask, drop), b, num_frames,
+            def encode(drop: Tensor | None) -> Conditioning:
+                return self.denoiser.encode_condition(feats, mask, drop, person=person, batch=b)
+
+            return self.guided_sample(encode, b, num_frames,
                                       device, guidance_scale=guidance_scale, sampler=sampler, steps=steps,
                                       generator=generator, known=known, known_mask=known_mask, mask=mask)

@@ -3,9 +3,9 @@
 Motion tokens (one per frame) go through pre-LN decoder layers: rotary self-attention,
 cross-attention to the conditioning (audio, + lip regressor for the face), optionally a second
 cross-attention to the guide poses (body), and a feed-forward, each sub-block modulated by FiLM
-of the diffusion timestep (+ the clip's pooled conditioning). Classifier-free guidance: dropped
-samples see one learned null vector broadcast over time, never a fixed-length null table, so
-any clip length works.
+of the diffusion timestep (+ the clip's pooled conditioning, + who moves for a person-conditioned
+model). Classifier-free guidance: dropped samples see one learned null vector broadcast over time,
+never a fixed-length null table, so any clip length works; the person is never dropped.
 """
 
 from __future__ import annotations
@@ -53,6 +53,39 @@ class FiLM(nn.Module):
     def forward(self, h: Tensor, film: Tensor) -> Tensor:
         scale, shift = self.to_scale_shift(film).chunk(2, dim=-1)
         return h * (1 + scale[:, None]) + shift[:, None]
+
+
+class PersonEmbedding(nn.Embedding):
+    """Who moves (beyond the paper, which trains one model per person): a learned vector per person, added to
+    the FiLM vector of every layer. Guidance drops the audio, never the person: both passes are that person."""
+
+    def __init__(self, num_people: int, dim: int):
+        super().__init__(num_people, dim)
+        nn.init.normal_(self.weight, std=0.02)  # small, like the null vectors: the FiLM gates learn to read it
+
+    def forward(self, person: Tensor) -> Tensor:
+        """(B,) long indices -> (B, dim)."""
+        if person.dtype not in (torch.int32, torch.int64) or person.dim() != 1:
+            raise ValueError(f"person must be (B,) integer indices, got {tuple(person.shape)} {person.dtype}")
+        if len(person) and (int(person.min()) < 0 or int(person.max()) >= self.num_embeddings):
+            raise ValueError(f"person index out of range: this model knows {self.num_embeddings} people "
+                             f"(0 ... {self.num_embeddings - 1})")
+        return super().forward(person)
+
+
+def person_vector(embedding: PersonEmbedding | None, person: Tensor | None, batch: int | None) -> Tensor | None:
+    """(B, dim) embedding of `person` for a person-conditioned model; None for one that is not. A clear error when
+    a person-conditioned model is given no person, or a person-free one is given one."""
+    if embedding is None:
+        if person is not None:
+            raise ValueError("this model is not person-conditioned (num_people = 0): pass person=None")
+        return None
+    if person is None:
+        raise ValueError(f"this model is person-conditioned ({embedding.num_embeddings} people): "
+                         "pass person, (B,) indices of who moves")
+    if batch is not None and len(person) != batch:
+        raise ValueError(f"person holds {len(person)} indices for a batch of {batch}")
+    return embedding(person)
 
 
 @dataclass
@@ -127,6 +160,7 @@ class Conditioning:
     guide: Tensor | None = None  # (B, K, D) guide-pose tokens
     guide_positions: Tensor | None = None  # (K,) their frame indices
     guide_mask: Tensor | None = None  # (B, K)
+    person: Tensor | None = None  # (B, D) who moves, added to the FiLM vector (kept when the rest is dropped)
 
     def cat(self, other: "Conditioning") -> "Conditioning":
         """Batch two conditionings (e.g. conditional + null for one guided forward)."""
@@ -135,12 +169,13 @@ class Conditioning:
                 raise ValueError("guide positions differ")
         return Conditioning(_cat(self.memory, other.memory), _cat(self.memory_mask, other.memory_mask),
                             _cat(self.pooled, other.pooled), _cat(self.guide, other.guide),
-                            self.guide_positions, _cat(self.guide_mask, other.guide_mask))
+                            self.guide_positions, _cat(self.guide_mask, other.guide_mask),
+                            _cat(self.person, other.person))
 
 
 class FiLMTransformer(nn.Module):
     def __init__(self, config: FiLMTransformerConfig, motion_dim: int, cond_dim: int | None = None,
-                 guide_dim: int | None = None):
+                 guide_dim: int | None = None, num_people: int = 0):
         super().__init__()
         d, heads = config.dim, config.heads
         self.config, self.motion_dim, self.cond_dim, self.guide_dim = config, motion_dim, cond_dim, guide_dim
@@ -166,15 +201,24 @@ class FiLMTransformer(nn.Module):
         self.output_proj = nn.Linear(d, motion_dim)
         nn.init.zeros_(self.output_proj.weight)  # first prediction: the (normalised) mean motion
         nn.init.zeros_(self.output_proj.bias)
+        # last, and only when asked for: a person-free model has exactly the parameters (and init draws) it had
+        self.person_embedding = PersonEmbedding(num_people, d) if num_people > 0 else None
 
     def encode_condition(self, cond: Tensor | None = None, cond_mask: Tensor | None = None, cond_drop: Tensor | None = None,
                          guide: Tensor | None = None, guide_positions: Tensor | None = None,
-                         guide_mask: Tensor | None = None, guide_drop: Tensor | None = None) -> Conditioning:
-        """cond (B, L, cond_dim) on the motion frames; guide (B, K, guide_dim) at `guide_positions` (K,) frames.
+                         guide_mask: Tensor | None = None, guide_drop: Tensor | None = None,
+                         person: Tensor | None = None, batch: int | None = None) -> Conditioning:
+        """cond (B, L, cond_dim) on the motion frames; guide (B, K, guide_dim) at `guide_positions` (K,) frames;
+        person (B,) indices of who moves (person-conditioned models only; `batch`: B when neither cond nor guide
+        says it).
 
-        cond_drop / guide_drop (B,) bool: those samples get the learned null vector instead.
+        cond_drop / guide_drop (B,) bool: those samples get the learned null vector instead (never the person).
         """
         out = Conditioning()
+        if self.person_embedding is not None or person is not None:
+            ref = cond if cond is not None else guide
+            b = ref.shape[0] if ref is not None else batch
+            out.person = person_vector(self.person_embedding, person, b)
         if self.cond_dim:
             if cond is None:
                 raise ValueError("this model is conditioned: pass cond")
@@ -211,6 +255,8 @@ class FiLMTransformer(nn.Module):
         film = self.time_embed(t)
         if cond.pooled is not None:
             film = film + cond.pooled
+        if cond.person is not None:
+            film = film + cond.person
         positions = torch.arange(frames, device=x.device)
         freqs = rotary_freqs(self.rotary, positions)
         cross = guide = None

@@ -10,7 +10,8 @@ token being predicted (the official shares one table across levels); cross-atten
 at the frame of the keyframe they predict, so audio and tokens share a time line; a KV cache makes
 sampling K keyframes cost one audio encoding and one token step per token (the official re-runs
 the audio stack and the whole prefix for each of its 80 tokens); sampling can continue a given
-token prefix, and optionally apply classifier-free guidance to the logits.
+token prefix, and optionally apply classifier-free guidance to the logits; a person-conditioned
+model (num_people > 0) adds who moves to its FiLM vector, in both passes of guidance.
 """
 
 from __future__ import annotations
@@ -27,7 +28,7 @@ from gesticulate.models.attention import LayerCache, rotary_freqs
 from gesticulate.models.audio_encoder import build_audio_encoder
 from gesticulate.models.config import GuideTransformerConfig
 from gesticulate.models.draws import rand
-from gesticulate.models.film_transformer import CrossInput, FiLMDecoderLayer
+from gesticulate.models.film_transformer import CrossInput, FiLMDecoderLayer, PersonEmbedding, person_vector
 from gesticulate.models.losses import masked_mean
 
 
@@ -55,7 +56,7 @@ def nucleus_sample(logits: Tensor, top_p: float = 0.94, temperature: float = 1.0
 class AudioContext:
     memory: Tensor  # (B, T, dim)
     mask: Tensor | None  # (B, T)
-    pooled: Tensor  # (B, dim): the FiLM vector
+    pooled: Tensor  # (B, dim): the FiLM vector (+ who moves, for a person-conditioned model)
 
     def cat(self, other: "AudioContext") -> "AudioContext":
         mask = None if self.mask is None else torch.cat([self.mask, other.mask])
@@ -93,21 +94,26 @@ class GuideTransformer(nn.Module):
         ])
         self.out_norm = nn.LayerNorm(d)
         self.to_logits = nn.Linear(d, q * c)  # one head per level, picked by the target level
+        # last, and only when asked for: a person-free model has exactly the parameters (and init draws) it had
+        self.person_embedding = PersonEmbedding(config.num_people, d) if config.num_people > 0 else None
 
     # --- pieces --------------------------------------------------------------------------------
 
     def encode_audio(self, audio: Tensor, num_frames: int | None = None, mask: Tensor | None = None,
-                     cond_drop: Tensor | None = None) -> AudioContext:
-        """The clip's audio as cross-attention memory + pooled FiLM vector; dropped samples get nulls."""
-        return self._context(self.audio_encoder(audio, num_frames, mask), mask, cond_drop)
+                     cond_drop: Tensor | None = None, person: Tensor | None = None) -> AudioContext:
+        """The clip's audio as cross-attention memory + pooled FiLM vector; dropped samples get nulls (and keep the
+        person (B,) of a person-conditioned model)."""
+        return self._context(self.audio_encoder(audio, num_frames, mask), mask, cond_drop, person)
 
-    def _context(self, h: Tensor, mask: Tensor | None, cond_drop: Tensor | None) -> AudioContext:
+    def _context(self, h: Tensor, mask: Tensor | None, cond_drop: Tensor | None,
+                 person: Tensor | None = None) -> AudioContext:
         b, frames, _ = h.shape
         drop = torch.zeros(b, dtype=torch.bool, device=h.device) if cond_drop is None else cond_drop.bool()
         memory = self.memory_norm(self.audio_proj(h))
         pooled = torch.where(drop[:, None], self.null_pooled.expand(b, -1), self.audio_pool(masked_mean(memory, mask)))
         memory = torch.where(drop[:, None, None], self.null_memory.expand(b, frames, -1), memory)
-        return AudioContext(memory, mask, pooled)
+        who = person_vector(self.person_embedding, person, b)
+        return AudioContext(memory, mask, pooled if who is None else pooled + who)
 
     def _input_ids(self, codes: Tensor, first_token: int) -> Tensor:
         """Flat codes (B, n) of tokens first_token ... -> embedding rows (offset by their level)."""
@@ -133,15 +139,17 @@ class GuideTransformer(nn.Module):
     # --- training ------------------------------------------------------------------------------
 
     def forward(self, codes: Tensor, audio: Tensor, num_frames: int | None = None, mask: Tensor | None = None,
-                cond_drop: Tensor | None = None) -> Tensor:
+                cond_drop: Tensor | None = None, person: Tensor | None = None) -> Tensor:
         """Teacher forcing: flat codes (B, S) -> logits (B, S + 1, C); logits[:, s] predicts token s."""
-        ctx = self.encode_audio(audio, num_frames, mask, cond_drop)
+        ctx = self.encode_audio(audio, num_frames, mask, cond_drop, person)
         start = torch.full((codes.shape[0], 1), self.start_token, dtype=torch.long, device=codes.device)
         return self._run(torch.cat([start, self._input_ids(codes, 0)], dim=1), 0, ctx, None)
 
     def training_loss(self, tokens: Tensor, audio: Tensor, num_frames: int | None = None, mask: Tensor | None = None,
-                      keyframe_mask: Tensor | None = None, generator: torch.Generator | None = None) -> dict[str, Tensor]:
-        """tokens (B, K, Q) from GuidePoseVQ.encode; cross-entropy with label smoothing over valid keyframes.
+                      keyframe_mask: Tensor | None = None, generator: torch.Generator | None = None,
+                      person: Tensor | None = None) -> dict[str, Tensor]:
+        """tokens (B, K, Q) from GuidePoseVQ.encode; cross-entropy with label smoothing over valid keyframes;
+        person (B,) who moves (person-conditioned models).
 
         The audio is dropped (null memory) for cond_drop_prob of the samples, as in the official
         training, which also lets sampling use classifier-free guidance on the logits.
@@ -149,7 +157,7 @@ class GuideTransformer(nn.Module):
         b, k, q = tokens.shape
         flat = rearrange(tokens, "b k q -> b (k q)")
         drop = rand((b,), generator, tokens.device) < self.config.cond_drop_prob
-        logits = self(flat[:, :-1], audio, num_frames, mask, drop)
+        logits = self(flat[:, :-1], audio, num_frames, mask, drop, person)
         ce = F.cross_entropy(rearrange(logits, "b s c -> b c s"), flat.long(), reduction="none",
                              label_smoothing=self.config.label_smoothing)
         if keyframe_mask is None and mask is not None:
@@ -166,9 +174,9 @@ class GuideTransformer(nn.Module):
     # --- sampling ------------------------------------------------------------------------------
 
     def init_state(self, audio: Tensor, num_frames: int | None = None, mask: Tensor | None = None,
-                   cond_drop: Tensor | None = None) -> GuideState:
+                   cond_drop: Tensor | None = None, person: Tensor | None = None) -> GuideState:
         """Encode the audio once; the returned state is fed tokens with step()."""
-        ctx = self.encode_audio(audio, num_frames, mask, cond_drop)
+        ctx = self.encode_audio(audio, num_frames, mask, cond_drop, person)
         return GuideState(ctx, [LayerCache() for _ in self.layers])
 
     def step(self, state: GuideState, codes: Tensor | None = None) -> Tensor:
@@ -194,8 +202,9 @@ class GuideTransformer(nn.Module):
     def sample(self, audio: Tensor, num_keyframes: int | None = None, *, num_frames: int | None = None,
                mask: Tensor | None = None, top_p: float = 0.94, temperature: float = 1.0,
                generator: torch.Generator | None = None, prefix: Tensor | None = None,
-               guidance_scale: float = 1.0) -> Tensor:
-        """Guide-pose tokens (B, K, Q) for the audio; K defaults to ceil(T / guide_stride).
+               guidance_scale: float = 1.0, person: Tensor | None = None) -> Tensor:
+        """Guide-pose tokens (B, K, Q) for the audio; K defaults to ceil(T / guide_stride); person (B,): who moves
+        (person-conditioned models; both passes of guidance keep it).
 
         prefix (B, P, Q): tokens of the first P keyframes, kept as they are (continuing the
         previous window of long audio). guidance_scale != 1 applies classifier-free guidance to
@@ -208,10 +217,10 @@ class GuideTransformer(nn.Module):
             guided = guidance_scale != 1.0
             b = audio.shape[0]
             h = self.audio_encoder(audio, num_frames, mask)  # once per clip
-            ctx = self._context(h, mask, None)
+            ctx = self._context(h, mask, None, person)
             k = num_keyframes if num_keyframes is not None else -(-h.shape[1] // self.config.guide_stride)
             if guided:
-                ctx = ctx.cat(self._context(h, mask, torch.ones(b, dtype=torch.bool, device=h.device)))
+                ctx = ctx.cat(self._context(h, mask, torch.ones(b, dtype=torch.bool, device=h.device), person))
             state = GuideState(ctx, [LayerCache() for _ in self.layers])
             known = torch.zeros(b, 0, dtype=torch.long, device=audio.device)
             if prefix is not None:

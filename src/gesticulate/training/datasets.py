@@ -8,6 +8,8 @@ zero audio (the log floor), which is what zero-padding the waveform, as the offi
 turns into.
 
 Every epoch draws fresh windows (EpochSampler), and each DDP rank draws its own share of them.
+A model of several people (a people directory) trains on PeopleWindows: every person's windows,
+normalised alike, each item saying whose it is ("person").
 """
 
 from __future__ import annotations
@@ -18,11 +20,12 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 import torch.distributed as dist
-from torch.utils.data import DataLoader, Sampler
+from torch.utils.data import DataLoader, Dataset, Sampler
 
 from gesticulate.audio.features import LogMelConfig
 from gesticulate.data.corpus import Corpus
 from gesticulate.data.feature_cache import scene_features
+from gesticulate.data.stats import Stats
 from gesticulate.data.windows import TrainingWindows, WindowConfig, pad_to, window_item
 from gesticulate.training.lip_targets import LipKeypointStats, scene_lip_keypoints
 
@@ -45,10 +48,10 @@ class ModelWindows(TrainingWindows):
     """TrainingWindows whose items also hold `features` (F*4, 2, n_mels) and/or `lip_keypoints` (F, K, 3)."""
 
     def __init__(self, corpus: Corpus, split: str, window: WindowConfig, inputs: WindowInputs, seed: int = 0,
-                 length: int | None = None) -> None:
+                 length: int | None = None, stats: Stats | None = None) -> None:
         window = WindowConfig(window.min_frames, window.max_frames, window.keyframe_step, window.padding,
                               with_audio=inputs.waveform)
-        super().__init__(corpus, split, window, seed, length)
+        super().__init__(corpus, split, window, seed, length, stats)
         self.inputs = inputs
         self._features: dict[str, np.ndarray] = {}  # memory maps, opened lazily in each worker
         self.lips = {}
@@ -71,7 +74,7 @@ class ModelWindows(TrainingWindows):
     def __getitem__(self, index: int) -> dict[str, torch.Tensor]:
         name, start, n = self.locate(index)
         item = window_item(self.corpus, name, self.bodies[name], self.faces[name], self.face_valid[name], start, n,
-                           self.config)
+                           self.config, self.stats)
         frames = self.config.max_frames
         if self.inputs.features is not None:
             cfg = self.inputs.features
@@ -82,6 +85,34 @@ class ModelWindows(TrainingWindows):
             item["features"] = torch.from_numpy(feats)
         if self.inputs.lip is not None:
             item["lip_keypoints"] = torch.from_numpy(pad_to(self.lips[name][start : start + n], frames))
+        return item
+
+
+class PeopleWindows(Dataset):
+    """The windows of several people as one dataset; item i is a window of person p, drawn with p's share of all
+    the frames (as TrainingWindows draws a scene), and carries "person": p, that person's index.
+
+    windows: {person index: that person's ModelWindows} (a person without scenes of the split is left out). Any
+    index works, as for TrainingWindows: the person is drawn from its own stream, seeded by (seed, i)."""
+
+    def __init__(self, windows: dict[int, ModelWindows], seed: int = 0, length: int | None = None) -> None:
+        self.windows, self.seed = windows, seed
+        self.people = list(windows)
+        self.cumulative = np.cumsum([int(w.cumulative[-1]) for w in windows.values()])
+        self.length = sum(len(w) for w in windows.values()) if length is None else length
+
+    def __len__(self) -> int:
+        return self.length
+
+    def person_of(self, index: int) -> int:
+        rng = np.random.default_rng((self.seed, index, 1, 1))  # a 4-key stream: apart from the windows' own draws
+        frame = int(rng.integers(int(self.cumulative[-1])))
+        return self.people[int(np.searchsorted(self.cumulative, frame, side="right"))]
+
+    def __getitem__(self, index: int) -> dict[str, torch.Tensor]:
+        person = self.person_of(index)
+        item = self.windows[person][index]
+        item["person"] = torch.tensor(person)
         return item
 
 
@@ -114,7 +145,7 @@ class EpochSampler(Sampler[int]):
         return iter((self.epoch * self.num_samples + mine).tolist())
 
 
-def train_loader(dataset: ModelWindows, batch_size: int, *, num_workers: int = 0, seed: int = 0,
+def train_loader(dataset: ModelWindows | PeopleWindows, batch_size: int, *, num_workers: int = 0, seed: int = 0,
                  min_batches_per_epoch: int = 16) -> DataLoader:
     """Shuffled fresh windows; an epoch is at least `min_batches_per_epoch` batches (tiny corpora)."""
     num_samples = max(len(dataset), batch_size * min_batches_per_epoch)
@@ -123,7 +154,7 @@ def train_loader(dataset: ModelWindows, batch_size: int, *, num_workers: int = 0
                       num_workers=num_workers, persistent_workers=num_workers > 0)
 
 
-def val_loader(dataset: ModelWindows, batch_size: int, *, num_workers: int = 0) -> DataLoader:
+def val_loader(dataset: ModelWindows | PeopleWindows, batch_size: int, *, num_workers: int = 0) -> DataLoader:
     """The same windows every time, so validation losses of different steps compare."""
     return DataLoader(dataset, batch_size=batch_size, shuffle=False, drop_last=False, num_workers=num_workers,
                       persistent_workers=num_workers > 0)

@@ -2,6 +2,7 @@
 
 The networks own their losses (`training_loss`); a module only picks the batch entries, logs
 every term (train/<term>, val/<term>) and builds AdamW with the recipe's warm-up + schedule.
+Batches of a people directory carry "person" (who moves), which the face, body and guide take.
 """
 
 from __future__ import annotations
@@ -49,6 +50,11 @@ class TrainingModule(L.LightningModule):
     def audio(self, batch: Batch) -> Tensor | None:
         return None if self.audio_key is None else batch[self.audio_key]
 
+    @staticmethod
+    def person(batch: Batch) -> Tensor | None:
+        """(B,) who moves in each window, for a model of several people; None for one person's corpus."""
+        return batch.get("person")
+
     def losses(self, batch: Batch) -> dict[str, Tensor]:
         raise NotImplementedError
 
@@ -93,7 +99,8 @@ class FaceModule(TrainingModule):
     network = FaceDiffusion
 
     def losses(self, batch: Batch) -> dict[str, Tensor]:
-        return self.model.training_loss(batch["face"], self.audio(batch), batch["mask"], batch["face_valid"])
+        return self.model.training_loss(batch["face"], self.audio(batch), batch["mask"], batch["face_valid"],
+                                        person=self.person(batch))
 
 
 class BodyModule(TrainingModule):
@@ -111,7 +118,8 @@ class BodyModule(TrainingModule):
         c = self.model.config
         guide = batch["keyframes"] if c.use_guide_poses and not c.augments_guide_poses else None
         return self.model.training_loss(batch["body"], self.audio(batch), batch["mask"], guide,
-                                        vq=self._reconstruct if "vq" in self.frozen else None)
+                                        vq=self._reconstruct if "vq" in self.frozen else None,
+                                        person=self.person(batch))
 
 
 class VQModule(TrainingModule):
@@ -132,7 +140,8 @@ class GuideModule(TrainingModule):
     def losses(self, batch: Batch) -> dict[str, Tensor]:
         tokens = self.frozen["vq"].encode(batch["keyframes"])
         frames = batch["mask"].shape[1]
-        return self.model.training_loss(tokens, self.audio(batch), frames, batch["mask"], _keyframe_mask(batch))
+        return self.model.training_loss(tokens, self.audio(batch), frames, batch["mask"], _keyframe_mask(batch),
+                                        person=self.person(batch))
 
 
 def module_class(kind: ModelKind) -> type[TrainingModule]:

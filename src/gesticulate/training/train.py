@@ -7,6 +7,11 @@
 Running the same call again resumes from the last checkpoint; a finished model is skipped
 (unless force=True, which retrains it from scratch); asking a finished model for more steps
 continues its run. Ablations train beside the full model (OUT/body-wo-P, ...).
+
+DATA may be a people directory (DATA/<name>/, a corpus each: `gesticulate synth --people P`): then
+one person-conditioned model of them all is trained (beyond the paper's model per person), on
+every person's train scenes, normalised with their pooled statistics; the bundle lists the people
+(people.json) in the order of the models' person indices.
 """
 
 from __future__ import annotations
@@ -30,6 +35,7 @@ from gesticulate.bundle.write import write_feature_stats, write_training_record
 from gesticulate.data.corpus import Corpus
 from gesticulate.data.feature_cache import cache_corpus, corpus_feature_stats
 from gesticulate.data.layout import CorpusError
+from gesticulate.data.people import people_feature_stats
 from gesticulate.data.windows import WindowConfig
 from gesticulate.models import (
     ABLATIONS,
@@ -42,9 +48,10 @@ from gesticulate.models import (
     save_model,
     set_feature_stats,
 )
-from gesticulate.models.config import config_to_dict
+from gesticulate.models.config import config_from_dict, config_to_dict, with_people
 from gesticulate.models.kinds import FULL
-from gesticulate.training.datasets import ModelWindows, WindowInputs, train_loader, val_loader
+from gesticulate.training.data import TrainingData, open_training_data
+from gesticulate.training.datasets import ModelWindows, PeopleWindows, WindowInputs, train_loader, val_loader
 from gesticulate.training.lip_targets import (
     LipKeypointStats,
     has_lip_keypoints,
@@ -170,7 +177,7 @@ def _check_run_config(run_dir: Path, model: nn.Module, depends_on: dict) -> None
     current = {"model": type(model).__name__, "config": config_to_dict(model.config), "depends_on": depends_on}
     path = run_dir / RUN_CONFIG_FILE
     if path.is_file():
-        if json.loads(path.read_text()) != json.loads(json.dumps(current)):
+        if _as_current(json.loads(path.read_text()), type(model.config)) != json.loads(json.dumps(current)):
             raise TrainingError(f"{run_dir} was started with a different model config (another preset, ablation or "
                                 f"size) or on other {' / '.join(depends_on) or 'frozen'} weights; rerun with "
                                 "--no-resume to start it over, or use another --out")
@@ -178,13 +185,38 @@ def _check_run_config(run_dir: Path, model: nn.Module, depends_on: dict) -> None
         atomic_write_text(path, json.dumps(current, indent=2) + "\n")
 
 
-def _lip_stats(corpus: Corpus) -> LipKeypointStats:
-    names = corpus.split["train"]
-    return lip_keypoint_stats([scene_lip_keypoints(corpus, n) for n in names], [~corpus.missing_face(n) for n in names])
+def _as_current(recorded: dict, config_class: type) -> dict:
+    """A run's recorded model.json with its config rebuilt by today's config class: a field added since (with a
+    default that keeps the old model, like num_people = 0) does not stop an old run from resuming."""
+    try:
+        config = config_to_dict(config_from_dict(config_class, recorded.get("config", {})))
+    except (TypeError, ValueError):
+        return recorded
+    return json.loads(json.dumps({**recorded, "config": config}))
 
 
-def _loaders(kind: ModelKind, model: nn.Module, corpus: Corpus, r: Recipe, lip: LipKeypointStats | None, seed: int,
-             num_workers: int, window: WindowConfig):
+def _lip_stats(*corpora: Corpus) -> LipKeypointStats:
+    """Over the train scenes of every corpus given (every person's, for a model of several)."""
+    scenes = [(c, n) for c in corpora for n in c.split["train"]]
+    return lip_keypoint_stats([scene_lip_keypoints(c, n) for c, n in scenes], [~c.missing_face(n) for c, n in scenes])
+
+
+def _people_windows(data: TrainingData, split: str, window: WindowConfig, inputs: WindowInputs, seed: int,
+                    length: int | None = None) -> PeopleWindows:
+    """Every person's windows of a split, normalised alike; a person without such scenes is left out of it."""
+    windows, errors = {}, []
+    for index, corpus in enumerate(data.corpora.values()):
+        try:
+            windows[index] = ModelWindows(corpus, split, window, inputs, seed=seed, length=length, stats=data.stats)
+        except CorpusError as err:
+            errors.append(str(err))
+    if not windows:
+        raise CorpusError("; ".join(errors))
+    return PeopleWindows(windows, seed=seed, length=length)
+
+
+def _loaders(kind: ModelKind, model: nn.Module, data: TrainingData, r: Recipe, lip: LipKeypointStats | None,
+             seed: int, num_workers: int, window: WindowConfig):
     key = audio_input(model)
     inputs = WindowInputs(features=FEATURES if key == "features" else None, waveform=key == "audio", lip=lip)
     stride = getattr(model.config, "guide_stride", window.keyframe_step)
@@ -193,10 +225,16 @@ def _loaders(kind: ModelKind, model: nn.Module, corpus: Corpus, r: Recipe, lip: 
                             f"every {window.keyframe_step}")
     # the diffusion models see 400-599 frames padded to 600 (so they learn to stop anywhere), VQ and guide whole windows
     window = replace(window, padding=not kind.whole_windows)
-    train = ModelWindows(corpus, "train", window, inputs, seed=seed)
+    if data.people:
+        def windows(split: str, seed: int, length: int | None = None) -> PeopleWindows:
+            return _people_windows(data, split, window, inputs, seed, length)
+    else:
+        def windows(split: str, seed: int, length: int | None = None) -> ModelWindows:
+            return ModelWindows(data.corpus, split, window, inputs, seed=seed, length=length)
+    train = windows("train", seed)
     loaders = [train_loader(train, r.batch_size, num_workers=num_workers, seed=seed)]
     try:
-        val = ModelWindows(corpus, "val", window, inputs, seed=seed + 1, length=r.val_batches * r.batch_size)
+        val = windows("val", seed + 1, r.val_batches * r.batch_size)
         loaders.append(val_loader(val, r.batch_size))
     except CorpusError as err:
         log.warning("no validation for the %s model: %s", kind.name, err)
@@ -235,7 +273,8 @@ def train_model(
     steps / steps_scale / batch_size adjust the recipe. resume=False starts the run over;
     force=True retrains a finished model from scratch. devices > 1 trains with DDP; precision is
     Lightning's ("bf16-mixed" speeds up recent GPUs). `window` sets
-    the training window lengths (the paper's: 400-600 frames, keyframes every 30).
+    the training window lengths (the paper's: 400-600 frames, keyframes every 30). `data_dir` may be a people
+    directory: one person-conditioned model of all its people (num_people set from it).
     """
     try:
         default = default_recipe(kind, preset)  # checks both names
@@ -243,17 +282,23 @@ def train_model(
         raise TrainingError(str(err)) from None
     what = KINDS[kind]
     data_dir, out_dir = Path(data_dir), Path(out_dir)
-    corpus = Corpus(data_dir)
+    data = open_training_data(data_dir)
+    corpus = data.corpus
     configs = configs or model_preset(preset, body_dim=corpus.body_dim, face_dim=corpus.face_dim,
                                       num_lip_keypoints=num_lip_keypoints())
     requested, ablation = ablation, _resolve_ablation(what, ablation, corpus, configs)
     config = what.preset_config(configs, ablation)
+    if data.people:
+        config = with_people(config, len(data.people))
     r = _recipe(recipe or default, steps, steps_scale, batch_size)
     directory = model_dir(out_dir, kind, requested)  # a forced "w/o L" face is still this bundle's face
     run_dir = directory / RUN_DIR
     if rank_zero_only.rank == 0:
         try:  # refuses a bundle of other data, even when nothing is left to train
-            write_bundle_files(out_dir, corpus)
+            if data.people:
+                write_bundle_files(out_dir, corpus, stats=data.stats, people=data.people)
+            else:
+                write_bundle_files(out_dir, corpus)
         except BundleError as err:
             raise TrainingError(str(err)) from None
     done = finished_steps(directory)
@@ -273,21 +318,26 @@ def train_model(
     model, frozen = _build(what, config, out_dir, data_dir, corpus)
     needs_features = audio_input(model) == "features"
     if needs_features:
-        names = corpus.split["train"] + corpus.split["val"]
-        log.info("log-mel features of %d scenes (cached in %s)", len(names), corpus.directory / "cache")
-        cache_corpus(corpus, FEATURES, names)
-        mean, std = corpus_feature_stats(corpus, corpus.split["train"], FEATURES)
+        for c in data.corpora.values():
+            names = c.split["train"] + c.split["val"]
+            log.info("log-mel features of %d scenes (cached in %s)", len(names), c.directory / "cache")
+            cache_corpus(c, FEATURES, names)
+        if data.people:
+            mean, std = people_feature_stats(data.corpora, FEATURES)
+        else:
+            mean, std = corpus_feature_stats(corpus, corpus.split["train"], FEATURES)
         set_feature_stats(model, torch.from_numpy(mean), torch.from_numpy(std))
         if rank_zero_only.rank == 0:
             write_feature_stats(out_dir, mean, std)
     run_dir.mkdir(parents=True, exist_ok=True)
     _check_run_config(run_dir, model, depends_on)
 
-    lip = _lip_stats(corpus) if what.learns_lip_keypoints else None
-    train, val = _loaders(what, model, corpus, r, lip, seed, num_workers, window)
+    lip = _lip_stats(*data.corpora.values()) if what.learns_lip_keypoints else None
+    train, val = _loaders(what, model, data, r, lip, seed, num_workers, window)
     module: TrainingModule = module_class(what)(model, r, frozen)
-    log.info("training %s (%s, %s): %s parameters, %d steps of batch %d", kind, preset, ablation,
-             f"{count_parameters(model):,}", r.steps, r.batch_size)
+    log.info("training %s (%s, %s): %s parameters, %d steps of batch %d%s", kind, preset, ablation,
+             f"{count_parameters(model):,}", r.steps, r.batch_size,
+             f", {len(data.people)} people ({', '.join(data.people)})" if data.people else "")
     settings = TrainSettings(
         max_steps=r.steps, checkpoint_every=r.checkpoint_every, gradient_clip=r.gradient_clip, ema_decay=r.ema_decay,
         val_every=r.val_every, val_batches=r.val_batches if val is not None else 0, seed=seed,
@@ -303,6 +353,7 @@ def train_model(
         _export(directory, module.model, lip, {
             "kind": kind, "ablation": ablation, "preset": preset, "steps": result.global_step,
             "batch_size": r.batch_size, "devices": result.trainer.world_size, "corpus": str(data_dir.resolve()),
+            **({"people": list(data.people)} if data.people else {}),
             "depends_on": depends_on, "recipe": r.__dict__, "window": window.__dict__, "precision": precision,
             "seconds_per_step": result.seconds_per_step, "metrics": metrics,
         })
@@ -324,8 +375,9 @@ def _export(directory: Path, model: nn.Module, lip: LipKeypointStats | None, rec
 def train_all(data_dir: str | Path, out_dir: str | Path, preset: str = "small", *, steps_scale: float = 1.0,
               force: bool = False, **options) -> list[TrainResult]:
     """lip, face, vq, guide, body in that order, finished ones skipped; a corpus without our rig
-    skips the lip regressor and trains the face "w/o L". `options` go to train_model."""
-    corpus = Corpus(data_dir)
+    skips the lip regressor and trains the face "w/o L"; a people directory trains each as one model of all its
+    people. `options` go to train_model."""
+    corpus = open_training_data(data_dir).corpus
     results = []
     for kind in ORDER:
         if KINDS[kind].learns_lip_keypoints and not has_lip_keypoints(corpus):
