@@ -69,7 +69,8 @@ OUT = typer.Option(..., "--out", help="Bundle directory: OUT/<model>/ gets the m
 # what every training command reads and writes
 BUNDLE_OPTIONS = [
     inspect.Parameter("data", inspect.Parameter.KEYWORD_ONLY, annotation=Path,
-                      default=typer.Option(..., "--data", "--corpus", help="Corpus directory (official layout).")),
+                      default=typer.Option(..., "--data", "--corpus", help="Corpus directory (official layout), or a "
+                                           "people directory (a corpus per person: one person-conditioned model).")),
     inspect.Parameter("out", inspect.Parameter.KEYWORD_ONLY, annotation=Path, default=OUT),
     option("preset", str, "small", "Model sizes and recipe: 'small' (2 CPU cores) or 'paper'."),
 ]
