@@ -57,7 +57,8 @@ def test_evaluate_writes_the_report(tmp_path: Path) -> None:
     assert list(face) == ["GT (other takes)", "Random", "KNN", "Ours w/o L", "Ours"]  # body ablations make no face
     assert list(data["table2"]) == ["Random", "KNN", "Ours w/o L", "Ours"]
     assert set(data["behaviour"]["Ours w/o L"]) == {"mouth~loudness"}
-    assert set(data["behaviour"]["Ours w/o A"]) == {"listener/speaker", "beat", "keyframe speed peak"}
+    assert set(data["behaviour"]["Ours w/o A"]) == {"listener/speaker", "beat", "keyframe speed peak",
+                                                          "keyframe step"}
     assert set(data["figure7"]) == {"audio", "GT", "Ours", "Diffusion-only (w/o P)", "VQ-only"}
     # the swapped-in models are the ablations': other weights, so other motion than the model's own
     assert body["Diffusion-only (w/o P)"]["FD_g"]["mean"] != body["Ours"]["FD_g"]["mean"]

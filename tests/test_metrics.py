@@ -98,7 +98,7 @@ def test_beat_consistency_known_answers() -> None:
 
 
 def test_keyframe_speed_peak_finds_a_body_that_jumps_between_keyframes() -> None:
-    from gesticulate.analysis import keyframe_speed_peak
+    from gesticulate.analysis import keyframe_speed_peak, keyframe_step
     from gesticulate.rig import pose, rotations
 
     def body(angle: np.ndarray) -> np.ndarray:  # the left arm raised by `angle` (T,) radians
@@ -116,6 +116,11 @@ def test_keyframe_speed_peak_finds_a_body_that_jumps_between_keyframes() -> None
     held = body(keys[t // 30] + (keys[t // 30 + 1] - keys[t // 30]) * ease)
     assert keyframe_speed_peak([smooth]) < 2.0
     assert keyframe_speed_peak([held]) > 10 * keyframe_speed_peak([smooth])
+    # keyframes alternating between two poses: each step is the joints' mean travel between them
+    swing = body(np.where((t // 30) % 2 == 0, 0.0, 1.0))
+    two = pose.joint_positions(body(np.array([0.0, 1.0])))
+    assert keyframe_step([swing]) == pytest.approx(np.linalg.norm(two[1] - two[0], axis=-1).mean())
+    assert keyframe_step([body(np.zeros(600))]) == 0.0
 
 
 def test_frames_without_a_face_count_for_nothing() -> None:

@@ -90,6 +90,14 @@ def keyframe_speed_peak(bodies: Iterable[np.ndarray], period: int = 30) -> float
     return float(profile.max() / profile.min()) if profile.min() > 0 else float("inf")
 
 
+def keyframe_step(bodies: Iterable[np.ndarray], period: int = 30) -> float:
+    """Mean distance (m) the joints travel from one 1 fps keyframe to the next, over clips: how far apart
+    consecutive guide poses are (for sampled guide poses, against the ground truth's)."""
+    steps = [np.linalg.norm(np.diff(joint_positions(body[::period]), axis=0), axis=-1).mean(-1) for body in bodies]
+    steps = [s for s in steps if len(s)]
+    return float(np.concatenate(steps).mean()) if steps else float("nan")
+
+
 def motion_figures(clips: Iterable[tuple[np.ndarray, np.ndarray | None, np.ndarray | None, np.ndarray | None]]
                    ) -> SanityFigures:
     """Figures (a) and (b) over clips of (audio (N, 2), face (T, 52), body (T, 315), tracked (T,) or None).

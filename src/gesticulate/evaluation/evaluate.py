@@ -23,7 +23,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from gesticulate.analysis import joint_speed, keyframe_speed_peak, motion_figures
+from gesticulate.analysis import joint_speed, keyframe_speed_peak, keyframe_step, motion_figures
 from gesticulate.bundle.layout import CONFIG_FILE, model_dir as bundle_model_dir
 from gesticulate.data.corpus import Corpus
 from gesticulate.data.windows import evaluation_chunks
@@ -87,6 +87,7 @@ def _behaviour(audio: list[np.ndarray], onsets: list[np.ndarray], m: MethodMotio
         row["beat"] = float(np.nanmean([beat_consistency(motion_beats(joint_speed(m.body[i, n])), onsets[n])
                                         for i, n in clips]))
         row["keyframe speed peak"] = keyframe_speed_peak(m.body[i, n] for i, n in clips)
+        row["keyframe step"] = keyframe_step(m.body[i, n] for i, n in clips)
     if m.face is not None:
         row["mouth~loudness"] = figures.mouth_loudness_correlation
     return row

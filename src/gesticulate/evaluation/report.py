@@ -82,8 +82,11 @@ def write_report(result: dict, out: str | Path, command: str) -> Path:
         "listener/speaker: motion while only the partner speaks over motion while the self speaks; "
         "beat: beat consistency of motion speed minima with the self's onsets; keyframe speed peak: joint speed "
         "folded over the 1 fps guide-pose period, its peak over its minimum (a body that holds each keyframe and "
-        "jumps between them peaks high; 1 = no keyframe rhythm); mouth~loudness: correlation.", "",
-        *_table(result["behaviour"], ("listener/speaker", "beat", "keyframe speed peak", "mouth~loudness")), "",
+        "jumps between them peaks high; 1 = no keyframe rhythm); keyframe step: mean distance (m) the joints travel "
+        "from one 1 fps keyframe to the next (VQ-only: between consecutive sampled guide poses); mouth~loudness: "
+        "correlation.", "",
+        *_table(result["behaviour"], ("listener/speaker", "beat", "keyframe speed peak", "keyframe step",
+                                      "mouth~loudness")), "",
         "## Plots", "", *[f"![]({name})" for name in images], "",
     ]
     return atomic_write_text(out / "report.md", "\n".join(lines))
