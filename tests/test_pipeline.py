@@ -303,6 +303,8 @@ def test_given_guide_poses_drive_the_body(pipe: Pipeline, ablated: Path) -> None
     assert motion.settings["guide_poses_given"] and "guide" not in motion.timings
     other = pipe(audio, samples=2, steps=STEPS, seed=1, parts=("body",), guide_poses=keys[::-1].copy())
     assert np.abs(motion.body - other.body).mean() > 1e-3  # the body follows them
+    one = pipe(audio, steps=STEPS, seed=1, parts=("body",), guide_poses=keys)  # one sample: no broadcast copy to lean on
+    np.testing.assert_allclose(one.guide_poses[0], keys, atol=1e-5)
     for bad, message in [(keys[:24], r"must be \(25, 315\) or \(S, 25, 315\)"), (keys[None].repeat(3, 0), "3 sets for 2"),
                          (np.full_like(keys, np.nan), "NaN")]:
         with pytest.raises(ValueError, match=message):

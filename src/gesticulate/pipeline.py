@@ -179,7 +179,7 @@ class Pipeline:
             raise ValueError("guide_poses holds NaN or infinite values")
         st = self.bundle.stats
         normalised = (given - st.pose_mean) / st.pose_std
-        return np.ascontiguousarray(np.broadcast_to(normalised, (samples, keyframes, normalised.shape[-1])))
+        return np.broadcast_to(normalised, (samples, keyframes, normalised.shape[-1])).copy()  # a writable copy
 
     def _window(self, clip: _Clip, inputs: WindowInputs, win: Window, opts: SamplingSettings, gen: torch.Generator,
                 clock: "_Clock", report: Callable[[int], None], person: torch.Tensor | None = None) -> None:
