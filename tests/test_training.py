@@ -260,10 +260,10 @@ def test_exported_models_load_and_run(bundle, kind):
     elif kind == "vq":
         tokens = model.encode(torch.randn(1, 3, MANNEQUIN.body_dim))
         y = model.decode(tokens)
-        assert tokens.shape == (1, 3, 4) and y.shape == (1, 3, MANNEQUIN.body_dim)
+        assert tokens.shape == (1, 3, model.config.num_quantizers) and y.shape == (1, 3, MANNEQUIN.body_dim)
     elif kind == "guide":
         y = model.sample(feats, 1)
-        assert y.shape == (1, 1, 4) and int(y.max()) < model.config.codebook_size
+        assert y.shape == (1, 1, model.config.num_quantizers) and int(y.max()) < model.config.codebook_size
     else:
         y = model.sample(feats, 30, torch.randn(1, 1, MANNEQUIN.body_dim), steps=2)
         assert y.shape == (1, 30, MANNEQUIN.body_dim)
@@ -307,6 +307,7 @@ def test_a_killed_run_resumes_from_its_last_checkpoint(rig_corpus, rig_configs, 
     out = tmp_path / "out"
     steps = lambda n: dataclasses.replace(RECIPE, steps=n, checkpoint_every=2, ema_decay=0.99)  # noqa: E731
     run = dict(configs=rig_configs, window=WINDOW, progress=False)
+    train_model("vq", rig_corpus, out, recipe=steps(2), **run)  # the body trains on its reconstructions too
     with pytest.raises(RuntimeError, match="killed"):
         train_model("body", rig_corpus, out, recipe=steps(5), callbacks=[_StopAt(3)], **run)
     ckpt = out / "body" / "run" / "checkpoints" / "last.ckpt"
@@ -389,6 +390,7 @@ def test_a_pretrained_speech_encoder_trains_on_the_waveform(rig_corpus, rig_conf
     audio = AudioEncoderConfig(kind="pretrained", pretrained_dir=str(tmp_path / "wav2vec2"), dim=16, depth=1, heads=2,
                                ff_dim=32, dropout=0.0)
     configs = dataclasses.replace(rig_configs, body=dataclasses.replace(rig_configs.body, audio=audio))
+    train_model("vq", rig_corpus, tmp_path / "out", configs=configs, **tiny())  # the body trains on its reconstructions
     result = train_model("body", rig_corpus, tmp_path / "out", configs=configs, **tiny())
     model = load_model(result.directory)
     assert model.audio_encoder.input_kind == "waveform"

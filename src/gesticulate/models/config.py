@@ -174,16 +174,21 @@ def preset(name: str, *, body_dim: int, face_dim: int, num_lip_keypoints: int) -
         lip = LipRegressorConfig(num_keypoints=num_lip_keypoints, audio=_audio(name), dim=128, depth=3, heads=4, ff_dim=512)
         face_net = FiLMTransformerConfig(dim=128, depth=4, heads=4, ff_dim=512, cond_encoder_depth=1)
         body_net = FiLMTransformerConfig(dim=128, depth=4, heads=4, ff_dim=512)
-        rvq = RVQConfig(pose_dim=body_dim, latent_dim=64, hidden_dim=128, codebook_size=256)
-        guide = GuideTransformerConfig(codebook_size=256, audio=_audio(name), dim=64, depth=4, heads=4, ff_dim=256)
+        # 2 levels x 64 codes: a few hours of 1 fps keyframes cannot teach a guide transformer 4 x 256 (it stayed
+        # at chance, and its samples jumped twice as far between keyframes as real motion: docs/models.md)
+        rvq = RVQConfig(pose_dim=body_dim, latent_dim=64, hidden_dim=128, num_quantizers=2, codebook_size=64)
+        guide = GuideTransformerConfig(codebook_size=64, num_quantizers=2, audio=_audio(name), dim=64, depth=4, heads=4,
+                                       ff_dim=256)
+        body_guides = dict(guide_jitter=6, guide_vq_prob=0.5, guide_noise=0.05, guide_keyframe_drop=0.1)
     else:
         lip = LipRegressorConfig(num_keypoints=num_lip_keypoints, audio=_audio(name), dim=512, depth=6, heads=4, ff_dim=1024)
         face_net = FiLMTransformerConfig(dim=512, depth=8, heads=8, ff_dim=1024, cond_encoder_depth=2)
         body_net = FiLMTransformerConfig(dim=256, depth=6, heads=8, ff_dim=1024)
         rvq = RVQConfig(pose_dim=body_dim, latent_dim=64, hidden_dim=64, codebook_size=1024)
         guide = GuideTransformerConfig(codebook_size=1024, audio=_audio(name), dim=64, depth=6, heads=8, ff_dim=1024)
+        body_guides = {}  # the paper's: the exact keyframes
     face = FaceDiffusionConfig(face_dim=face_dim, audio=_audio(name), lip=lip, denoiser=face_net)
-    body = BodyDiffusionConfig(body_dim=body_dim, audio=_audio(name), denoiser=body_net)
+    body = BodyDiffusionConfig(body_dim=body_dim, audio=_audio(name), denoiser=body_net, **body_guides)
     return ModelPreset(lip=lip, face=face, rvq=rvq, guide=guide, body=body)
 
 
