@@ -45,7 +45,6 @@ class ModelKind:
     ablations: Mapping[str, Mapping[str, bool]] = field(default_factory=dict)
     paper_ablations: tuple[str, ...] = ()  # the rows of the paper's Tables 1 and 2 (trained beside the full model)
     ablation_help: str = "Only 'full' here."
-    in_pipeline: bool = True  # loaded by generation (the lip regressor lives inside the face model instead)
     whole_windows: bool = False  # trained on always-full windows (1 fps keyframes), not 400-600 frames padded
     learns_lip_keypoints: bool = False  # trains on the rig's lip keypoints: needs a corpus of our avatar
     build: Builder | None = None  # default network(config)
@@ -91,7 +90,7 @@ def _guide(network: type, config: GuideTransformerConfig, frozen: Mapping[str, n
 _KINDS = (
     ModelKind("lip", "gesticulate.models.lip_regressor:LipRegressor", LipRegressorConfig, "lip",
               "the lip regressor (audio -> lip keypoints); needs a corpus of our rig (rig.json)",
-              in_pipeline=False, learns_lip_keypoints=True),
+              learns_lip_keypoints=True),
     ModelKind("face", "gesticulate.models.face_diffusion:FaceDiffusion", FaceDiffusionConfig, "face",
               "the face diffusion model; needs OUT/lip unless --ablation 'w/o L' (automatic on corpora without our rig)",
               depends_on={"lip": ("use_lip_regressor",)},
