@@ -179,7 +179,8 @@ def preset(name: str, *, body_dim: int, face_dim: int, num_lip_keypoints: int) -
         rvq = RVQConfig(pose_dim=body_dim, latent_dim=64, hidden_dim=128, num_quantizers=2, codebook_size=64)
         guide = GuideTransformerConfig(codebook_size=64, num_quantizers=2, audio=_audio(name), dim=64, depth=4, heads=4,
                                        ff_dim=256)
-        body_guides = dict(guide_jitter=6, guide_vq_prob=0.5, guide_noise=0.05, guide_keyframe_drop=0.1)
+        # and a body trained on sampling-like guide poses, with a heavier velocity loss against frame jitter
+        body_guides = dict(guide_jitter=6, guide_vq_prob=0.5, guide_noise=0.05, guide_keyframe_drop=0.1, lambda_vel=8.0)
     else:
         lip = LipRegressorConfig(num_keypoints=num_lip_keypoints, audio=_audio(name), dim=512, depth=6, heads=4, ff_dim=1024)
         face_net = FiLMTransformerConfig(dim=512, depth=8, heads=8, ff_dim=1024, cond_encoder_depth=2)
