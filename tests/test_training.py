@@ -15,7 +15,7 @@ from typer.testing import CliRunner
 
 from gesticulate.audio.features import LogMelConfig
 from gesticulate.data.corpus import Corpus
-from gesticulate.data.feature_cache import cache_dir, corpus_feature_stats
+from gesticulate.data.feature_cache import cache_dir, corpus_feature_stats, scenes_feature_stats
 from gesticulate.data.windows import TrainingWindows, WindowConfig
 from gesticulate.models import (
     KINDS,
@@ -444,7 +444,6 @@ def test_people_windows_carry_who_moves_normalised_alike(people_dir):
 
 def test_a_people_directory_trains_one_person_conditioned_bundle(people_bundle, people_dir, rig_configs):
     from gesticulate.bundle import load_bundle
-    from gesticulate.data.people import people_feature_stats
     from gesticulate.pipeline import Pipeline
     from gesticulate.training.data import open_training_data
 
@@ -455,7 +454,7 @@ def test_a_people_directory_trains_one_person_conditioned_bundle(people_bundle, 
     with np.load(out / "data_stats.npz") as stats:
         assert np.allclose(stats["pose_mean"], data.stats.pose_mean)
         assert np.allclose(stats["code_std"], data.stats.code_std)
-    mean, std = people_feature_stats(data.corpora, FEATURES)
+    mean, std = scenes_feature_stats(data.split("train"), FEATURES)
     with np.load(out / "feature_stats.npz") as fs:
         assert np.allclose(fs["mean"], mean) and np.allclose(fs["std"], std)
     for kind in ("face", "body", "guide"):

@@ -207,14 +207,14 @@ class Pipeline:
             with clock("body"):
                 body = b.body.sample(self._input(inputs, "body"), win.frames, guide_poses,
                                      guidance_scale=opts.guidance_body, **diffusion,
-                                     **_known(clip.body, win, self.device), **_who(person))
+                                     **_known(clip.body, win, self.device), person=person)
                 blend(clip.body, body.float().cpu().numpy(), win)
             done += 1
             report(done)
         if "face" in opts.parts:
             with clock("face"):
                 face = b.face.sample(self._input(inputs, "face"), win.frames, guidance_scale=opts.guidance_face,
-                                     **diffusion, **_known(clip.face, win, self.device), **_who(person))
+                                     **diffusion, **_known(clip.face, win, self.device), person=person)
                 blend(clip.face, face.float().cpu().numpy(), win)
             report(done + 1)
 
@@ -229,7 +229,7 @@ class Pipeline:
         tokens = self.bundle.guide.sample(self._input(inputs, "guide"), count, num_frames=win.frames, top_p=opts.top_p,
                                           temperature=opts.temperature, generator=gen,
                                           prefix=track.prefix(first, count), guidance_scale=opts.guidance_guide,
-                                          **_who(person))
+                                          person=person)
         track.write(first, tokens)
         return track.poses(self.bundle.vq, first, count)
 
@@ -261,12 +261,6 @@ def _settings(settings: SamplingSettings | None, overrides: dict) -> SamplingSet
     if "parts" in overrides:
         overrides = {**overrides, "parts": tuple(overrides["parts"])}
     return replace(settings or SamplingSettings(), **overrides)
-
-
-def _who(person: torch.Tensor | None) -> dict[str, torch.Tensor]:
-    """The `person` argument of a person-conditioned bundle's models; nothing for the others (whose signatures
-    and calls stay as they were)."""
-    return {} if person is None else {"person": person}
 
 
 def _known(buffer: np.ndarray, win: Window, device: torch.device) -> dict[str, torch.Tensor]:

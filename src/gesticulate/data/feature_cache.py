@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+from collections.abc import Iterable
 from dataclasses import asdict
 from pathlib import Path
 
@@ -12,6 +13,7 @@ import torch
 
 from gesticulate.audio.features import LogMelConfig, log_mel
 from gesticulate.data.corpus import Corpus
+from gesticulate.data.layout import CorpusError
 from gesticulate.io import atomic_save_npy
 from gesticulate.progress import ProgressFn
 from gesticulate.timebase import FPS
@@ -55,17 +57,25 @@ def cache_corpus(corpus: Corpus, config: LogMelConfig = LogMelConfig(), names: l
 
 def corpus_feature_stats(corpus: Corpus, names: list[str],
                          config: LogMelConfig = LogMelConfig()) -> tuple[np.ndarray, np.ndarray]:
-    """Per-mel mean and std of the cached features of `names` (the train split), channels pooled.
+    """Per-mel mean and std of the cached features of `names` (the train split), channels pooled."""
+    return scenes_feature_stats([(corpus, name) for name in names], config)
+
+
+def scenes_feature_stats(scenes: Iterable[tuple[Corpus, str]],
+                         config: LogMelConfig = LogMelConfig()) -> tuple[np.ndarray, np.ndarray]:
+    """Per-mel mean and std of the cached features of (corpus, scene) pairs, of one corpus or several.
 
     The same numbers as audio.features.feature_stats on all the frames at once, reduced scene by
     scene so an hours-long corpus never sits in memory as float64.
     """
-    n, total, squares = 0, np.zeros(config.n_mels), np.zeros(config.n_mels)
-    for name in names:
+    n, total, squares, directories = 0, np.zeros(config.n_mels), np.zeros(config.n_mels), []
+    for corpus, name in scenes:
         x = np.asarray(scene_features(corpus, name, config), dtype=np.float64).reshape(-1, config.n_mels)
         n, total, squares = n + len(x), total + x.sum(0), squares + (x**2).sum(0)
+        directories.append(str(corpus.directory))
     if n < 2:
-        raise ValueError(f"{corpus.directory}: no audio features to compute statistics on")
+        where = ", ".join(dict.fromkeys(directories)) or "these scenes"
+        raise CorpusError(f"{where}: no audio features to compute statistics on")
     mean = total / n
     var = np.maximum(squares - n * mean**2, 0.0) / (n - 1)  # unbiased, like torch.std
     return mean.astype(np.float32), np.maximum(np.sqrt(var), 1e-3).astype(np.float32)

@@ -5,14 +5,13 @@
 The paper trains a model per person; `person_corpora` is how training and evaluation find them.
 One person-conditioned model of them all normalises every person alike: `people_stats` pools the
 motion statistics of all people's train scenes (kept in DIR/data_stats.npz with the names they
-are of), `people_feature_stats` the log-mel ones.
+are of).
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -20,9 +19,6 @@ from gesticulate.data.corpus import Corpus
 from gesticulate.data.layout import CorpusError, scene_names
 from gesticulate.data.stats import STATS_FILE, Stats, pooled_stats
 from gesticulate.io import atomic_write
-
-if TYPE_CHECKING:
-    from gesticulate.audio.features import LogMelConfig
 
 PEOPLE_KEY = "people"  # in DIR/data_stats.npz: the names, in order, whose train scenes the stats pool
 
@@ -65,20 +61,3 @@ def people_stats(directory: str | Path, corpora: Mapping[str, Corpus]) -> Stats:
     atomic_write(path, lambda p: np.savez(open(p, "wb"), **stats.as_dict(), **{PEOPLE_KEY: np.asarray(names)}))
     return stats
 
-
-def people_feature_stats(corpora: Mapping[str, Corpus], config: LogMelConfig) -> tuple[np.ndarray, np.ndarray]:
-    """data.feature_cache.corpus_feature_stats over all people's train scenes at once (the log-mel statistics
-    inside a model of all of them)."""
-    from gesticulate.data.feature_cache import scene_features  # torch: only when features are asked for
-
-    n, total, squares = 0, np.zeros(config.n_mels), np.zeros(config.n_mels)
-    for corpus in corpora.values():
-        for name in corpus.split["train"]:
-            x = np.asarray(scene_features(corpus, name, config), dtype=np.float64).reshape(-1, config.n_mels)
-            n, total, squares = n + len(x), total + x.sum(0), squares + (x**2).sum(0)
-    if n < 2:
-        raise CorpusError(f"{', '.join(str(c.directory) for c in corpora.values())}: no audio features to compute "
-                          "statistics on")
-    mean = total / n
-    var = np.maximum(squares - n * mean**2, 0.0) / (n - 1)  # unbiased, like torch.std
-    return mean.astype(np.float32), np.maximum(np.sqrt(var), 1e-3).astype(np.float32)

@@ -159,12 +159,14 @@ def _check_empty(out: Path, specs: list[SceneSpec]) -> None:
                               "would not overwrite; write to an empty directory or remove them")
 
 
-def _summary(specs: list[SceneSpec], seed: int, minutes: float, takes: int, info: dict[str, dict]) -> dict:
-    """synth.json: how the corpus was made, who the self is, and every scene."""
+def _finish(out: Path, specs: list[SceneSpec], seed: int, minutes: float, takes: int, info: dict[str, dict]) -> None:
+    """rig.json and synth.json (how the corpus was made, who the self is, and every scene) of a written corpus."""
+    MANNEQUIN.save(out)
     me = specs[0].person
     who = {"person": asdict(person(me))} if me else {"held_out_voices": list(HELD_OUT_VOICES)}
-    return {"generator": "gesticulate.synth", "seed": seed, "minutes_per_scene": minutes, "takes": takes, **who,
-            "scenes": {name: info[name] for name in sorted(info)}}
+    summary = {"generator": "gesticulate.synth", "seed": seed, "minutes_per_scene": minutes, "takes": takes, **who,
+               "scenes": {name: info[name] for name in sorted(info)}}
+    atomic_write_text(out / INFO_FILE, json.dumps(summary, indent=2) + "\n")
 
 
 def synthesize_corpus(
@@ -187,9 +189,7 @@ def synthesize_corpus(
     _check_empty(out, specs)
     out.mkdir(parents=True, exist_ok=True)
     info = _run_all([(spec, out) for spec in specs], workers, progress)
-    MANNEQUIN.save(out)
-    summary = _summary(specs, seed, minutes, takes, {name: v for (_, name), v in info.items()})
-    atomic_write_text(out / INFO_FILE, json.dumps(summary, indent=2) + "\n")
+    _finish(out, specs, seed, minutes, takes, {name: v for (_, name), v in info.items()})
     return [spec.name for spec in specs]
 
 
@@ -217,18 +217,16 @@ def synthesize_people(
     if others:
         raise FileExistsError(f"{out} holds corpora of other people ({', '.join(others)}) that this one would not "
                               "overwrite; write to an empty directory or remove them")
-    plans = {p.name: (person_seed(seed, k), corpus_specs(scenes, minutes, person_seed(seed, k), takes, p.name))
-             for k, p in enumerate(cast_)}
+    seeds = {p.name: person_seed(seed, k) for k, p in enumerate(cast_)}
+    plans = {name: (s, corpus_specs(scenes, minutes, s, takes, name)) for name, s in seeds.items()}
     for name, (_, specs) in plans.items():
         _check_empty(out / name, specs)
     for name in plans:
         (out / name).mkdir(parents=True, exist_ok=True)
     info = _run_all([(spec, out / name) for name, (_, specs) in plans.items() for spec in specs], workers, progress)
     for name, (person_corpus_seed, specs) in plans.items():
-        MANNEQUIN.save(out / name)
-        scenes_info = {scene: v for (d, scene), v in info.items() if d == out / name}
-        summary = _summary(specs, person_corpus_seed, minutes, takes, scenes_info)
-        atomic_write_text(out / name / INFO_FILE, json.dumps(summary, indent=2) + "\n")
+        _finish(out / name, specs, person_corpus_seed, minutes, takes,
+                {scene: v for (d, scene), v in info.items() if d == out / name})
     return {name: [spec.name for spec in specs] for name, (_, specs) in plans.items()}
 
 

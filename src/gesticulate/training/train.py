@@ -33,9 +33,8 @@ from gesticulate.bundle import BundleError, finished_steps, model_dir, train_com
 from gesticulate.bundle.layout import LIP_STATS_FILE, RUN_DIR, TRAINING_FILE, fingerprint
 from gesticulate.bundle.write import write_feature_stats, write_training_record
 from gesticulate.data.corpus import Corpus
-from gesticulate.data.feature_cache import cache_corpus, corpus_feature_stats
+from gesticulate.data.feature_cache import cache_corpus, scenes_feature_stats
 from gesticulate.data.layout import CorpusError
-from gesticulate.data.people import people_feature_stats
 from gesticulate.data.windows import WindowConfig
 from gesticulate.models import (
     ABLATIONS,
@@ -295,10 +294,7 @@ def train_model(
     run_dir = directory / RUN_DIR
     if rank_zero_only.rank == 0:
         try:  # refuses a bundle of other data, even when nothing is left to train
-            if data.people:
-                write_bundle_files(out_dir, corpus, stats=data.stats, people=data.people)
-            else:
-                write_bundle_files(out_dir, corpus)
+            write_bundle_files(out_dir, corpus, stats=data.stats, people=data.people)
         except BundleError as err:
             raise TrainingError(str(err)) from None
     done = finished_steps(directory)
@@ -322,10 +318,7 @@ def train_model(
             names = c.split["train"] + c.split["val"]
             log.info("log-mel features of %d scenes (cached in %s)", len(names), c.directory / "cache")
             cache_corpus(c, FEATURES, names)
-        if data.people:
-            mean, std = people_feature_stats(data.corpora, FEATURES)
-        else:
-            mean, std = corpus_feature_stats(corpus, corpus.split["train"], FEATURES)
+        mean, std = scenes_feature_stats(data.split("train"), FEATURES)  # every person's, pooled
         set_feature_stats(model, torch.from_numpy(mean), torch.from_numpy(std))
         if rank_zero_only.rank == 0:
             write_feature_stats(out_dir, mean, std)
