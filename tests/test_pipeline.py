@@ -450,6 +450,23 @@ def test_a_bundle_missing_its_people_is_refused(people_bundle: Path, tmp_path: P
         Pipeline.from_pretrained(broken)
 
 
+def test_a_release_keeps_the_full_models_and_names_the_default_person(people_bundle: Path, tmp_path: Path) -> None:
+    from gesticulate.bundle import release_bundle
+
+    trained = shutil.copytree(people_bundle, tmp_path / "trained")
+    shutil.copytree(trained / "body", trained / "body-wo-A")  # an ablation beside the full models
+    release = release_bundle(trained, tmp_path / "release", default_person="bram")
+    assert {d.name for d in release.iterdir() if d.is_dir()} == {d.name for d in people_bundle.iterdir() if d.is_dir()}
+    assert json.loads((release / "people.json").read_text()) == {"people": ["ada", "bram"], "default": "bram"}
+    audio = (0.1 * np.random.default_rng(5).standard_normal((48_000, 2))).astype(np.float32)
+    assert Pipeline.from_pretrained(release)(audio, steps=STEPS, seed=3).settings["person"] == "bram"
+    with pytest.raises(BundleError, match="no person 'zed' to move by default; choose from ada, bram"):
+        release_bundle(trained, tmp_path / "other", default_person="zed")
+    (release / "people.json").write_text(json.dumps({"people": ["ada", "bram"], "default": "zed"}))
+    with pytest.raises(BundleError, match="default person 'zed' is not one of its people"):
+        Pipeline.from_pretrained(release)
+
+
 def test_cli_person_option(cli: typer.Typer, people_bundle: Path, tmp_path: Path) -> None:
     wav = tmp_path / "talk.wav"
     sf.write(wav, (0.1 * np.random.default_rng(1).standard_normal((48_000, 2))).astype(np.float32), 48_000)

@@ -147,12 +147,15 @@ def train_all_command(
 def release_command(
     out: Path = OUT,
     to: Path = typer.Option(..., "--to", help="Directory for the release copy."),
+    person: Optional[str] = typer.Option(None, "--person", help="Whom a person-conditioned release moves when a "
+                                                                "generation names nobody (default: its first person)."),
 ) -> None:
-    """Copy a trained bundle without its training runs, weights in half precision (half the size)."""
+    """Copy a trained bundle's full models without their ablations and training runs, weights in half precision
+    (half the size)."""
     from gesticulate.bundle import BundleError, release_bundle
 
     try:
-        release_bundle(out, to)
+        release_bundle(out, to, default_person=person)
     except BundleError as err:
         fail(str(err))
     console.print(f"wrote {to}")

@@ -45,17 +45,18 @@ class Bundle:
     stats: Stats
     rig: RigMetadata
     people: tuple[str, ...] = ()  # who a person-conditioned bundle can move, in index order; () when it is not
+    default_person: str | None = None  # whom it moves when a generation names nobody (None: the first)
 
     def person_index(self, name: str | None) -> int | None:
-        """The index of person `name` (None: the first person; a bundle without people: None), or a BundleError
-        naming the choices."""
+        """The index of person `name` (None: the bundle's default person; a bundle without people: None), or a
+        BundleError naming the choices."""
         if not self.people:
             if name is not None:
                 raise BundleError(f"{self.directory} is not person-conditioned (it has no {PEOPLE_FILE}): it moves "
                                   f"the one person it was trained on; leave out person (got {name!r})")
             return None
         if name is None:
-            return 0
+            return self.people.index(self.default_person) if self.default_person else 0
         if name not in self.people:
             raise BundleError(f"{self.directory} has no person {name!r}; choose from {', '.join(self.people)}")
         return self.people.index(name)
@@ -128,18 +129,27 @@ def _rig(directory: Path, body_dim: int, face_dim: int) -> RigMetadata:
     return rig
 
 
-def read_people(directory: str | Path) -> tuple[str, ...]:
-    """The people of a person-conditioned bundle, in index order; () when it has no people.json."""
+def read_people_file(directory: str | Path) -> tuple[tuple[str, ...], str | None]:
+    """A person-conditioned bundle's people in index order and its default person (None: the first);
+    ((), None) when it has no people.json."""
     path = Path(directory) / PEOPLE_FILE
     if not path.is_file():
-        return ()
+        return (), None
     try:
-        people = json.loads(path.read_text())["people"]
-    except (OSError, ValueError, KeyError, TypeError) as err:
-        raise BundleError(f"{path}: not a readable people file ({err}); it holds {{\"people\": [names]}}") from None
+        record = json.loads(path.read_text())
+        people, default = record["people"], record.get("default")
+    except (OSError, ValueError, KeyError, TypeError, AttributeError) as err:
+        raise BundleError(f"{path}: not a readable people file ({err}); it holds "
+                          f"{{\"people\": [names], \"default\": name (optional)}}") from None
     names_ok = isinstance(people, list) and all(isinstance(p, str) and p for p in people)
     _check(names_ok and len(set(people)) == len(people), f"{path}: \"people\" must be a list of distinct names")
-    return tuple(people)
+    _check(default is None or default in people, f"{path}: the default person {default!r} is not one of its people")
+    return tuple(people), default
+
+
+def read_people(directory: str | Path) -> tuple[str, ...]:
+    """The people of a person-conditioned bundle, in index order; () when it has no people.json."""
+    return read_people_file(directory)[0]
 
 
 def _check_people(directory: Path, people: tuple[str, ...], models: dict[str, torch.nn.Module]) -> None:
@@ -171,7 +181,7 @@ def load_bundle(directory: str | Path, device: torch.device | str = "cpu", *, fa
     stats, rig = _stats(directory, body_dim, face_dim), _rig(directory, body_dim, face_dim)
     fps = {m.config.audio.fps for m in (face_model, body_model, guide) if m is not None}
     _check(fps == {rig.fps}, f"{directory}: the models run at {sorted(fps)} fps but the rig at {rig.fps} fps")
-    people = read_people(directory)
+    people, default_person = read_people_file(directory)
     _check_people(directory, people, {k: m for k, m in (("face", face_model), ("body", body_model), ("guide", guide))
                                       if m is not None})
-    return Bundle(directory, face_model, body_model, vq, guide, stats, rig, people)
+    return Bundle(directory, face_model, body_model, vq, guide, stats, rig, people, default_person)

@@ -27,6 +27,7 @@ from gesticulate.bundle.load import BundleError, read_people
 from gesticulate.data.corpus import Corpus
 from gesticulate.data.stats import Stats
 from gesticulate.io import atomic_write, atomic_write_text
+from gesticulate.models.kinds import KINDS
 from gesticulate.rig.metadata import RigMetadata
 
 
@@ -64,9 +65,11 @@ def corpus_rig(corpus: Corpus) -> RigMetadata:
     return RigMetadata(name="unknown", fps=corpus.fps, body_dim=corpus.body_dim, face_dim=corpus.face_dim)
 
 
-def write_people(out_dir: str | Path, people: tuple[str, ...] | list[str]) -> Path:
-    """people.json: the names of a person-conditioned bundle's people, in index order."""
-    return atomic_write_text(Path(out_dir) / PEOPLE_FILE, json.dumps({"people": list(people)}, indent=2) + "\n")
+def write_people(out_dir: str | Path, people: tuple[str, ...] | list[str], default: str | None = None) -> Path:
+    """people.json: the names of a person-conditioned bundle's people, in index order, and whom it moves when
+    a generation names nobody (left out: the first)."""
+    record = {"people": list(people), **({"default": default} if default is not None else {})}
+    return atomic_write_text(Path(out_dir) / PEOPLE_FILE, json.dumps(record, indent=2) + "\n")
 
 
 def write_bundle_files(out_dir: str | Path, corpus: Corpus, *, stats: Stats | None = None,
@@ -98,8 +101,10 @@ def write_feature_stats(out_dir: str | Path, mean: np.ndarray, std: np.ndarray) 
                                                                "std": np.asarray(std, np.float32)})
 
 
-def release_bundle(out_dir: str | Path, release_dir: str | Path, dtype: torch.dtype = torch.float16) -> Path:
-    """Copy a trained bundle without its training runs, floating weights stored as `dtype`.
+def release_bundle(out_dir: str | Path, release_dir: str | Path, dtype: torch.dtype = torch.float16, *,
+                   default_person: str | None = None) -> Path:
+    """Copy a trained bundle's full models (not its ablations, not its training runs), floating weights
+    stored as `dtype`; `default_person` names whom a person-conditioned release moves by default.
 
     Half precision halves the size (what lets the default model live in the repository); models
     load it into their float32 parameters as usual.
@@ -109,11 +114,17 @@ def release_bundle(out_dir: str | Path, release_dir: str | Path, dtype: torch.dt
     out_dir, release_dir = Path(out_dir), Path(release_dir)
     if out_dir.resolve() == release_dir.resolve():
         raise BundleError(f"{release_dir}: the release must go to another directory than the bundle")
+    people = read_people(out_dir)
+    if default_person is not None and default_person not in people:
+        raise BundleError(f"{out_dir} has no person {default_person!r} to move by default; "
+                          + (f"choose from {', '.join(people)}" if people else "it is not person-conditioned"))
     release_dir.mkdir(parents=True, exist_ok=True)
     for shared in SHARED_FILES:
         if (out_dir / shared).is_file():
             shutil.copyfile(out_dir / shared, release_dir / shared)
-    models = sorted(p.parent for p in out_dir.glob(f"*/{WEIGHTS_FILE}"))
+    if default_person is not None:
+        write_people(release_dir, people, default_person)
+    models = sorted(p.parent for p in out_dir.glob(f"*/{WEIGHTS_FILE}") if p.parent.name in KINDS)
     if not models:
         raise BundleError(f"{out_dir}: no trained model in it (run `gesticulate train all` first)")
     for src in models:

@@ -34,7 +34,8 @@ class SamplingSettings:
     sampler: str = knob(SAMPLER, f"Diffusion solver: {' or '.join(SAMPLERS)}.")
     seed: int = knob(0, "Random seed: the same seed gives the same motion.")
     person: str | None = knob(None, "Which person of a person-conditioned bundle moves (its people.json names them; "
-                                    "default: its first person). A bundle of one person takes none.")
+                                    "default: the bundle's default person, else its first). A bundle of one person takes "
+                                    "none.")
     parts: tuple[str, ...] = PARTS  # generate only "body" or only "face"; the other stays the training mean
 
     def __post_init__(self) -> None:
