@@ -371,13 +371,24 @@ def test_cli_writes_the_npz(cli: typer.Typer, bundle: Path, speech: Path, reply:
     assert motion.settings["audio"] == str(speech) and motion.settings["partner"] == str(reply)
 
 
+def test_cli_exports_beside_the_npz(cli: typer.Typer, bundle: Path, speech: Path, tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    result = CliRunner().invoke(cli, ["generate", str(speech), "--model", str(bundle), "--out", str(out),
+                                      "--samples", "2", "--steps", "2", "--export", "bvh,csv,smplx"])
+    assert result.exit_code == 0, result.output
+    assert sorted(p.name for p in out.iterdir()) == ["hello.npz", "hello.take0.bvh", "hello.take0.csv",
+                                                      "hello.take0.smplx.npz", "hello.take1.bvh", "hello.take1.csv",
+                                                      "hello.take1.smplx.npz"]
+
+
 def test_cli_errors_are_one_line(cli: typer.Typer, bundle: Path, tmp_path: Path) -> None:
     bad = tmp_path / "bad.wav"
     bad.write_bytes(b"nope")
     runner = CliRunner()
     for args, message in [([str(bad), "--model", str(bundle)], "not a readable audio file"),
                           ([str(bad), "--model", str(tmp_path / "none")], "no such bundle directory"),
-                          ([str(bad), "--model", str(bundle), "--sampler", "euler"], "unknown sampler")]:
+                          ([str(bad), "--model", str(bundle), "--sampler", "euler"], "unknown sampler"),
+                          ([str(bad), "--model", str(bundle), "--export", "bvh,fbx"], "unknown export format 'fbx'")]:
         result = runner.invoke(cli, ["generate", *args, "--out", str(tmp_path / "o")])
         assert result.exit_code == 2, result.output
         assert message in result.output and "Traceback" not in result.output

@@ -118,6 +118,30 @@ def render(
 
 
 @app.command()
+def export(
+    motion: Path = typer.Argument(..., help="A motion file written by `generate` (.npz)."),
+    out: Path = typer.Option(..., "--out", help="File to write; several takes go to OUT's name with .takeK "
+                                                "before its suffix."),
+    format: str = typer.Option(None, "--format", help="bvh, csv (Live Link Face) or smplx (AMASS npz); default: "
+                                                      "from OUT's suffix (.bvh, .csv, .smplx.npz)."),
+    take: int = typer.Option(None, "--take", min=0, help="Export this take only (default: every take)."),
+    scale: float = typer.Option(1.0, "--scale", help="BVH units per metre: 1 for Blender, 100 (centimetres) for "
+                                                     "Unreal, Maya and MotionBuilder."),
+) -> None:
+    """Write generated motion in an animation tool's format (docs/export.md)."""
+    from gesticulate.export import ExportError, export_motion, format_of
+    from gesticulate.motion import Motion
+
+    try:
+        name = format_of(out, format)
+        paths = export_motion(Motion.load(motion), out, format=name, take=take, scale=scale)
+    except ValueError as err:  # ExportError, or not a motion file
+        fail(str(err))
+    for path in paths:
+        console.print(f"wrote {path}")
+
+
+@app.command()
 def demo(
     out: Path = typer.Option(Path("out/demo"), help="Directory for the motion (.npz) and the video."),
     samples: int = typer.Option(3, min=1, help="Takes of the same conversation, rendered side by side."),

@@ -42,14 +42,21 @@ def generate_motion(
                                 help="Also render OUT/<stem>.mp4 (takes side by side when --samples > 1)."),
     size: int = typer.Option(512, "--size", min=64, help="Rendered frame size in pixels (per take)."),
     device: str = typer.Option("cpu", "--device", help="Torch device, e.g. cpu or cuda."),
+    export: str = typer.Option(None, "--export", help="Also write these formats beside the .npz, comma-separated: "
+                                                      "bvh, csv, smplx (docs/export.md)."),
     settings: SamplingSettings = SamplingSettings(),
 ) -> None:
     """Generate face and body motion for conversation audio with a trained pipeline bundle."""
     from gesticulate.audio import AudioError
     from gesticulate.bundle import BundleError
+    from gesticulate.export import ExportError, format_of
     from gesticulate.pipeline import Pipeline
     from gesticulate.progress import progress_bar
 
+    try:
+        formats = [format_of(audio, f.strip()) for f in export.split(",")] if export else []
+    except ExportError as err:
+        fail(str(err))
     try:
         pipe = Pipeline.from_pretrained(model, device=device)
         wave = pipe.load_audio(audio, partner)
@@ -60,8 +67,20 @@ def generate_motion(
     motion.settings.update(audio=str(audio), partner=None if partner is None else str(partner))
     npz = motion.save(out / f"{audio.stem}.npz")
     console.print(f"wrote {npz} ({motion.num_samples} take(s), {motion.num_frames} frames, {motion.seconds:.1f} s)")
+    for name in formats:
+        _export(motion, out / audio.stem, name)
     if render:
         _render(motion, wave, out / f"{audio.stem}.mp4", size)
+
+
+def _export(motion, stem: Path, name: str) -> None:
+    from gesticulate.export import FORMATS, ExportError, export_motion
+
+    try:
+        paths = export_motion(motion, stem.with_name(stem.name + FORMATS[name].suffix), format=name)
+    except ExportError as err:
+        fail(f"{err} (the .npz is written)")
+    console.print(f"wrote {', '.join(str(p) for p in paths)}")
 
 
 generate = with_sampling_options(generate_motion)

@@ -65,6 +65,14 @@ class Motion:
         """(body (T, body_dim), face (T, face_dim)) of sample i: what the renderer and exporters take."""
         return self.body[i], self.face[i]
 
+    def export(self, path: str | Path, *, format: str | None = None, take: int | None = None,
+               scale: float = 1.0) -> list[Path]:
+        """Write take `take` (None: every take, a file each) as an animation file: bvh, csv (Live Link Face) or
+        smplx, named by `format` or by the name's suffix (gesticulate.export); the paths written."""
+        from gesticulate.export import export_motion
+
+        return export_motion(self, path, format=format, take=take, scale=scale)
+
     def save(self, path: str | Path) -> Path:
         """Write the documented .npz atomically (a reader never sees half a file)."""
         arrays: dict[str, np.ndarray] = {
