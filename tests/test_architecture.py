@@ -17,7 +17,7 @@ FORBIDDEN = {
     "training": ("generation", "pipeline"),
     "bundle": ("training", "generation", "pipeline"),
     "data": ("training", "generation", "pipeline", "evaluation", "synth"),
-    "export": ("models", "training", "generation", "pipeline", "evaluation", "synth", "render", "cli", "bundle"),
+    "export": ("models", "training", "generation", "pipeline", "evaluation", "synth", "cli", "bundle"),
 }
 
 

@@ -17,7 +17,7 @@ from gesticulate.rig.blendshapes import ARKIT_BLENDSHAPES, blendshape_index
 from gesticulate.rig.face import JAW_OPEN_ANGLE
 from gesticulate.rig.mannequin_internals import hand_mean
 from gesticulate.rig.metadata import MANNEQUIN, RigMetadata
-from gesticulate.rig.pose import compose, forward_kinematics, joint_positions, rest_pose, to_axis_angle
+from gesticulate.rig.pose import compose, decompose, forward_kinematics, joint_positions, rest_pose, to_axis_angle
 from gesticulate.rig.skeleton import JOINT_NAMES, POSED_JOINTS, posed_joint_index
 
 FRAMES = 90
@@ -129,7 +129,7 @@ def test_smplx_parameters_rebuild_the_pose(motion: Motion, tmp_path: Path) -> No
 
 
 def test_bad_exports_are_refused_clearly(motion: Motion, tmp_path: Path) -> None:
-    with pytest.raises(ExportError, match="unknown export format 'fbx'; formats are bvh, csv, smplx"):
+    with pytest.raises(ExportError, match="unknown export format 'fbx'; formats are glb, bvh, csv, smplx"):
         motion.export(tmp_path / "x.fbx", format="fbx")
     with pytest.raises(ExportError, match="say which format"):
         motion.export(tmp_path / "x.dat")
@@ -160,6 +160,57 @@ def test_cli_export(motion: Motion, tmp_path: Path) -> None:
     bad.write_bytes(b"not a zip")
     for args, message in [([str(bad), "--out", str(tmp_path / "b.bvh")], "not a readable motion file"),
                           ([str(npz), "--out", str(tmp_path / "b.bvh"), "--take", "7"], "take 7 does not exist"),
-                          ([str(npz), "--out", str(tmp_path / "b.glb")], "say which format")]:
+                          ([str(npz), "--out", str(tmp_path / "b.dat")], "say which format")]:
         result = runner.invoke(app, ["export", *args])
         assert result.exit_code == 2 and message in result.output and "Traceback" not in result.output, result.output
+
+
+# --- glTF, read by the Khronos validator and three.js (node, tests/js) -----------------------------------------
+
+JS = Path(__file__).parent / "js"
+
+
+def _read_glb(path: Path, seconds: list[float], tmp_path: Path) -> dict:
+    import json
+    import os
+    import shutil
+    import subprocess
+
+    if shutil.which("node") is None or not (JS / "node_modules" / "three").is_dir():
+        if os.environ.get("GESTICULATE_REQUIRE_JS"):
+            pytest.fail("node or tests/js/node_modules is missing (scripts/test.sh installs them with npm)")
+        pytest.skip("needs node and `npm install --prefix tests/js` (scripts/test.sh does it)")
+    out = tmp_path / "read.json"
+    subprocess.run(["node", str(JS / "read_glb.mjs"), str(path), str(out), *map(str, seconds)], check=True,
+                   timeout=120)
+    return json.loads(out.read_text())
+
+
+def test_glb_is_valid_and_three_js_poses_it_as_the_renderer_does(tmp_path: Path) -> None:
+    from gesticulate.render.avatar import MannequinAvatar
+    from gesticulate.rig.avatar import body_vertex_ids
+
+    rng = np.random.default_rng(3)
+    face = rng.uniform(0, 1, (FRAMES, len(ARKIT_BLENDSHAPES))).astype(np.float32)
+    face[40, blendshape_index("jawOpen")], face[40, blendshape_index("mouthClose")] = 1.0, 0.0  # the widest jaw
+    face[50, blendshape_index("eyeBlinkLeft")] = 1.0
+    body = _turning_body()
+    motion = Motion(face=face[None], body=body[None], fps=30, rig=MANNEQUIN)
+    [path] = motion.export(tmp_path / "talk.glb")
+    frames = [0, 11, 40, 50, FRAMES - 1]
+    read = _read_glb(path, [k / 30 for k in frames], tmp_path)
+    assert read["validator"]["errors"] == 0 and read["validator"]["warnings"] == 0, read["validator"]["messages"]
+    targets = read["morphTargets"]["head"]
+    assert all(name in targets for name in ARKIT_BLENDSHAPES)
+    assert abs(read["duration"] - (FRAMES - 1) / 30) < 1e-6
+    avatar, ids = MannequinAvatar(head_detail="full"), body_vertex_ids()
+    for k, frame in zip(frames, read["frames"], strict=True):
+        ours_body, ours_head = avatar.meshes(body[k], face[k])
+        theirs = {name: np.asarray(m["vertices"]).reshape(-1, 3) for name, m in frame["meshes"].items()}
+        assert np.linalg.norm(theirs["body"] - ours_body.vertices[ids], axis=1).max() < 2e-3  # metres: 2 mm
+        assert np.linalg.norm(theirs["head"] - ours_head.vertices, axis=1).max() < 2e-3
+        weights = frame["meshes"]["head"]["weights"]
+        for name in ("jawOpen", "mouthSmileLeft", "browInnerUp"):
+            assert abs(weights[targets[name]] - face[k, blendshape_index(name)]) < 1e-6
+        pelvis = Rotation.from_quat(frame["bones"]["Pelvis"]).as_matrix()
+        assert np.abs(pelvis - decompose(body[k])[1]).max() < 1e-5

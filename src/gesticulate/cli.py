@@ -12,6 +12,7 @@ from rich.table import Table
 from gesticulate.cli_common import fail
 from gesticulate.cli_generate import generate, generate_motion
 from gesticulate.cli_train import train_app
+from gesticulate.export import FORMATS
 from gesticulate.progress import progress_bar
 
 app = typer.Typer(help="Audio of a two-person conversation -> face, body and hand motion.", no_args_is_help=True,
@@ -122,8 +123,8 @@ def export(
     motion: Path = typer.Argument(..., help="A motion file written by `generate` (.npz)."),
     out: Path = typer.Option(..., "--out", help="File to write; several takes go to OUT's name with .takeK "
                                                 "before its suffix."),
-    format: str = typer.Option(None, "--format", help="bvh, csv (Live Link Face) or smplx (AMASS npz); default: "
-                                                      "from OUT's suffix (.bvh, .csv, .smplx.npz)."),
+    format: str = typer.Option(None, "--format", help=f"One of {', '.join(FORMATS)} (docs/export.md); default: from "
+                                                      f"OUT's suffix ({', '.join(f.suffix for f in FORMATS.values())})."),
     take: int = typer.Option(None, "--take", min=0, help="Export this take only (default: every take)."),
     scale: float = typer.Option(1.0, "--scale", help="BVH units per metre: 1 for Blender, 100 (centimetres) for "
                                                      "Unreal, Maya and MotionBuilder."),

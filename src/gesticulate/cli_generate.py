@@ -11,6 +11,7 @@ import typer
 from rich.console import Console
 
 from gesticulate.cli_common import fail, option, with_options
+from gesticulate.export import FORMATS
 from gesticulate.generation import defaults
 from gesticulate.generation.settings import SamplingSettings, cli_knobs
 
@@ -42,8 +43,8 @@ def generate_motion(
                                 help="Also render OUT/<stem>.mp4 (takes side by side when --samples > 1)."),
     size: int = typer.Option(512, "--size", min=64, help="Rendered frame size in pixels (per take)."),
     device: str = typer.Option("cpu", "--device", help="Torch device, e.g. cpu or cuda."),
-    export: str = typer.Option(None, "--export", help="Also write these formats beside the .npz, comma-separated: "
-                                                      "bvh, csv, smplx (docs/export.md)."),
+    export: str = typer.Option(None, "--export", help=f"Also write these formats beside the .npz, comma-separated: "
+                                                      f"{', '.join(FORMATS)} (docs/export.md)."),
     settings: SamplingSettings = SamplingSettings(),
 ) -> None:
     """Generate face and body motion for conversation audio with a trained pipeline bundle."""
@@ -74,7 +75,7 @@ def generate_motion(
 
 
 def _export(motion, stem: Path, name: str) -> None:
-    from gesticulate.export import FORMATS, ExportError, export_motion
+    from gesticulate.export import ExportError, export_motion
 
     try:
         paths = export_motion(motion, stem.with_name(stem.name + FORMATS[name].suffix), format=name)

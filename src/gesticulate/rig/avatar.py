@@ -68,6 +68,12 @@ def body_faces() -> np.ndarray:
     return faces[keep].astype(np.int32)
 
 
+@lru_cache(maxsize=1)
+def body_vertex_ids() -> np.ndarray:
+    """The mannequin vertices `body_faces` uses (all but its head piece's), in order."""
+    return np.unique(body_faces())
+
+
 def body_colors(shirt: tuple[float, float, float] = SHIRT) -> np.ndarray:
     """(V, 3) float32 sRGB of the mannequin's vertices."""
     skin = bound_skin()
