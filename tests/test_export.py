@@ -129,7 +129,7 @@ def test_smplx_parameters_rebuild_the_pose(motion: Motion, tmp_path: Path) -> No
 
 
 def test_bad_exports_are_refused_clearly(motion: Motion, tmp_path: Path) -> None:
-    with pytest.raises(ExportError, match="unknown export format 'fbx'; formats are glb, bvh, csv, smplx"):
+    with pytest.raises(ExportError, match="unknown export format 'fbx'; formats are glb, usd, usdz, bvh, csv, smplx"):
         motion.export(tmp_path / "x.fbx", format="fbx")
     with pytest.raises(ExportError, match="say which format"):
         motion.export(tmp_path / "x.dat")
@@ -214,3 +214,35 @@ def test_glb_is_valid_and_three_js_poses_it_as_the_renderer_does(tmp_path: Path)
             assert abs(weights[targets[name]] - face[k, blendshape_index(name)]) < 1e-6
         pelvis = Rotation.from_quat(frame["bones"]["Pelvis"]).as_matrix()
         assert np.abs(pelvis - decompose(body[k])[1]).max() < 1e-5
+
+
+def test_usd_is_valid_and_usdskel_poses_it_as_the_renderer_does(tmp_path: Path) -> None:
+    pytest.importorskip("pxr")
+    from pxr import Usd, UsdGeom, UsdSkel, UsdValidation
+
+    from gesticulate.render.avatar import MannequinAvatar
+    from gesticulate.rig.avatar import body_vertex_ids
+
+    rng = np.random.default_rng(4)
+    face = rng.uniform(0, 1, (30, len(ARKIT_BLENDSHAPES))).astype(np.float32)
+    body = _turning_body(30)
+    motion = Motion(face=face[None], body=body[None], fps=30, rig=MANNEQUIN)
+    [usdz] = motion.export(tmp_path / "talk.usdz")
+    [usd] = motion.export(tmp_path / "talk.usd")
+    avatar, ids = MannequinAvatar(head_detail="full"), body_vertex_ids()
+    for path in (usdz, usd):
+        stage = Usd.Stage.Open(str(path))
+        validators = UsdValidation.ValidationRegistry().GetOrLoadAllValidators()
+        assert [e.GetMessage() for e in UsdValidation.ValidationContext(validators).Validate(stage)] == []
+        assert stage.GetTimeCodesPerSecond() == 30 and stage.GetEndTimeCode() == 29
+    stage = Usd.Stage.Open(str(usd))
+    skeleton = UsdSkel.Skeleton(stage.GetPrimAtPath("/Avatar/Skeleton"))
+    assert [p.split("/")[-1] for p in skeleton.GetJointsAttr().Get()][:len(JOINT_NAMES)] == list(JOINT_NAMES)
+    assert set(ARKIT_BLENDSHAPES) <= set(UsdSkel.BindingAPI(stage.GetPrimAtPath("/Avatar/head")).GetBlendShapesAttr().Get())
+    assert UsdSkel.BakeSkinning(stage.Traverse())  # UsdSkel's own skinning and blend shapes, into the points
+    for k in (0, 11, 29):
+        ours_body, ours_head = avatar.meshes(body[k], face[k])
+        baked = {n: np.asarray(UsdGeom.Mesh(stage.GetPrimAtPath(f"/Avatar/{n}")).GetPointsAttr().Get(k))
+                 for n in ("body", "head")}
+        assert np.linalg.norm(baked["body"] - ours_body.vertices[ids], axis=1).max() < 2e-3
+        assert np.linalg.norm(baked["head"] - ours_head.vertices, axis=1).max() < 2e-3

@@ -68,7 +68,7 @@ class Motion:
     def export(self, path: str | Path, *, format: str | None = None, take: int | None = None,
                scale: float = 1.0) -> list[Path]:
         """Write take `take` (None: every take, a file each) as an animation file in `format` or the one its name
-        implies (gesticulate.export.FORMATS: glb, bvh, csv, smplx); the paths written."""
+        implies (gesticulate.export.FORMATS: glb, usd, usdz, bvh, csv, smplx); the paths written."""
         from gesticulate.export import export_motion
 
         return export_motion(self, path, format=format, take=take, scale=scale)

@@ -4,8 +4,8 @@
     export_motion(motion, "talk.csv", take=1)       # one take
     motion.export("talk.smplx.npz")                 # the format from the name, or format="smplx"
 
-Formats (`FORMATS`): glb (the skinned avatar with its animation), bvh (the skeleton), csv (the face
-as the Live Link Face app's CSV), smplx (SMPL-X parameters in the AMASS layout). Each file holds one take; with several takes and no
+Formats (`FORMATS`): glb and usd / usdz (the skinned avatar with its animation), bvh (the skeleton),
+csv (the face as the Live Link Face app's CSV), smplx (SMPL-X parameters in the AMASS layout). Each file holds one take; with several takes and no
 `take`, the takes go to FILE.takeK.EXT. Every file is written to a temporary name and renamed
 when complete.
 """
@@ -40,6 +40,14 @@ def _glb(face: np.ndarray, body: np.ndarray, path: Path, fps: int) -> Path:
     return write_glb(face, body, path, fps)
 
 
+def _usd(face: np.ndarray, body: np.ndarray, path: Path, fps: int) -> Path:
+    try:
+        from gesticulate.export.usd import write_usd
+    except ImportError as err:
+        raise ExportError(f"USD export needs usd-core ({err}): pip install 'gesticulate[usd]'") from None
+    return write_usd(face, body, path, fps)
+
+
 def _bvh(face: np.ndarray, body: np.ndarray, path: Path, fps: int, scale: float = 1.0) -> Path:
     from gesticulate.export.bvh import write_bvh
 
@@ -61,6 +69,9 @@ def _smplx(face: np.ndarray, body: np.ndarray, path: Path, fps: int) -> Path:
 FORMATS: dict[str, Format] = {
     "glb": Format(".glb", "glTF 2.0 binary: the skinned avatar, its ARKit morph targets and the animation (web, "
                           "Blender, Unity, Unreal)", _glb),
+    "usd": Format(".usd", "USD (UsdSkel): the same avatar and animation (Omniverse, Houdini, Maya, Blender); "
+                          ".usda names write text", _usd),
+    "usdz": Format(".usdz", "USDZ: the USD file as one package (Apple's Quick Look, Reality Composer)", _usd),
     "bvh": Format(".bvh", "the 54-joint skeleton (Blender, Unreal, Maya, MotionBuilder)", _bvh, ("scale",)),
     "csv": Format(".csv", "the face as the Live Link Face app's CSV (ARKit shapes, head and eyes)", _csv),
     "smplx": Format(".smplx.npz", "SMPL-X parameters, AMASS layout (the Blender SMPL-X add-on)", _smplx),
