@@ -128,8 +128,11 @@ def test_smplx_parameters_rebuild_the_pose(motion: Motion, tmp_path: Path) -> No
     np.testing.assert_allclose(smplx["trans"] + rest_pelvis, joint_positions(body)[:, 0], atol=1e-5)
 
 
-def test_bad_exports_are_refused_clearly(motion: Motion, tmp_path: Path) -> None:
-    with pytest.raises(ExportError, match="unknown export format 'fbx'; formats are glb, usd, usdz, bvh, csv, smplx"):
+def test_bad_exports_are_refused_clearly(motion: Motion, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("GESTICULATE_BLENDER_PYTHON", str(tmp_path / "no-blender"))
+    with pytest.raises(ExportError, match="FBX export needs Blender's Python module: bash scripts/setup_blender.sh"):
+        motion.export(tmp_path / "x.fbx", take=0)
+    with pytest.raises(ExportError, match="unknown export format 'fbx'; formats are glb, usd, usdz, bvh, csv, fbx, smplx"):
         motion.export(tmp_path / "x.fbx", format="fbx")
     with pytest.raises(ExportError, match="say which format"):
         motion.export(tmp_path / "x.dat")
@@ -151,7 +154,7 @@ def test_cli_export(motion: Motion, tmp_path: Path) -> None:
 
     npz = motion.save(tmp_path / "talk.npz")
     runner = CliRunner()
-    for name in FORMATS:
+    for name in set(FORMATS) - {"fbx"}:  # fbx needs Blender: test_blender_imports_every_export
         out = tmp_path / f"one{FORMATS[name].suffix}"
         result = runner.invoke(app, ["export", str(npz), "--format", name, "--take", "1", "--out", str(out)])
         assert result.exit_code == 0, result.output
@@ -246,3 +249,28 @@ def test_usd_is_valid_and_usdskel_poses_it_as_the_renderer_does(tmp_path: Path) 
                  for n in ("body", "head")}
         assert np.linalg.norm(baked["body"] - ours_body.vertices[ids], axis=1).max() < 2e-3
         assert np.linalg.norm(baked["head"] - ours_head.vertices, axis=1).max() < 2e-3
+
+
+@pytest.mark.slow
+def test_blender_imports_every_export(motion: Motion, tmp_path: Path) -> None:
+    """Blender (PyPI bpy, scripts/setup_blender.sh) imports the glb, BVH, USD and FBX and finds the animation."""
+    import json
+    import os
+
+    from gesticulate.export.fbx import blender_python, run_blender
+
+    if blender_python() is None:
+        if os.environ.get("GESTICULATE_REQUIRE_BLENDER"):
+            pytest.fail("no Blender Python module: bash scripts/setup_blender.sh")
+        pytest.skip("needs Blender's Python module: bash scripts/setup_blender.sh")
+    for name in ("glb", "bvh", "usd", "fbx"):
+        [path] = motion.export(tmp_path / f"talk{FORMATS[name].suffix}", take=0)
+        report = tmp_path / f"{name}.json"
+        run_blender("inspect", str(path), str(report), "30")
+        found = json.loads(report.read_text())
+        assert found["fps"] == 30
+        assert set(JOINT_NAMES) <= set(found["bones"]), name
+        keys = max(a["keyframes"] for a in found["actions"].values())
+        assert keys >= FRAMES * len(JOINT_NAMES), (name, found["actions"])  # a key a frame for every joint at least
+        if name != "bvh":
+            assert {"mouthSmileLeft", "browInnerUp", "jawLeft"} <= set(found["shape_keys"]), name

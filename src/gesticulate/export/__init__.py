@@ -5,7 +5,8 @@
     motion.export("talk.smplx.npz")                 # the format from the name, or format="smplx"
 
 Formats (`FORMATS`): glb and usd / usdz (the skinned avatar with its animation), bvh (the skeleton),
-csv (the face as the Live Link Face app's CSV), smplx (SMPL-X parameters in the AMASS layout). Each file holds one take; with several takes and no
+csv (the face as the Live Link Face app's CSV), smplx (SMPL-X parameters in the AMASS layout), fbx
+(the glb through Blender, `scripts/setup_blender.sh`). Each file holds one take; with several takes and no
 `take`, the takes go to FILE.takeK.EXT. Every file is written to a temporary name and renamed
 when complete.
 """
@@ -48,6 +49,15 @@ def _usd(face: np.ndarray, body: np.ndarray, path: Path, fps: int) -> Path:
     return write_usd(face, body, path, fps)
 
 
+def _fbx(face: np.ndarray, body: np.ndarray, path: Path, fps: int) -> Path:
+    from gesticulate.export.fbx import write_fbx
+
+    try:
+        return write_fbx(face, body, path, fps)
+    except (FileNotFoundError, RuntimeError) as err:
+        raise ExportError(str(err)) from None
+
+
 def _bvh(face: np.ndarray, body: np.ndarray, path: Path, fps: int, scale: float = 1.0) -> Path:
     from gesticulate.export.bvh import write_bvh
 
@@ -74,6 +84,8 @@ FORMATS: dict[str, Format] = {
     "usdz": Format(".usdz", "USDZ: the USD file as one package (Apple's Quick Look, Reality Composer)", _usd),
     "bvh": Format(".bvh", "the 54-joint skeleton (Blender, Unreal, Maya, MotionBuilder)", _bvh, ("scale",)),
     "csv": Format(".csv", "the face as the Live Link Face app's CSV (ARKit shapes, head and eyes)", _csv),
+    "fbx": Format(".fbx", "FBX through Blender's own exporter (Unreal, Maya, MotionBuilder, Unity); needs "
+                          "scripts/setup_blender.sh", _fbx),
     "smplx": Format(".smplx.npz", "SMPL-X parameters, AMASS layout (the Blender SMPL-X add-on)", _smplx),
 }
 
