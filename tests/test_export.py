@@ -132,8 +132,8 @@ def test_bad_exports_are_refused_clearly(motion: Motion, tmp_path: Path, monkeyp
     monkeypatch.setenv("GESTICULATE_BLENDER_PYTHON", str(tmp_path / "no-blender"))
     with pytest.raises(ExportError, match="FBX export needs Blender's Python module: bash scripts/setup_blender.sh"):
         motion.export(tmp_path / "x.fbx", take=0)
-    with pytest.raises(ExportError, match="unknown export format 'fbx'; formats are glb, usd, usdz, bvh, csv, fbx, smplx"):
-        motion.export(tmp_path / "x.fbx", format="fbx")
+    with pytest.raises(ExportError, match="unknown export format 'obj'; formats are glb, usd, usdz, bvh, csv, fbx, smplx"):
+        motion.export(tmp_path / "x.obj", format="obj")
     with pytest.raises(ExportError, match="say which format"):
         motion.export(tmp_path / "x.dat")
     with pytest.raises(ExportError, match="take 5 does not exist: the motion has 2"):

@@ -388,7 +388,7 @@ def test_cli_errors_are_one_line(cli: typer.Typer, bundle: Path, tmp_path: Path)
     for args, message in [([str(bad), "--model", str(bundle)], "not a readable audio file"),
                           ([str(bad), "--model", str(tmp_path / "none")], "no such bundle directory"),
                           ([str(bad), "--model", str(bundle), "--sampler", "euler"], "unknown sampler"),
-                          ([str(bad), "--model", str(bundle), "--export", "bvh,fbx"], "unknown export format 'fbx'")]:
+                          ([str(bad), "--model", str(bundle), "--export", "bvh,obj"], "unknown export format 'obj'")]:
         result = runner.invoke(cli, ["generate", *args, "--out", str(tmp_path / "o")])
         assert result.exit_code == 2, result.output
         assert message in result.output and "Traceback" not in result.output
