@@ -274,3 +274,6 @@ def test_blender_imports_every_export(motion: Motion, tmp_path: Path) -> None:
         assert keys >= FRAMES * len(JOINT_NAMES), (name, found["actions"])  # a key a frame for every joint at least
         if name != "bvh":
             assert {"mouthSmileLeft", "browInnerUp", "jawLeft"} <= set(found["shape_keys"]), name
+        else:  # Blender's own BVH importer puts every joint where the rig does
+            heads = np.array([found["bone_heads"][n] for n in JOINT_NAMES])
+            assert np.linalg.norm(heads - joint_positions(motion.body[0][11]), axis=1).max() < 1e-3  # the 90-degree turn

@@ -50,7 +50,14 @@ def inspect(source: str, report: str, fps: str) -> None:
         actions[action.name] = {"fcurves": len(curves), "keyframes": sum(len(c.keyframe_points) for c in curves),
                                 "frame_range": list(action.frame_range)}
     armature = next((o for o in objects if o.type == "ARMATURE"), None)
+    heads = {}
+    if armature is not None:  # where each bone starts at frame 12 (a BVH's 12th: Blender counts from 1), y up
+        bpy.context.scene.frame_set(12)
+        for bone in armature.pose.bones:
+            x, y, z = armature.matrix_world @ bone.head
+            heads[bone.name] = [x, z, -y]
     Path(report).write_text(json.dumps({
+        "bone_heads": heads,
         "objects": {o.name: o.type for o in objects}, "shape_keys": shape_keys, "actions": actions,
         "bones": [b.name for b in armature.data.bones] if armature else [],
         "fps": bpy.context.scene.render.fps,
