@@ -384,14 +384,35 @@ def test_cli_exports_beside_the_npz(cli: typer.Typer, bundle: Path, speech: Path
 def test_cli_errors_are_one_line(cli: typer.Typer, bundle: Path, tmp_path: Path) -> None:
     bad = tmp_path / "bad.wav"
     bad.write_bytes(b"nope")
+    good = tmp_path / "good.wav"
+    sf.write(good, (0.1 * np.random.default_rng(1).standard_normal(48_000)).astype(np.float32), 48_000)
     runner = CliRunner()
     for args, message in [([str(bad), "--model", str(bundle)], "not a readable audio file"),
-                          ([str(bad), "--model", str(tmp_path / "none")], "no such bundle directory"),
+                          ([str(good), "--model", str(tmp_path / "none")], "no such bundle directory"),
                           ([str(bad), "--model", str(bundle), "--sampler", "euler"], "unknown sampler"),
                           ([str(bad), "--model", str(bundle), "--export", "bvh,obj"], "unknown export format 'obj'")]:
         result = runner.invoke(cli, ["generate", *args, "--out", str(tmp_path / "o")])
         assert result.exit_code == 2, result.output
         assert message in result.output and "Traceback" not in result.output
+    for out, message in [(bad, "is a file; give a directory"), (Path("/proc/nope/out"), "cannot create that directory")]:
+        result = runner.invoke(cli, ["generate", str(good), "--model", str(bundle), "--out", str(out)])
+        assert result.exit_code == 2 and message in result.output and "Traceback" not in result.output, result.output
+
+
+def test_a_bad_audio_file_is_refused_before_torch_loads(tmp_path: Path) -> None:
+    """`gesticulate generate empty.wav` answers without importing torch or loading a model (so at once)."""
+    import subprocess
+    import sys
+
+    empty = tmp_path / "empty.wav"
+    empty.write_bytes(b"")
+    script = ("import sys\nfrom typer.testing import CliRunner\nfrom gesticulate.cli import app\n"
+              f"r = CliRunner().invoke(app, ['generate', {str(empty)!r}, '--out', {str(tmp_path / 'o')!r}])\n"
+              "print(r.exit_code, 'torch' in sys.modules)\nprint(r.output)")
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=60)
+    code, torch_loaded = done.stdout.split("\n")[0].split()
+    assert (code, torch_loaded) == ("2", "False"), done.stdout + done.stderr
+    assert "not a readable audio file" in done.stdout or "no samples" in done.stdout, done.stdout
 
 
 @pytest.mark.slow

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import typing
 from collections.abc import Callable
 from pathlib import Path
@@ -49,18 +50,21 @@ def generate_motion(
 ) -> None:
     """Generate face and body motion for conversation audio with a trained pipeline bundle."""
     from gesticulate.audio import AudioError
-    from gesticulate.bundle import BundleError
     from gesticulate.export import ExportError, format_of
+    from gesticulate.generation.audio_input import conversation
+
+    try:  # every input the user gave is checked before torch and the models load
+        formats = [format_of(audio, f.strip()) for f in export.split(",")] if export else []
+        wave = conversation(audio, partner)
+    except (AudioError, ExportError) as err:
+        fail(str(err))
+    _output_directory(out)
+    from gesticulate.bundle import BundleError
     from gesticulate.pipeline import Pipeline
     from gesticulate.progress import progress_bar
 
     try:
-        formats = [format_of(audio, f.strip()) for f in export.split(",")] if export else []
-    except ExportError as err:
-        fail(str(err))
-    try:
         pipe = Pipeline.from_pretrained(model, device=device)
-        wave = pipe.load_audio(audio, partner)
         with progress_bar(f"generating {settings.samples} take(s) of {audio.name}") as update:
             motion = pipe(wave, settings, progress=update)
     except (AudioError, BundleError) as err:
@@ -72,6 +76,18 @@ def generate_motion(
         _export(motion, out / audio.stem, name)
     if render:
         _render(motion, wave, out / f"{audio.stem}.mp4", size)
+
+
+def _output_directory(out: Path) -> None:
+    """Make `out` a directory to write into, or say in one line why it cannot be one."""
+    if out.exists() and not out.is_dir():
+        fail(f"--out {out} is a file; give a directory to write the motion into")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as err:
+        fail(f"--out {out}: cannot create that directory ({err.strerror or err})")
+    if not os.access(out, os.W_OK | os.X_OK):
+        fail(f"--out {out}: the directory is not writable")
 
 
 def _export(motion, stem: Path, name: str) -> None:
