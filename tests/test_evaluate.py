@@ -63,3 +63,25 @@ def test_evaluate_writes_the_report(tmp_path: Path) -> None:
     # the swapped-in models are the ablations': other weights, so other motion than the model's own
     assert body["Diffusion-only (w/o P)"]["FD_g"]["mean"] != body["Ours"]["FD_g"]["mean"]
     assert all((out / f).is_file() for f in ("figure7.png", "fd_vs_diversity_body.png", "fd_vs_diversity_face.png"))
+
+
+def test_evaluate_a_people_directory_person_by_person(tmp_path: Path) -> None:
+    """Each person's test chunks, generated as that person; Random/KNN from that person's own training scenes."""
+    from conftest import make_people
+    from gesticulate.evaluation.evaluate import evaluate, test_set
+
+    people = make_people(tmp_path / "people", ("ada", "bram"), MANNEQUIN.body_dim, MANNEQUIN.face_dim, frames=700)
+    rng = np.random.default_rng(2)
+    for person in ("ada", "bram"):
+        for path in (people / person).glob("*_face_expression.npy"):
+            np.save(path, rng.uniform(0, 1, np.load(path).shape).astype(np.float32))
+        MANNEQUIN.save(people / person)
+    corpora, chunks = test_set(people)
+    assert set(corpora) == {"ada", "bram"}
+    # round robin: everyone's first test scene, everyone's second, ...
+    assert [(c.person, c.scene) for c in chunks[:4]] == [("ada", "scene04"), ("bram", "scene04"), ("ada", "scene05"),
+                                                         ("bram", "scene05")]
+    model = write_random_bundle(tmp_path / "bundle", people=("ada", "bram"))
+    result = evaluate(model, people, samples=2, steps=2, chunks=4)
+    assert result["people"] == {"ada": 2, "bram": 2} and result["test_scenes"] == 4 and result["seconds"] == 80
+    assert result["table1"]["body"]["Ours"]["FD_g"]["mean"] >= 0

@@ -164,13 +164,14 @@ def demo(
     from gesticulate.generation.settings import SamplingSettings
 
     generate_motion(audio=defaults.DEMO_AUDIO, model=defaults.DEFAULT_MODEL, out=out, partner=None, render=True,
-                    size=512, device="cpu", settings=SamplingSettings(samples=samples, seed=seed))
+                    size=512, device="cpu", export=None, settings=SamplingSettings(samples=samples, seed=seed))
 
 
 @app.command()
 def evaluate(
     model: Path = typer.Option(..., help="Pipeline bundle directory."),
-    data: Path = typer.Option(..., help="Corpus of our rig; its test scenes are evaluated."),
+    data: Path = typer.Option(..., help="Corpus of our rig, or a people directory (every person's test scenes); "
+                                        "its test scenes are evaluated."),
     out: Path = typer.Option(..., help="Directory for report.md, results.json and the plots."),
     samples: int = typer.Option(5, min=2, help="Samples per test chunk (Div_sample needs two or more)."),
     steps: int = typer.Option(None, min=1, help="Diffusion steps (default: the pipeline's)."),

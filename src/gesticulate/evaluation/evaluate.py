@@ -11,6 +11,11 @@ Beside the full model:
   transformer.
 The ground truth gives each metric's floor and ceiling: FD between independent ground-truth takes
 of the same audio (the best FD any model can reach) and the takes' own Div_sample.
+
+A people directory (data.people) is evaluated person by person, as the paper's per-person test sets
+are, and its figures pooled over everyone's chunks: each person's test chunks, generated as that
+person (a person-conditioned bundle) and compared with their own ground truth; Random and KNN draw
+from that person's own training scenes.
 """
 
 from __future__ import annotations
@@ -26,6 +31,7 @@ import numpy as np
 from gesticulate.analysis import joint_speed, keyframe_speed_peak, keyframe_step, motion_figures
 from gesticulate.bundle.layout import CONFIG_FILE, model_dir as bundle_model_dir
 from gesticulate.data.corpus import Corpus
+from gesticulate.data.people import is_corpus, open_people
 from gesticulate.data.windows import evaluation_chunks
 from gesticulate.evaluation import metrics
 from gesticulate.evaluation.baselines import SegmentBank
@@ -46,6 +52,41 @@ ABLATION_ROWS = {("body", "uncond"): "Ours Uncond", ("body", "w/o P"): DIFFUSION
 ORACLE = "Ours (GT guide poses)"
 ROWS = ("Random", "KNN", "VQ-only", DIFFUSION_ONLY, "Ours Uncond", "Ours w/o A", "Ours w/o L", "Ours", ORACLE)
 FIGURE7 = ("Ours", DIFFUSION_ONLY, "VQ-only")
+
+
+@dataclass(frozen=True)
+class TestChunk:
+    """20 s of a test scene: whose corpus (person None: a corpus without people), which scene, from which frame."""
+
+    corpus: Corpus
+    person: str | None
+    scene: str
+    start: int
+
+    def audio(self) -> np.ndarray:
+        return self.corpus.audio(self.scene, self.start, self.start + CHUNK)
+
+    def takes(self) -> list[tuple[np.ndarray, np.ndarray]]:
+        """(body, face) of every ground-truth take; take 0's lost face frames are NaN (the measures leave them out)."""
+        s, e = self.start, self.start + CHUNK
+        return [(b[s:e], self.corpus.tracked_face(self.scene, s, e) if r == 0 else f[s:e])
+                for r, (b, f) in enumerate(self.corpus.takes(self.scene))]
+
+
+def test_set(data_dir: str | Path) -> tuple[dict[str | None, Corpus], list[TestChunk]]:
+    """The corpora (by person; {None: corpus} without people) and their test chunks, round robin: the first chunk
+    of everyone's first test scene, of everyone's second, ..., then the second chunks (so that --chunks N spreads
+    over people and scenes)."""
+    corpora: dict[str | None, Corpus] = ({None: Corpus(data_dir)} if is_corpus(data_dir)
+                                         else dict(open_people(data_dir)))
+    for person, corpus in corpora.items():
+        if not corpus.rig or not corpus.rig.is_mannequin:
+            raise ValueError(f"{corpus.directory}: evaluation needs a corpus of our rig (lip keypoints, joints)")
+    chunks = [TestChunk(corpus, person, name, start) for person, corpus in corpora.items()
+              for name, start in evaluation_chunks(corpus, "test", CHUNK)]
+    people = list(corpora)
+    nth = {(p, name): i for p, corpus in corpora.items() for i, name in enumerate(corpus.split["test"])}
+    return corpora, sorted(chunks, key=lambda c: (c.start, nth[c.person, c.scene], people.index(c.person)))
 
 
 @dataclass
@@ -108,24 +149,25 @@ def _ablation_pipelines(model_dir: Path, ablations_dir: Path) -> tuple[dict[str,
     return found, missing
 
 
-def _one_repeat(pipe: "Pipeline", ablated: dict[str, tuple["Pipeline", str]], bank: SegmentBank,
-                audio: list[np.ndarray], gt: MethodMotion, samples: int, bank_seed: int, seed: int, sampling: dict,
-                report: Callable[[int], None] | None) -> dict[str, MethodMotion]:
+def _one_repeat(pipe: "Pipeline", ablated: dict[str, tuple["Pipeline", str]], banks: dict[str | None, SegmentBank],
+                todo: list[TestChunk], audio: list[np.ndarray], gt: MethodMotion, samples: int, bank_seed: int,
+                seed: int, sampling: dict, report: Callable[[int], None] | None) -> dict[str, MethodMotion]:
     """Every method's motion for every chunk, in the order of ROWS."""
     rng = np.random.default_rng(bank_seed)
     parts: dict[str, dict[str, list[np.ndarray]]] = defaultdict(lambda: defaultdict(list))  # row -> part -> chunks
-    for i, a in enumerate(audio):
-        chunk_seed = seed + i  # the same for every model: "w/o A" gets the guide poses of "Ours"
-        motion = pipe(a, samples=samples, seed=chunk_seed, **sampling)
+    for i, (chunk, a) in enumerate(zip(todo, audio, strict=True)):
+        # the same seed for every model: "w/o A" gets the guide poses of "Ours"; the chunk's own person moves
+        common = dict(samples=samples, seed=seed + i, person=chunk.person if pipe.people else None, **sampling)
+        motion = pipe(a, **common)
         parts["Ours"]["body"].append(motion.body)
         parts["Ours"]["face"].append(motion.face)
         parts["VQ-only"]["body"].append(upsample_guide_poses(motion.guide_poses, CHUNK, pipe.stride))
-        oracle = pipe(a, samples=samples, seed=chunk_seed, parts=("body",), guide_poses=gt.body[i, ::pipe.stride],
-                      **sampling)
+        oracle = pipe(a, parts=("body",), guide_poses=gt.body[i, ::pipe.stride], **common)
         parts[ORACLE]["body"].append(oracle.body)
         for name, (ablation, kind) in ablated.items():
-            m = ablation(a, samples=samples, seed=chunk_seed, parts=(kind,), **sampling)
+            m = ablation(a, parts=(kind,), **common)
             parts[name][kind].append(getattr(m, kind))
+        bank = banks[chunk.person]
         for name, (b, f) in (("Random", bank.random(samples, rng)), ("KNN", bank.nearest(a, samples))):
             parts[name]["body"].append(b)
             parts[name]["face"].append(f)
@@ -140,32 +182,29 @@ def evaluate(model_dir, data_dir, *, samples: int = 5, steps: int | None = None,
              progress: Callable[[int, int], None] | None = None) -> dict:
     """Table 1 (body, face), Table 2 (lips) and behaviour figures for the model, its ablations and the baselines.
 
+    data_dir: a corpus, or a people directory (every person's test chunks, figures pooled over them).
     ablations_dir: the bundle whose body-uncond, body-wo-P, body-wo-A and face-wo-L models are
     evaluated in place of the model's own body / face (default: model_dir); absent ones are skipped.
     """
     from gesticulate.pipeline import Pipeline
 
-    corpus, pipe = Corpus(data_dir), Pipeline.from_pretrained(model_dir)
-    if not corpus.rig or not corpus.rig.is_mannequin:
-        raise ValueError(f"{data_dir}: evaluation needs a corpus of our rig (lip keypoints, joints)")
+    corpora, todo = test_set(data_dir)
+    todo = todo[:chunks]
+    pipe = Pipeline.from_pretrained(model_dir)
     ablated, missing = _ablation_pipelines(Path(model_dir), Path(ablations_dir or model_dir))
-    # round robin over the test scenes: the first chunk of each, then the second, ...
-    todo = sorted(evaluation_chunks(corpus, "test", CHUNK), key=lambda c: (c[1], c[0]))[:chunks]
-    audio = [corpus.audio(n, s, s + CHUNK) for n, s in todo]
-    # take 0's missing face frames hold no face (NaN: the measures leave them out); the extra takes have none missing
-    takes = [[(b[s:s + CHUNK], corpus.tracked_face(n, s, s + CHUNK) if r == 0 else f[s:s + CHUNK])
-              for r, (b, f) in enumerate(corpus.takes(n))] for n, s in todo]
+    audio = [c.audio() for c in todo]
+    takes = [c.takes() for c in todo]
     n_takes = min(len(t) for t in takes)
     gt_takes = MethodMotion(np.stack([np.stack([t[r][0] for t in takes]) for r in range(n_takes)]),
                             np.stack([np.stack([t[r][1] for t in takes]) for r in range(n_takes)]))
     gt = MethodMotion(gt_takes.body[0], gt_takes.face[0])
-    bank = SegmentBank(corpus, CHUNK)
+    banks = {person: SegmentBank(corpus, CHUNK) for person, corpus in corpora.items()}
     sampling = {} if steps is None else {"steps": steps}
     runs: dict[str, list[MethodMotion]] = defaultdict(list)
     for r in range(repeats):
         report = None if progress is None else lambda i, r=r: progress(r * len(audio) + i, repeats * len(audio))
-        for name, motion in _one_repeat(pipe, ablated, bank, audio, gt, samples, seed + r, seed + 1000 * r, sampling,
-                                        report).items():
+        for name, motion in _one_repeat(pipe, ablated, banks, todo, audio, gt, samples, seed + r, seed + 1000 * r,
+                                        sampling, report).items():
             runs[name].append(motion)
 
     def summary(rows: list[dict[str, float]]) -> dict[str, dict[str, float]]:
@@ -173,7 +212,10 @@ def evaluate(model_dir, data_dir, *, samples: int = 5, steps: int | None = None,
                 for k in rows[0]}
 
     onsets = [audio_onsets(a) for a in audio]
+    people = [p for p in corpora if p is not None]
     result: dict = {"chunks": len(todo), "samples": samples, "repeats": repeats, "ground_truth_takes": n_takes,
+                    "people": {p: sum(c.person == p for c in todo) for p in people},
+                    "test_scenes": len({(c.person, c.scene) for c in todo}), "seconds": len(todo) * CHUNK / 30,
                     "ablations_missing": missing, "table1": {"body": {}, "face": {}}, "table2": {}, "behaviour": {}}
     if n_takes > 1:  # the floor of FD and the ceiling of Div_sample
         for part in ("body", "face"):

@@ -68,7 +68,11 @@ def write_report(result: dict, out: str | Path, command: str) -> Path:
     images = plot(result, out)
     lines = [
         "# Evaluation report", "", f"Made with `{command}`.", "",
-        f"{result['chunks']} test chunks of 20 s, {result['samples']} samples each, {result['repeats']} repeat(s) "
+        f"{result['chunks']} test chunks of 20 s ({result['seconds']:.0f} s from {result['test_scenes']} test scenes"
+        + (f"; chunks per person: {', '.join(f'{p} {n}' for p, n in result['people'].items())}, each generated as that "
+           "person and compared with their own ground truth, Random and KNN from their own training scenes"
+           if result.get("people") else "")
+        + f"), {result['samples']} samples each, {result['repeats']} repeat(s) "
         "(mean ± standard deviation over repeats). Raw rig space: 315-d pose vectors, 52 ARKit coefficients.",
         "'GT (other takes)': the ground truth's other takes of the same audio against take 0: the floor of FD and "
         "the ceiling of Div_sample. 'Ours (GT guide poses)': the body model driven by the ground truth's own "
