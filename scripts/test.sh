@@ -3,8 +3,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-# readers of our exports that we did not write (glTF validator, three.js), for tests/test_export.py
-if command -v npm >/dev/null && [ ! -d tests/js/node_modules/three ]; then
+# readers and a browser driver we did not write (glTF validator, three.js, playwright-core), for the tests
+if command -v npm >/dev/null && { [ ! -d tests/js/node_modules/three ] || [ ! -d tests/js/node_modules/playwright-core ]; }; then
     npm ci --prefix tests/js --no-audit --no-fund --silent
 fi
 exec .venv/bin/python -m pytest -q "$@"

@@ -14,6 +14,7 @@ from gesticulate.cli_generate import generate, generate_motion
 from gesticulate.cli_train import train_app
 from gesticulate.export import FORMATS
 from gesticulate.progress import progress_bar
+from gesticulate.web.jobs import Limits
 
 app = typer.Typer(help="Audio of a two-person conversation -> face, body and hand motion.", no_args_is_help=True,
                   pretty_exceptions_enable=False)
@@ -140,6 +141,31 @@ def export(
         fail(str(err))
     for path in paths:
         console.print(f"wrote {path}")
+
+
+@app.command()
+def serve(
+    host: str = typer.Option("127.0.0.1", help="Address to listen on (0.0.0.0: every interface; mind who can reach it)."),
+    port: int = typer.Option(7860, min=1, max=65535, help="Port."),
+    model: Path = typer.Option(None, help="Pipeline bundle (default: the bundled model)."),
+    max_upload_mb: float = typer.Option(Limits.max_upload_mb, min=0.1, help="Largest upload, MB."),
+    max_seconds: float = typer.Option(Limits.max_seconds, min=1, help="Longest conversation, seconds."),
+    timeout: float = typer.Option(Limits.timeout_s, min=1, help="Time limit of one request, seconds."),
+    workers: int = typer.Option(Limits.workers, min=1, help="Requests generated at once."),
+    queue: int = typer.Option(Limits.queue, min=0, help="Requests that may wait; more are told the server is busy."),
+    device: str = typer.Option("cpu", help="Torch device."),
+) -> None:
+    """A local web page (and API) that turns a conversation into motion (offline: no analytics, no share link)."""
+    from gesticulate.bundle import BundleError
+    from gesticulate.generation import defaults
+    from gesticulate.web.app import serve as run_server
+
+    limits = Limits(max_upload_mb=max_upload_mb, max_seconds=max_seconds, timeout_s=timeout, workers=workers,
+                    queue=queue)
+    try:
+        run_server(host, port, model or defaults.DEFAULT_MODEL, limits, device)
+    except (BundleError, ImportError, OSError) as err:
+        fail(f"cannot serve: {err}")
 
 
 @app.command()

@@ -110,14 +110,9 @@ def _render(motion, wave, path: Path, size: int) -> None:
     if not motion.rig.is_mannequin:
         fail(f"the bundle's rig ({motion.rig.name}) is not our avatar: nothing to render (the .npz is written)")
     try:
-        from gesticulate.render import render_takes, render_video
+        from gesticulate.render import render_motion
     except ImportError as err:
         fail(f"rendering is not available ({err}); the .npz is written")
     with progress_bar(f"rendering {path.name}") as update:
-        if motion.num_samples > 1:
-            render_takes(path, [motion.take(i) for i in range(motion.num_samples)], wave, size=size,
-                         labels=[f"take {i + 1}" for i in range(motion.num_samples)], progress=update)
-        else:
-            body, face = motion.take(0)
-            render_video(path, body, face, wave, size=size, progress=update)
+        render_motion(path, motion, wave, size=size, progress=update)
     console.print(f"wrote {path}")

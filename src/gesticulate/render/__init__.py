@@ -13,6 +13,7 @@ from gesticulate.render.camera import Camera
 from gesticulate.render.frame import render_frame
 from gesticulate.render.gl import GLRenderer
 from gesticulate.render.mesh import Mesh
-from gesticulate.render.video import render_takes, render_video
+from gesticulate.render.video import render_motion, render_takes, render_video
 
-__all__ = ["Avatar", "Camera", "GLRenderer", "MannequinAvatar", "Mesh", "render_frame", "render_takes", "render_video"]
+__all__ = ["Avatar", "Camera", "GLRenderer", "MannequinAvatar", "Mesh", "render_frame", "render_motion", "render_takes",
+           "render_video"]

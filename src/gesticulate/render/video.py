@@ -119,3 +119,13 @@ def render_takes(
             if progress is not None:
                 progress(t + 1, frames)
     return Path(path)
+
+
+def render_motion(path: str | os.PathLike, motion, audio: np.ndarray, *, size: int = 512,
+                  progress: Progress | None = None) -> Path:
+    """A generated `Motion` with its conversation's sound: its takes side by side, labelled, or its one take."""
+    if motion.num_samples > 1:
+        return render_takes(path, [motion.take(i) for i in range(motion.num_samples)], audio, size=size,
+                            labels=[f"take {i + 1}" for i in range(motion.num_samples)], progress=progress)
+    body, face = motion.take(0)
+    return render_video(path, body, face, audio, size=size, progress=progress)

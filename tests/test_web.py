@@ -1,0 +1,138 @@
+"""The web app, as its users reach it: over HTTP with gradio_client, and in a real browser (slow)."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import socket
+import subprocess
+import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import numpy as np
+import pytest
+import soundfile as sf
+
+gradio_client = pytest.importorskip("gradio_client")
+
+from gesticulate.generation import defaults  # noqa: E402
+from gesticulate.generation.random_bundle import write_random_bundle  # noqa: E402
+
+JS = Path(__file__).parent / "js"
+ROOT = Path(__file__).resolve().parents[1]
+SECONDS = 3.0
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture(scope="module")
+def server(tmp_path_factory):
+    """`gesticulate serve` on a tiny random bundle (the page and the API are what is tested, not the motion)."""
+    bundle = write_random_bundle(tmp_path_factory.mktemp("web") / "bundle", people=("ada", "bram"))
+    port = _free_port()
+    env = {**os.environ, "OMP_NUM_THREADS": "1", "GRADIO_ANALYTICS_ENABLED": "False"}
+    log = tmp_path_factory.mktemp("log") / "serve.log"
+    with open(log, "w") as out:
+        process = subprocess.Popen([sys.executable, "-m", "gesticulate.cli", "serve", "--model", str(bundle),
+                                    "--port", str(port), "--queue", "1", "--max-seconds", "30"],
+                                   stdout=out, stderr=subprocess.STDOUT, env=env, cwd=ROOT)
+    url = f"http://127.0.0.1:{port}/"
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and "Running on" not in log.read_text():
+        assert process.poll() is None, log.read_text()
+        time.sleep(0.5)
+    assert "Running on" in log.read_text(), log.read_text()
+    yield url, process
+    process.terminate()
+    process.wait(timeout=30)
+
+
+@pytest.fixture(scope="module")
+def talk(tmp_path_factory) -> Path:
+    rng = np.random.default_rng(0)
+    path = tmp_path_factory.mktemp("audio") / "talk.wav"
+    sf.write(path, (0.1 * rng.standard_normal((int(SECONDS * 16_000), 2))).astype(np.float32), 16_000)
+    return path
+
+
+def _generate(url: str, audio: Path, **settings):
+    client = gradio_client.Client(url, verbose=False)
+    args = dict(partner=None, samples=2, guidance_face=10, guidance_body=2, top_p=0.94, steps=2, sampler="ddim", seed=0,
+                person="bram") | settings
+    return client.predict(gradio_client.handle_file(str(audio)), *args.values(), api_name="/generate")
+
+
+def test_the_api_returns_the_video_first_then_the_files(server, talk: Path) -> None:
+    from imageio_ffmpeg import count_frames_and_secs
+
+    url, _ = server
+    video, glb, files, plot = _generate(url, talk)
+    frames, seconds = count_frames_and_secs(video)
+    assert frames == int(SECONDS * 30) and abs(seconds - SECONDS) < 0.1
+    assert Path(glb).suffix == ".glb" and Path(glb).stat().st_size > 0
+    names = sorted(Path(f).name for f in files)
+    assert names == ["talk.npz", "talk.take0.bvh", "talk.take0.csv", "talk.take0.glb", "talk.take1.bvh",
+                     "talk.take1.csv", "talk.take1.glb"]
+    assert plot is not None
+
+
+def test_a_bad_file_gets_the_clis_message_and_the_server_stays_up(server, talk: Path, tmp_path: Path) -> None:
+    url, process = server
+    corrupt = tmp_path / "corrupt.wav"
+    corrupt.write_bytes(b"RIFF" + os.urandom(200))
+    with pytest.raises(Exception, match="not a readable audio file"):
+        _generate(url, corrupt)
+    long = tmp_path / "long.wav"
+    sf.write(long, np.zeros((16_000 * 40, 2), np.float32), 16_000)
+    with pytest.raises(Exception, match="at most 30 s"):
+        _generate(url, long)
+    with pytest.raises(Exception, match="zed.*ada.*bram"):  # the page's own check of its choices
+        _generate(url, talk, person="zed")
+    assert process.poll() is None
+    assert Path(_generate(url, talk, samples=1)[0]).is_file()
+
+
+@pytest.mark.slow
+def test_four_requests_at_once_all_end(server, talk: Path) -> None:
+    """One worker and one queue place: the others are told the server is busy; none hangs."""
+    url, _ = server
+
+    def one(i: int) -> str:
+        try:
+            _generate(url, talk, samples=1, seed=i)
+            return "done"
+        except Exception as err:  # noqa: BLE001 -- the client's queue-full error is what is looked for
+            assert "queue is full" in str(err).lower(), err
+            return "busy"
+
+    with ThreadPoolExecutor(4) as pool:
+        ends = list(pool.map(one, range(4), timeout=600))
+    assert ends.count("done") >= 1 and set(ends) <= {"done", "busy"}, ends
+
+
+@pytest.mark.slow
+def test_the_page_in_a_real_browser(server, tmp_path: Path) -> None:
+    """Debian's chromium (playwright-core): upload the demo conversation, Generate, the video plays as long as the
+    audio; the screenshot is docs/images/web_app.png."""
+    chromium = shutil.which("chromium")
+    if chromium is None or not (JS / "node_modules" / "playwright-core").is_dir():
+        if os.environ.get("GESTICULATE_REQUIRE_JS"):
+            pytest.fail("chromium or tests/js/node_modules is missing (.ci/run installs them)")
+        pytest.skip("needs Debian's chromium and `npm ci --prefix tests/js`")
+    url, _ = server
+    screenshot, report = tmp_path / "web_app.png", tmp_path / "page.json"
+    subprocess.run(["node", str(JS / "web_page.mjs"), url, str(defaults.DEMO_AUDIO), str(screenshot), str(report)],
+                   check=True, timeout=900, env={**os.environ, "CHROMIUM": chromium})
+    page = json.loads(report.read_text())
+    audio_seconds = sf.info(defaults.DEMO_AUDIO).duration
+    assert abs(page["duration"] - audio_seconds) < 0.1, page
+    assert page["currentTime"] > 0 and not page["errors"], page
+    if os.environ.get("GESTICULATE_WRITE_SCREENSHOT"):
+        shutil.copyfile(screenshot, ROOT / "docs" / "images" / "web_app.png")
