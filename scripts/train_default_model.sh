@@ -19,18 +19,18 @@ mkdir -p "$work"
 $g data check "$corpus"
 
 train() { $g train "$1" --data "$corpus" --out "$bundle" --steps "$2" --threads 1 "${@:3}"; }
-face_chain() {
+face_chain() {  # about 2 hours
   train lip 700
   train face 1100
   train face 1100 --ablation "w/o L"
-  train body 1300 --ablation "w/o P"
+  train body 1300 --ablation "w/o A"
+  train body 1300 --ablation uncond
 }
-body_chain() {
+body_chain() {  # about 2 hours (the body needs the VQ-VAE: half its guide poses pass through it)
   train vq 3000
   train body 1300
   train guide 2400
-  train body 1300 --ablation "w/o A"
-  train body 1300 --ablation uncond
+  train body 1300 --ablation "w/o P"
 }
 face_chain > "$work/face_chain.log" 2>&1 & face=$!
 body_chain > "$work/body_chain.log" 2>&1 & body=$!

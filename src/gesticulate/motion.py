@@ -18,6 +18,8 @@ S is the number of samples (takes), T the number of frames; all takes have the s
 from __future__ import annotations
 
 import json
+import zipfile
+import zlib
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
@@ -98,7 +100,7 @@ class Motion:
         try:
             with np.load(path, allow_pickle=False) as raw:
                 data = {k: raw[k] for k in raw.files}
-        except (OSError, ValueError) as err:
+        except (OSError, ValueError, EOFError, KeyError, zipfile.BadZipFile, zlib.error) as err:  # what np.load raises
             raise ValueError(f"{path}: not a readable motion file ({err})") from None
         missing = [k for k in ("face", "body", "fps", "rig") if k not in data]
         if missing:

@@ -16,6 +16,9 @@ import soxr
 from gesticulate.timebase import SAMPLE_RATE, SAMPLES_PER_FRAME
 
 
+MIN_RATE, MAX_RATE = 8_000, 384_000  # telephone speech up to studio rates
+
+
 class AudioError(ValueError):
     """The input audio cannot be used; the message says why and what is accepted."""
 
@@ -25,6 +28,9 @@ def _read(path: str | Path) -> tuple[np.ndarray, int]:
     if not path.is_file():
         raise AudioError(f"{path}: no such audio file")
     try:
+        rate = sf.info(path).samplerate
+        if not MIN_RATE <= rate <= MAX_RATE:  # checked before reading: a header may claim anything
+            raise AudioError(f"{path}: sample rate {rate} Hz; {MIN_RATE} to {MAX_RATE} Hz is accepted")
         audio, rate = sf.read(path, dtype="float32", always_2d=True)
     except (RuntimeError, sf.LibsndfileError) as err:
         raise AudioError(f"{path}: not a readable audio file ({err}); WAV, FLAC, OGG and MP3 are accepted") from None

@@ -1,0 +1,209 @@
+"""Malformed input of every kind, through the CLI as a user would give it: never a traceback, never a hang.
+
+Each case is a file made broken on purpose (audio, bundle, corpus, motion file); the command must end
+within its time limit with exit status 0 (it could use the input after all), 1 (`data check` found
+problems) or 2 (a one-line error), and must not raise. A fast sample runs by default; the slow test runs
+1,000 and more (`FUZZ_CASES` to change how many).
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+import shutil
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+import pytest
+import soundfile as sf
+from typer.testing import CliRunner
+
+from conftest import make_corpus
+from gesticulate.cli import app
+from gesticulate.generation.random_bundle import write_random_bundle
+from gesticulate.motion import Motion
+from gesticulate.rig.metadata import MANNEQUIN
+
+pytestmark = pytest.mark.usefixtures("one_thread")
+LIMIT_S = 60.0  # per case: a hang fails the case, not the suite
+RATE = 16_000
+
+
+def _speech_like(rng: np.random.Generator, seconds: float = 1.5, channels: int = 2) -> np.ndarray:
+    t = np.arange(int(seconds * RATE)) / RATE
+    tone = np.sin(2 * np.pi * rng.uniform(100, 300) * t) * (np.sin(2 * np.pi * 3 * t) > 0)
+    return (0.2 * np.stack([tone, rng.standard_normal(len(t)) * 0.05][:channels], 1)).astype(np.float32)
+
+
+def _encoded(audio: np.ndarray, fmt: str, subtype: str | None = None) -> bytes:
+    buffer = io.BytesIO()
+    sf.write(buffer, audio, RATE, format=fmt, subtype=subtype)
+    return buffer.getvalue()
+
+
+def _corrupt(data: bytes, rng: np.random.Generator) -> bytes:
+    """One of: cut short, bytes overwritten, bytes dropped, bytes inserted, header zeroed."""
+    data = bytearray(data)
+    how = rng.integers(5)
+    if how == 0:
+        return bytes(data[: rng.integers(0, len(data))])
+    if how == 1:
+        for i in rng.integers(0, len(data), rng.integers(1, 64)):
+            data[i] = rng.integers(256)
+        return bytes(data)
+    if how == 2:
+        start = rng.integers(0, len(data))
+        return bytes(data[:start] + data[start + rng.integers(1, 4096):])
+    if how == 3:
+        start = rng.integers(0, len(data))
+        return bytes(data[:start] + rng.bytes(rng.integers(1, 512)) + data[start:])
+    data[: rng.integers(4, 64)] = bytes(rng.integers(4, 64))[:0] or b"\0" * 4
+    return bytes(data)
+
+
+def audio_case(rng: np.random.Generator, directory: Path) -> Path:
+    """A broken (or surprising) audio file of one of many kinds."""
+    kind = rng.choice(["empty", "text", "random", "wav", "flac", "ogg", "mp3", "nan", "inf", "channels", "short",
+                       "silence", "rate", "mislabelled", "huge_values"])
+    name = f"case_{rng.integers(1 << 30)}"
+    audio = _speech_like(rng)
+    if kind == "empty":
+        data, suffix = b"", ".wav"
+    elif kind == "text":
+        data, suffix = b"this is not audio\n" * int(rng.integers(1, 100)), str(rng.choice([".wav", ".mp3", ".flac"]))
+    elif kind == "random":
+        data, suffix = rng.bytes(int(rng.integers(1, 100_000))), str(rng.choice([".wav", ".ogg", ".mp3"]))
+    elif kind in ("wav", "flac", "ogg", "mp3"):
+        fmt = {"wav": "WAV", "flac": "FLAC", "ogg": "OGG", "mp3": "MP3"}[kind]
+        data, suffix = _corrupt(_encoded(audio, fmt), rng), f".{kind}"
+    elif kind in ("nan", "inf", "huge_values"):
+        audio[rng.integers(0, len(audio), 10)] = {"nan": np.nan, "inf": np.inf, "huge_values": 1e30}[kind]
+        data, suffix = _encoded(audio, "WAV", "FLOAT"), ".wav"
+    elif kind == "channels":
+        data, suffix = _encoded(np.tile(audio[:, :1], (1, int(rng.integers(3, 9)))), "WAV"), ".wav"
+    elif kind == "short":
+        data, suffix = _encoded(audio[: int(rng.integers(1, RATE))], "WAV"), ".wav"
+    elif kind == "silence":
+        data, suffix = _encoded(np.zeros_like(audio), "FLAC"), ".flac"
+    elif kind == "rate":
+        buffer = io.BytesIO()
+        sf.write(buffer, audio, int(rng.choice([1, 8, 1000, 7_999, 384_001, 1_000_000])), format="WAV")
+        data, suffix = buffer.getvalue(), ".wav"
+    else:  # mislabelled: one format under another's name
+        data, suffix = _encoded(audio, "FLAC"), str(rng.choice([".wav", ".mp3", ".ogg"]))
+    path = directory / f"{name}{suffix}"
+    path.write_bytes(data)
+    return path
+
+
+def bundle_case(rng: np.random.Generator, good: Path, directory: Path) -> Path:
+    """A copy of a good bundle with one file broken: truncated weights, bad JSON, wrong dims, missing files."""
+    bundle = shutil.copytree(good, directory / f"bundle_{rng.integers(1 << 30)}")
+    files = sorted(p for p in bundle.rglob("*") if p.is_file())
+    target = files[rng.integers(len(files))]
+    how = rng.integers(4)
+    if how == 0:
+        target.unlink()
+    elif how == 1:
+        target.write_bytes(_corrupt(target.read_bytes(), rng))
+    elif how == 2 and target.suffix == ".json":
+        record = json.loads(target.read_text())
+        key = sorted(record)[rng.integers(len(record))] if isinstance(record, dict) and record else None
+        if key is not None:
+            record[key] = [None, -1, "x", 1e9, {}][rng.integers(5)]
+        target.write_text(json.dumps(record))
+    else:
+        target.write_bytes(rng.bytes(int(rng.integers(0, 2000))))
+    return bundle
+
+
+def corpus_case(rng: np.random.Generator, good: Path, directory: Path) -> Path:
+    """A copy of a good corpus with one file broken: NaN arrays, wrong dims, mismatched lengths, bad bytes."""
+    corpus = shutil.copytree(good, directory / f"corpus_{rng.integers(1 << 30)}")
+    files = sorted(p for p in corpus.glob("*") if p.is_file())
+    target = files[rng.integers(len(files))]
+    how = rng.integers(4)
+    if target.suffix == ".npy" and how < 3:
+        array = np.load(target)
+        if how == 0:
+            array = array.astype(np.float32)
+            array.flat[rng.integers(array.size)] = np.nan
+        elif how == 1:
+            array = array[: rng.integers(0, len(array))]
+        else:
+            array = array.reshape(len(array), -1)[:, : rng.integers(0, array.reshape(len(array), -1).shape[1] + 1)]
+        np.save(target, array)
+    else:
+        target.write_bytes(_corrupt(target.read_bytes(), rng))
+    return corpus
+
+
+def motion_case(rng: np.random.Generator, good: Path, directory: Path) -> Path:
+    path = directory / f"motion_{rng.integers(1 << 30)}.npz"
+    path.write_bytes(_corrupt(good.read_bytes(), rng))
+    return path
+
+
+@pytest.fixture(scope="module")
+def world(tmp_path_factory):
+    root = tmp_path_factory.mktemp("fuzz")
+    rng = np.random.default_rng(0)
+    good_audio = root / "good.wav"
+    sf.write(good_audio, _speech_like(rng), RATE)
+    bundle = write_random_bundle(root / "bundle")
+    corpus = make_corpus(root / "corpus", MANNEQUIN.body_dim, MANNEQUIN.face_dim, scenes=7, frames=120)
+    MANNEQUIN.save(corpus)
+    motion = Motion(face=rng.uniform(0, 1, (1, 40, 52)), body=np.zeros((1, 40, 315)), fps=30, rig=MANNEQUIN)
+    return dict(root=root, audio=good_audio, bundle=bundle, corpus=corpus, motion=motion.save(root / "motion.npz"))
+
+
+def _cases(world: dict, count: int, seed: int) -> list[tuple[str, Callable[[Path], list[str]]]]:
+    """(label, make(dir) -> CLI arguments) for `count` cases, every kind in turn."""
+    rng = np.random.default_rng(seed)
+    generate = ["--steps", "1", "--samples", "1", "--sampler", "ddim"]
+    kinds = [
+        ("audio", lambda d: ["generate", str(audio_case(rng, d)), "--model", str(world["bundle"]),
+                             "--out", str(d / "out"), *generate]),
+        ("partner", lambda d: ["generate", str(world["audio"]), "--partner", str(audio_case(rng, d)),
+                               "--model", str(world["bundle"]), "--out", str(d / "out"), *generate]),
+        ("bundle", lambda d: ["generate", str(world["audio"]), "--model", str(bundle_case(rng, world["bundle"], d)),
+                              "--out", str(d / "out"), *generate]),
+        ("corpus", lambda d: ["data", "check", str(corpus_case(rng, world["corpus"], d))]),
+        ("motion", lambda d: ["export", str(motion_case(rng, world["motion"], d)), "--out", str(d / "x.bvh")]),
+    ]
+    return [kinds[i % len(kinds)] for i in range(count)]
+
+
+def _run(world: dict, count: int, seed: int) -> dict[str, int]:
+    runner, outcomes = CliRunner(), {}
+    for i, (label, make) in enumerate(_cases(world, count, seed)):
+        directory = world["root"] / f"case{seed}_{i}"
+        directory.mkdir()
+        args = make(directory)
+        start = time.monotonic()
+        result = runner.invoke(app, args)
+        elapsed = time.monotonic() - start
+        shown = f"case {i} ({label}): gesticulate {' '.join(args)}\n{result.output}"
+        assert result.exception is None or isinstance(result.exception, SystemExit), \
+            f"{shown}\nraised {type(result.exception).__name__}: {result.exception}"
+        assert result.exit_code in (0, 1, 2) and "Traceback" not in result.output, shown
+        assert elapsed < LIMIT_S, f"{shown}\ntook {elapsed:.0f} s"
+        outcomes[f"{label}:{result.exit_code}"] = outcomes.get(f"{label}:{result.exit_code}", 0) + 1
+        shutil.rmtree(directory, ignore_errors=True)
+    return outcomes
+
+
+def test_a_sample_of_broken_inputs(world) -> None:
+    outcomes = _run(world, 40, seed=1)
+    assert sum(outcomes.values()) == 40
+    assert any(k.endswith(":2") for k in outcomes)  # most are refused
+
+
+@pytest.mark.slow
+def test_a_thousand_broken_inputs(world) -> None:
+    count = int(os.environ.get("FUZZ_CASES", 1000))
+    outcomes = _run(world, count, seed=2)
+    print("fuzz outcomes (kind:exit status -> cases):", json.dumps(outcomes, sort_keys=True))
