@@ -510,3 +510,7 @@ def test_cli_person_option(cli: typer.Typer, people_bundle: Path, tmp_path: Path
     bad = runner.invoke(cli, ["generate", str(wav), "--model", str(people_bundle), "--out", str(tmp_path / "o"),
                               "--person", "zed"])
     assert bad.exit_code == 2 and "choose from ada, bram" in bad.output and "Traceback" not in bad.output
+    # refused from people.json alone, before the audio is read or a model loads
+    early = runner.invoke(cli, ["generate", str(tmp_path / "none.wav"), "--model", str(people_bundle), "--out",
+                                str(tmp_path / "o"), "--person", "zed"])
+    assert early.exit_code == 2 and "no person 'zed'" in early.output

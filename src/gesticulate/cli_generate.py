@@ -50,16 +50,18 @@ def generate_motion(
 ) -> None:
     """Generate face and body motion for conversation audio with a trained pipeline bundle."""
     from gesticulate.audio import AudioError
+    from gesticulate.bundle import BundleError
+    from gesticulate.bundle.people import person_index
     from gesticulate.export import ExportError, format_of
     from gesticulate.generation.audio_input import conversation
 
     try:  # every input the user gave is checked before torch and the models load
         formats = [format_of(audio, f.strip()) for f in export.split(",")] if export else []
+        person_index(model, settings.person)
         wave = conversation(audio, partner)
-    except (AudioError, ExportError) as err:
+    except (AudioError, BundleError, ExportError) as err:
         fail(str(err))
     _output_directory(out)
-    from gesticulate.bundle import BundleError
     from gesticulate.pipeline import Pipeline
     from gesticulate.progress import progress_bar
 

@@ -22,13 +22,17 @@ import re
 from pathlib import Path
 
 from gesticulate.data.stats import STATS_FILE
-from gesticulate.models.checkpoint import CONFIG_FILE, WEIGHTS_FILE
+from gesticulate.models.files import CONFIG_FILE, WEIGHTS_FILE
 from gesticulate.models.kinds import FULL
 from gesticulate.rig.metadata import RIG_FILE
 
 FEATURE_STATS_FILE = "feature_stats.npz"
 LIP_STATS_FILE = "lip_keypoint_stats.npz"
 PEOPLE_FILE = "people.json"
+
+
+class BundleError(ValueError):
+    """The bundle directory cannot be used; the message names the file and what makes it."""
 TRAINING_FILE = "training.json"
 RUN_DIR = "run"
 # written once per bundle, by the first model trained

@@ -19,9 +19,11 @@ from gesticulate.bundle.layout import (
     RIG_FILE,
     STATS_FILE,
     WEIGHTS_FILE,
+    BundleError,
     model_dir,
     train_command,
 )
+from gesticulate.bundle.people import person_index, read_people_file
 from gesticulate.data.stats import Stats, load_stats
 from gesticulate.models import BodyDiffusion, FaceDiffusion, GuidePoseVQ, GuideTransformer, load_model
 from gesticulate.models.kinds import KINDS
@@ -29,10 +31,6 @@ from gesticulate.rig.metadata import RigMetadata
 from gesticulate.timebase import FPS
 
 STATS_HINT = "`gesticulate train ... --out {dir}` writes it; or copy the training corpus' data_stats.npz there"
-
-
-class BundleError(ValueError):
-    """The bundle directory cannot be used; the message names the file and what makes it."""
 
 
 @dataclass
@@ -50,16 +48,7 @@ class Bundle:
     def person_index(self, name: str | None) -> int | None:
         """The index of person `name` (None: the bundle's default person; a bundle without people: None), or a
         BundleError naming the choices."""
-        if not self.people:
-            if name is not None:
-                raise BundleError(f"{self.directory} is not person-conditioned (it has no {PEOPLE_FILE}): it moves "
-                                  f"the one person it was trained on; leave out person (got {name!r})")
-            return None
-        if name is None:
-            return self.people.index(self.default_person) if self.default_person else 0
-        if name not in self.people:
-            raise BundleError(f"{self.directory} has no person {name!r}; choose from {', '.join(self.people)}")
-        return self.people.index(name)
+        return person_index(self.directory, name)
 
     @property
     def body_dim(self) -> int:
@@ -127,29 +116,6 @@ def _rig(directory: Path, body_dim: int, face_dim: int) -> RigMetadata:
     _check((rig.body_dim, rig.face_dim) == (body_dim, face_dim),
            f"{directory / RIG_FILE}: rig dims {rig.body_dim}/{rig.face_dim} do not match the models' {body_dim}/{face_dim}")
     return rig
-
-
-def read_people_file(directory: str | Path) -> tuple[tuple[str, ...], str | None]:
-    """A person-conditioned bundle's people in index order and its default person (None: the first);
-    ((), None) when it has no people.json."""
-    path = Path(directory) / PEOPLE_FILE
-    if not path.is_file():
-        return (), None
-    try:
-        record = json.loads(path.read_text())
-        people, default = record["people"], record.get("default")
-    except (OSError, ValueError, KeyError, TypeError, AttributeError) as err:
-        raise BundleError(f"{path}: not a readable people file ({err}); it holds "
-                          f"{{\"people\": [names], \"default\": name (optional)}}") from None
-    names_ok = isinstance(people, list) and all(isinstance(p, str) and p for p in people)
-    _check(names_ok and len(set(people)) == len(people), f"{path}: \"people\" must be a list of distinct names")
-    _check(default is None or default in people, f"{path}: the default person {default!r} is not one of its people")
-    return tuple(people), default
-
-
-def read_people(directory: str | Path) -> tuple[str, ...]:
-    """The people of a person-conditioned bundle, in index order; () when it has no people.json."""
-    return read_people_file(directory)[0]
 
 
 def _check_people(directory: Path, people: tuple[str, ...], models: dict[str, torch.nn.Module]) -> None:

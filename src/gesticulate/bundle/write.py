@@ -23,7 +23,8 @@ from gesticulate.bundle.layout import (
     TRAINING_FILE,
     WEIGHTS_FILE,
 )
-from gesticulate.bundle.load import BundleError, read_people
+from gesticulate.bundle.layout import BundleError
+from gesticulate.bundle.people import read_people
 from gesticulate.data.corpus import Corpus
 from gesticulate.data.stats import Stats
 from gesticulate.io import atomic_write, atomic_write_text

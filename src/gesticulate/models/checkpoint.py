@@ -15,10 +15,9 @@ from safetensors.torch import load_file, save_file
 from torch import nn
 
 from gesticulate.models.config import config_from_dict, config_to_dict
+from gesticulate.models.files import CONFIG_FILE, WEIGHTS_FILE
 from gesticulate.models.kinds import KINDS
 
-CONFIG_FILE = "config.json"
-WEIGHTS_FILE = "model.safetensors"
 FORMAT_VERSION = 1
 
 
