@@ -1,9 +1,11 @@
-"""Atomic file writes: a reader (or a crash) never sees half a file."""
+"""Atomic file writes (a reader, or a crash, never sees half a file) and safe .npz reads."""
 
 from __future__ import annotations
 
 import os
 import tempfile
+import zipfile
+import zlib
 from collections.abc import Callable
 from pathlib import Path
 
@@ -42,3 +44,15 @@ def atomic_save_npy(path: str | Path, array: np.ndarray) -> Path:
             np.save(f, array)
 
     return atomic_write(path, write)
+
+
+NPZ_ERRORS = (OSError, ValueError, EOFError, KeyError, zipfile.BadZipFile, zlib.error)  # what np.load raises
+
+
+def read_npz(path: str | Path) -> dict[str, np.ndarray]:
+    """Every array of a .npz, read whole (never a pickle); ValueError when the file is not a readable .npz."""
+    try:
+        with np.load(path, allow_pickle=False) as raw:
+            return {k: raw[k] for k in raw.files}
+    except NPZ_ERRORS as err:
+        raise ValueError(f"{path}: not a readable .npz file ({type(err).__name__}: {err})") from None

@@ -18,15 +18,13 @@ S is the number of samples (takes), T the number of frames; all takes have the s
 from __future__ import annotations
 
 import json
-import zipfile
-import zlib
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from gesticulate.io import atomic_write
+from gesticulate.io import atomic_write, read_npz
 from gesticulate.rig.metadata import RigMetadata
 
 FORMAT_VERSION = 1
@@ -98,9 +96,8 @@ class Motion:
     def load(cls, path: str | Path) -> "Motion":
         path = Path(path)
         try:
-            with np.load(path, allow_pickle=False) as raw:
-                data = {k: raw[k] for k in raw.files}
-        except (OSError, ValueError, EOFError, KeyError, zipfile.BadZipFile, zlib.error) as err:  # what np.load raises
+            data = read_npz(path)
+        except ValueError as err:
             raise ValueError(f"{path}: not a readable motion file ({err})") from None
         missing = [k for k in ("face", "body", "fps", "rig") if k not in data]
         if missing:

@@ -27,7 +27,7 @@ from gesticulate.bundle.layout import BundleError
 from gesticulate.bundle.people import read_people
 from gesticulate.data.corpus import Corpus
 from gesticulate.data.stats import Stats
-from gesticulate.io import atomic_write, atomic_write_text
+from gesticulate.io import atomic_write, atomic_write_text, read_npz
 from gesticulate.models.kinds import KINDS
 from gesticulate.rig.metadata import RigMetadata
 
@@ -50,9 +50,12 @@ def _save_npz(path: Path, arrays: dict[str, np.ndarray]) -> None:
 def _write_or_check_arrays(out_dir: Path, name: str, arrays: dict[str, np.ndarray]) -> None:
     path = out_dir / name
     if path.is_file():
-        with np.load(path, allow_pickle=False) as old:
-            same = set(old.files) == set(arrays) and all(
-                old[k].shape == np.shape(v) and np.allclose(old[k], v, rtol=1e-5, atol=1e-6) for k, v in arrays.items())
+        try:
+            old = read_npz(path)
+        except ValueError as err:
+            raise BundleError(f"{err}; remove it and train again") from None
+        same = set(old) == set(arrays) and all(
+            old[k].shape == np.shape(v) and np.allclose(old[k], v, rtol=1e-5, atol=1e-6) for k, v in arrays.items())
         if not same:
             _refuse(out_dir, name, "differs from the one of this corpus")
         return

@@ -18,7 +18,7 @@ import numpy as np
 from gesticulate.data.corpus import Corpus
 from gesticulate.data.layout import CorpusError, scene_names
 from gesticulate.data.stats import STATS_FILE, Stats, pooled_stats
-from gesticulate.io import atomic_write
+from gesticulate.io import atomic_write, read_npz
 
 PEOPLE_KEY = "people"  # in DIR/data_stats.npz: the names, in order, whose train scenes the stats pool
 
@@ -52,9 +52,12 @@ def people_stats(directory: str | Path, corpora: Mapping[str, Corpus]) -> Stats:
     these people, else computed (scene by scene) and saved there, so it is computed once."""
     path, names = Path(directory) / STATS_FILE, list(corpora)
     if path.is_file():
-        with np.load(path, allow_pickle=False) as raw:
-            if PEOPLE_KEY in raw.files and raw[PEOPLE_KEY].tolist() == names:
-                return Stats.from_dict(dict(raw), path)
+        try:
+            raw = read_npz(path)
+        except ValueError:
+            raw = {}  # a broken cache is made again
+        if PEOPLE_KEY in raw and raw[PEOPLE_KEY].tolist() == names:
+            return Stats.from_dict(raw, path)
     scenes = ((np.asarray(c.body(n)), np.asarray(c.face(n)), ~c.missing_face(n), c.audio(n))
               for c in corpora.values() for n in c.split["train"])
     stats = Stats.from_dict(pooled_stats(scenes).as_dict(), path)  # float32, as it reads back

@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from gesticulate.data.layout import CorpusError
-from gesticulate.io import atomic_write
+from gesticulate.io import atomic_write, read_npz
 
 STATS_FILE = "data_stats.npz"
 OFFICIAL_STATS_FILE = "data_stats.pth"
@@ -138,10 +138,9 @@ def load_stats(directory: str | Path) -> Stats | None:
     ours, official = directory / STATS_FILE, directory / OFFICIAL_STATS_FILE
     if ours.is_file():
         try:
-            with np.load(ours, allow_pickle=False) as raw:
-                return Stats.from_dict(dict(raw), ours)
-        except (OSError, ValueError) as err:
-            raise CorpusError(f"{ours}: not a readable .npz of stats ({err})") from None
+            return Stats.from_dict(read_npz(ours), ours)
+        except ValueError as err:
+            raise CorpusError(f"{ours}: not readable stats ({err})") from None
     if official.is_file():
         return Stats.from_dict(_load_official(official), official)
     return None

@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from gesticulate.data.corpus import Corpus
-from gesticulate.io import atomic_write
+from gesticulate.io import atomic_write, read_npz
 
 MIN_SCALE = 1e-5  # metres: a face that never moves its lips must not divide by zero
 
@@ -63,8 +63,8 @@ class LipKeypointStats:
 
     @classmethod
     def load(cls, path: str | Path) -> "LipKeypointStats":
-        with np.load(path, allow_pickle=False) as raw:
-            return cls(raw["mean"].astype(np.float32), float(raw["scale"]))
+        raw = read_npz(path)
+        return cls(raw["mean"].astype(np.float32), float(raw["scale"]))
 
 
 def lip_keypoint_stats(keypoints: list[np.ndarray], valid: list[np.ndarray]) -> LipKeypointStats:
