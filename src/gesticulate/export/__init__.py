@@ -30,7 +30,6 @@ class ExportError(ValueError):
 @dataclass(frozen=True)
 class Format:
     suffix: str
-    help: str
     write: Callable[..., Path]  # (face, body, path, fps, **options) of one take
     options: tuple[str, ...] = ()
 
@@ -76,17 +75,14 @@ def _smplx(face: np.ndarray, body: np.ndarray, path: Path, fps: int) -> Path:
     return write_smplx(face, body, path, fps)
 
 
-FORMATS: dict[str, Format] = {
-    "glb": Format(".glb", "glTF 2.0 binary: the skinned avatar, its ARKit morph targets and the animation (web, "
-                          "Blender, Unity, Unreal)", _glb),
-    "usd": Format(".usd", "USD (UsdSkel): the same avatar and animation (Omniverse, Houdini, Maya, Blender); "
-                          ".usda names write text", _usd),
-    "usdz": Format(".usdz", "USDZ: the USD file as one package (Apple's Quick Look, Reality Composer)", _usd),
-    "bvh": Format(".bvh", "the 54-joint skeleton (Blender, Unreal, Maya, MotionBuilder)", _bvh, ("scale",)),
-    "csv": Format(".csv", "the face as the Live Link Face app's CSV (ARKit shapes, head and eyes)", _csv),
-    "fbx": Format(".fbx", "FBX through Blender's own exporter (Unreal, Maya, MotionBuilder, Unity); needs "
-                          "scripts/setup_blender.sh", _fbx),
-    "smplx": Format(".smplx.npz", "SMPL-X parameters, AMASS layout (the Blender SMPL-X add-on)", _smplx),
+FORMATS: dict[str, Format] = {  # what each carries: docs/export.md
+    "glb": Format(".glb", _glb),
+    "usd": Format(".usd", _usd),  # a .usda name writes text
+    "usdz": Format(".usdz", _usd),
+    "bvh": Format(".bvh", _bvh, ("scale",)),
+    "csv": Format(".csv", _csv),
+    "fbx": Format(".fbx", _fbx),
+    "smplx": Format(".smplx.npz", _smplx),
 }
 
 
