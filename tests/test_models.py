@@ -490,11 +490,12 @@ def test_person_free_models_keep_their_parameters_and_init_draws():
 
     from safetensors.torch import load_file
 
+    from gesticulate.bundle import read_people
     from gesticulate.generation.defaults import DEFAULT_MODEL
 
-    for kind in ("face", "body", "guide"):  # the bundled default model loads its keys exactly
+    for kind in ("face", "body", "guide"):  # the bundled default model (of 4 people) loads its keys exactly
         fresh = load_model(Path(DEFAULT_MODEL) / kind)
-        assert fresh.config.num_people == 0
+        assert fresh.config.num_people == len(read_people(DEFAULT_MODEL))
         assert set(fresh.state_dict()) == set(load_file(Path(DEFAULT_MODEL) / kind / "model.safetensors"))
     plain, people = _person_models(0), _person_models(PEOPLE)
     for kind, model in plain.items():
