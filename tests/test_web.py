@@ -120,7 +120,7 @@ def test_four_requests_at_once_all_end(server, talk: Path) -> None:
 @pytest.mark.slow
 def test_the_page_in_a_real_browser(server, tmp_path: Path) -> None:
     """Debian's chromium (playwright-core): upload the demo conversation, Generate, the video plays as long as the
-    audio; the screenshot is docs/images/web_app.png."""
+    audio. (docs/images/web_app.png is the same script against `gesticulate serve` with the bundled model.)"""
     chromium = shutil.which("chromium")
     if chromium is None or not (JS / "node_modules" / "playwright-core").is_dir():
         if os.environ.get("GESTICULATE_REQUIRE_JS"):
@@ -134,5 +134,3 @@ def test_the_page_in_a_real_browser(server, tmp_path: Path) -> None:
     audio_seconds = sf.info(defaults.DEMO_AUDIO).duration
     assert abs(page["duration"] - audio_seconds) < 0.1, page
     assert page["currentTime"] > 0 and not page["errors"], page
-    if os.environ.get("GESTICULATE_WRITE_SCREENSHOT"):
-        shutil.copyfile(screenshot, ROOT / "docs" / "images" / "web_app.png")
