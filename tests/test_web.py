@@ -134,3 +134,27 @@ def test_the_page_in_a_real_browser(server, tmp_path: Path) -> None:
     audio_seconds = sf.info(defaults.DEMO_AUDIO).duration
     assert abs(page["duration"] - audio_seconds) < 0.1, page
     assert page["currentTime"] > 0 and not page["errors"], page
+
+
+def test_another_requests_files_and_the_servers_own_cannot_be_fetched_by_path(server, talk: Path) -> None:
+    import httpx
+
+    url, _ = server
+    for path in ("/etc/passwd", str(ROOT / "pyproject.toml"), str(talk)):
+        for route in ("gradio_api/file=", "file="):
+            assert httpx.get(f"{url}{route}{path}", timeout=30).status_code in (403, 404)
+
+
+def test_a_request_past_its_time_limit_stops_and_its_files_are_removed(tmp_path: Path) -> None:
+    from gesticulate.web.jobs import Deadline, RequestError, Workspace
+
+    with pytest.raises(RequestError, match="ran past this server's limit of 0 s"):
+        Deadline(0.0)(1, 10)
+    workspace = Workspace(keep_s=0.0)
+    first = workspace.new()
+    (first / "talk.mp4").write_bytes(b"x")
+    workspace.finished(first)
+    second = workspace.new()  # a new request sweeps the finished ones
+    assert not first.exists() and second.exists()
+    workspace.close()
+    assert not workspace.root.exists()
