@@ -60,7 +60,8 @@ def _corrupt(data: bytes, rng: np.random.Generator) -> bytes:
     if how == 3:
         start = rng.integers(0, len(data))
         return bytes(data[:start] + rng.bytes(rng.integers(1, 512)) + data[start:])
-    data[: rng.integers(4, 64)] = bytes(rng.integers(4, 64))[:0] or b"\0" * 4
+    header = int(rng.integers(4, 64))
+    data[:header] = b"\0" * header
     return bytes(data)
 
 
@@ -99,12 +100,16 @@ def audio_case(rng: np.random.Generator, directory: Path) -> Path:
     return path
 
 
+def _copy_with_target(rng: np.random.Generator, good: Path, copy: Path) -> tuple[Path, Path, int]:
+    """A copy of a good directory, one of its files to break, and how (0-3)."""
+    shutil.copytree(good, copy)
+    files = sorted(p for p in copy.rglob("*") if p.is_file())
+    return copy, files[rng.integers(len(files))], int(rng.integers(4))
+
+
 def bundle_case(rng: np.random.Generator, good: Path, directory: Path) -> Path:
     """A copy of a good bundle with one file broken: truncated weights, bad JSON, wrong dims, missing files."""
-    bundle = shutil.copytree(good, directory / f"bundle_{rng.integers(1 << 30)}")
-    files = sorted(p for p in bundle.rglob("*") if p.is_file())
-    target = files[rng.integers(len(files))]
-    how = rng.integers(4)
+    bundle, target, how = _copy_with_target(rng, good, directory / f"bundle_{rng.integers(1 << 30)}")
     if how == 0:
         target.unlink()
     elif how == 1:
@@ -122,10 +127,7 @@ def bundle_case(rng: np.random.Generator, good: Path, directory: Path) -> Path:
 
 def corpus_case(rng: np.random.Generator, good: Path, directory: Path) -> Path:
     """A copy of a good corpus with one file broken: NaN arrays, wrong dims, mismatched lengths, bad bytes."""
-    corpus = shutil.copytree(good, directory / f"corpus_{rng.integers(1 << 30)}")
-    files = sorted(p for p in corpus.glob("*") if p.is_file())
-    target = files[rng.integers(len(files))]
-    how = rng.integers(4)
+    corpus, target, how = _copy_with_target(rng, good, directory / f"corpus_{rng.integers(1 << 30)}")
     if target.suffix == ".npy" and how < 3:
         array = np.load(target)
         if how == 0:

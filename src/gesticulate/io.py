@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 import tempfile
+import tokenize
 import zipfile
 import zlib
 from collections.abc import Callable
@@ -46,7 +47,8 @@ def atomic_save_npy(path: str | Path, array: np.ndarray) -> Path:
     return atomic_write(path, write)
 
 
-NPZ_ERRORS = (OSError, ValueError, EOFError, KeyError, zipfile.BadZipFile, zlib.error)  # what np.load raises
+# what np.load raises on a broken .npy / .npz (a damaged header reaches Python's tokenizer and parser)
+NPZ_ERRORS = (OSError, ValueError, EOFError, KeyError, SyntaxError, tokenize.TokenError, zipfile.BadZipFile, zlib.error)
 
 
 def read_npz(path: str | Path) -> dict[str, np.ndarray]:

@@ -16,6 +16,7 @@ from gesticulate.data.layout import (
     scene_names,
     scene_paths,
 )
+from gesticulate.io import NPZ_ERRORS
 from gesticulate.rig.metadata import RIG_FILE, RigMetadata
 
 
@@ -34,8 +35,8 @@ def _load_npy(path: Path, problems: list[Problem]) -> np.ndarray | None:
         return None
     try:
         return np.load(path, mmap_mode="r", allow_pickle=False)
-    except (ValueError, OSError) as err:
-        problems.append(Problem(path, f"not a readable .npy array ({err})"))
+    except NPZ_ERRORS as err:
+        problems.append(Problem(path, f"not a readable .npy array ({type(err).__name__}: {err})"))
         return None
 
 
