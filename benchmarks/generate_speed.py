@@ -34,7 +34,8 @@ from gesticulate.generation.features import WindowInputs
 from gesticulate.generation.random_bundle import write_random_bundle
 from gesticulate.models.config import DiffusionConfig
 from gesticulate.models.diffusion import NoiseSchedule, sample
-from gesticulate.pipeline import SAMPLER, STEPS, Pipeline
+from gesticulate.generation.defaults import SAMPLER, STEPS
+from gesticulate.pipeline import Pipeline
 
 STAGES = ("features", "guide", "body", "face")
 
