@@ -117,7 +117,7 @@ def _eye(side: int) -> np.ndarray:
 def _head_weights(g: hm.HeadGeometry) -> tuple[np.ndarray, np.ndarray]:
     ids = rig_face.head_vertex_ids(DETAIL)
     w, a, b = neck_follows_head(DETAIL), g.jaw[ids], g.lip_close[ids]
-    side_left = 0.5 + 0.5 * np.tanh(g.vertices[ids, 0] / 0.008)  # as rig.face splits mouthPress
+    side_left = rig_face.side_weight(g.vertices[ids, 0])  # as rig.face splits mouthPress
     columns = {"Head": w * (1 - a), "Jaw": w * (a - b), "LipClose_L": w * b * side_left,
                "LipClose_R": w * b * (1 - side_left), "Neck": (1 - w) * (1 - a), "NeckJaw": (1 - w) * a}
     weights = np.zeros((len(ids), len(JOINTS)))

@@ -29,6 +29,12 @@ GAZE_HORIZONTAL = np.radians(32.0)  # eyeLookIn/Out = 1
 GAZE_UP = np.radians(25.0)
 GAZE_DOWN = np.radians(28.0)
 PRESS_CLOSURE = 0.5  # how much of an open jaw mouthPress = 1 closes on its side
+SIDE_BLEND = 0.008  # metres over which a one-sided shape fades across the midline
+
+
+def side_weight(x: np.ndarray, side: int = 1) -> np.ndarray:
+    """How much a point at `x` (+x is the avatar's left) belongs to one side (1: left, -1: right), in [0, 1]."""
+    return 0.5 + 0.5 * np.tanh(side * np.asarray(x) / SIDE_BLEND)
 
 # --- lip keypoints -------------------------------------------------------------------------------
 # Each contour is sampled every 30 degrees around the mouth, starting at the avatar's left corner,
@@ -139,7 +145,7 @@ class _Shapes:
         self.corner = {1: lm["mouth_corner_left"], -1: lm["mouth_corner_right"]}
         self.upper_mid, self.lower_mid = lm["upper_lip_mid"], lm["lower_lip_mid"]
         self.mouth_region = _bump(self.p, self.mouth, (0.036, 0.028, 0.045)) * follows_skin
-        self.side_weight = {s: 0.5 + 0.5 * np.tanh(s * self.p[:, 0] / 0.008) for s in (1, -1)}
+        self.side_weight = {s: side_weight(self.p[:, 0], s) for s in (1, -1)}
         z_brow = float(hm.surface_z(np.array([0.03]), np.array([0.07]))[0])
         self.brow_z = z_brow
         self.deltas = np.zeros((FACE_DIM, n, 3))
@@ -302,7 +308,7 @@ def _vertex_set(name: str) -> _VertexSet:
     return _VertexSet(
         ids=ids, rest=g.vertices[ids], deltas=np.ascontiguousarray(rig.deltas[:, ids]).reshape(FACE_DIM, -1),
         jaw_local=jaw_local, jaw=g.jaw[jaw_ids], lip_close=g.lip_close[jaw_ids],
-        side_left=0.5 + 0.5 * np.tanh(g.vertices[jaw_ids, 0] / 0.008), faces=faces, colors=colors,
+        side_left=side_weight(g.vertices[jaw_ids, 0]), faces=faces, colors=colors,
     )
 
 
