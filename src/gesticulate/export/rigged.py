@@ -193,8 +193,7 @@ def local_transforms(face: np.ndarray, body: np.ndarray) -> tuple[np.ndarray, np
     jaw = face[:, blendshape_index("jawOpen")]
     rotations[:, JOINTS.index("Jaw")] = rotations[:, JOINTS.index("NeckJaw")] = _rx(rig_face.JAW_OPEN_ANGLE * jaw)
     for name, press in (("LipClose_L", "mouthPressLeft"), ("LipClose_R", "mouthPressRight")):
-        closure = np.minimum(jaw, face[:, blendshape_index("mouthClose")]
-                             + rig_face.PRESS_CLOSURE * face[:, blendshape_index(press)])
+        closure = rig_face.lip_closure(jaw, face[:, blendshape_index("mouthClose")], face[:, blendshape_index(press)])
         rotations[:, JOINTS.index(name)] = _rx(-rig_face.JAW_OPEN_ANGLE * closure)
     eyes = rig_face.eye_rotations(face)
     rotations[:, JOINTS.index("L_Eye")], rotations[:, JOINTS.index("R_Eye")] = eyes[:, 0], eyes[:, 1]

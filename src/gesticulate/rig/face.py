@@ -329,8 +329,13 @@ def _jaw_angles(face: np.ndarray, vs: _VertexSet) -> np.ndarray:
     jaw = face[:, _I["jawOpen"], None]
     press = face[:, _I["mouthPressLeft"], None] * vs.side_left + face[:, _I["mouthPressRight"], None] * (
         1 - vs.side_left)
-    closure = np.minimum(jaw, face[:, _I["mouthClose"], None] + PRESS_CLOSURE * press)
-    return JAW_OPEN_ANGLE * (jaw * vs.jaw - closure * vs.lip_close)
+    return JAW_OPEN_ANGLE * (jaw * vs.jaw - lip_closure(jaw, face[:, _I["mouthClose"], None], press) * vs.lip_close)
+
+
+def lip_closure(jaw_open: np.ndarray, close: np.ndarray, press: np.ndarray) -> np.ndarray:
+    """How much of the jaw's opening the lips take back: mouthClose plus PRESS_CLOSURE of mouthPress on that side,
+    never more than the jaw opened."""
+    return np.minimum(jaw_open, close + PRESS_CLOSURE * press)
 
 
 def _rotate_about_jaw(points: np.ndarray, angle: np.ndarray) -> np.ndarray:
