@@ -24,6 +24,8 @@ from gesticulate.models import (
     RVQConfig,
     count_parameters,
     extract_guide_poses,
+    guide_positions,
+    guide_track,
     guided_denoiser,
     load_model,
     nucleus_sample,
@@ -285,6 +287,36 @@ def test_training_guide_poses_are_like_the_sampled_ones():
     assert 0 < (~kept[0]).sum() < 4  # some keyframes hidden, not all
     out = through.training_loss(x, feats(2, t), mask, vq=vq)
     assert torch.isfinite(out["loss"])
+
+
+def test_guide_track_interpolates_between_the_keyframes_that_count():
+    guide = torch.tensor([[0.0, 30, 60, 90]])[..., None].expand(2, 4, 3).clone() * torch.tensor([1.0, 2.0])[:, None, None]
+    positions = guide_positions(4)
+    track = guide_track(guide, positions, None, 100)
+    torch.testing.assert_close(track[0, :91, 0], torch.arange(91.0))  # each frame its own index
+    assert (track[0, 91:] == 90).all()  # held after the last keyframe
+    hidden = guide_track(guide, positions, torch.tensor([[True, False, True, True], [False, False, False, False]]), 100)
+    torch.testing.assert_close(hidden[0, :61, 0], torch.arange(61.0))  # straight from frame 0 to 60
+    assert (hidden[1] == 0).all()  # no keyframe counts: the mean
+    late = guide_track(guide, positions, torch.tensor([[False, False, True, True]] * 2), 100)
+    assert (late[0, :61, 0] == 60).all()  # held before the first that counts
+
+
+def test_body_model_with_a_guide_track_uses_it_and_drops_it_with_the_guide():
+    body = BodyDiffusion(body_cfg(guide_track=True))
+    torch.nn.init.normal_(body.denoiser.output_proj.weight)  # zero at init: nothing would reach the track
+    t = 61
+    x, audio = torch.randn(2, t, BODY), feats(2, t)
+    guide, _ = extract_guide_poses(x)
+    nudged = guide.clone()
+    nudged[:, 1] += 1.0
+    track = lambda g, drop=None: body.encode_condition(audio, g, t, guide_drop=drop).track  # noqa: E731
+    moved = (track(nudged) - track(guide)).abs().sum(-1)[0] > 0
+    assert moved[1:60].all() and not moved[0] and not moved[60]  # only between frame 30's neighbours
+    dropped = torch.ones(2, dtype=torch.bool)
+    torch.testing.assert_close(track(guide, dropped), track(nudged, dropped))  # the null track
+    body.training_loss(x, audio)["loss"].backward()
+    assert body.denoiser.track_proj.weight.grad.abs().sum() > 0
 
 
 def test_tiny_face_model_overfits_one_example():

@@ -11,7 +11,7 @@ from typing import Any
 _EXPORTS = {
     "audio_encoder": ("AudioEncoder", "MelAudioEncoder", "PretrainedSpeechEncoder", "build_audio_encoder",
                       "set_feature_stats"),
-    "body_diffusion": ("BodyDiffusion", "extract_guide_poses", "guide_positions", "num_guide_poses"),
+    "body_diffusion": ("BodyDiffusion", "extract_guide_poses", "guide_positions", "guide_track", "num_guide_poses"),
     "checkpoint": ("load_config", "load_model", "save_model"),
     "config": ("PRESETS", "SAMPLERS", "AudioEncoderConfig", "BodyDiffusionConfig", "DiffusionConfig", "FaceDiffusionConfig",
                "FiLMTransformerConfig", "GuideTransformerConfig", "LipRegressorConfig", "ModelPreset", "RVQConfig",

@@ -3,7 +3,8 @@
 Guide poses P are body poses at 1 fps (frames 0, 30, 60, ...): ground truth at training, the
 guide transformer's samples decoded by the RVQ-VAE at inference. They are a separate key
 sequence whose rotary positions are their frame indices, so frame t "knows" how far it is
-from each guide pose; any number of them works (the official code caps them at 20).
+from each guide pose; any number of them works (the official code caps them at 20). With
+config.guide_track (ours) they are also interpolated to every frame and added to its input.
 Training loss = masked x0 MSE + lambda_vel (2.0) x velocity MSE.
 """
 
@@ -34,6 +35,26 @@ def guide_positions(num_guide: int, stride: int = 30, device: torch.device | str
     return torch.arange(num_guide, device=device) * stride
 
 
+def guide_track(guide: Tensor, positions: Tensor, valid: Tensor | None, frames: int) -> Tensor:
+    """Guide poses (B, K, D) at frames `positions` (K,) -> (B, frames, D): linear between the neighbouring
+    keyframes that count (valid (B, K); None: all), held before the first and after the last; 0 (the
+    normalised mean) for a clip with none."""
+    b, k, _ = guide.shape
+    t = torch.arange(frames, device=guide.device)
+    pos = positions.to(guide.device)
+    counts = torch.ones(b, k, dtype=torch.bool, device=guide.device) if valid is None else valid.bool()
+    key = torch.arange(k, device=guide.device)
+    prev = torch.where((pos <= t[:, None]) & counts[:, None], key, -1).amax(-1)  # (B, T): last key at or before t
+    nxt = torch.where((pos >= t[:, None]) & counts[:, None], key, k).amin(-1)  # first key at or after t
+    prev, nxt = torch.where(prev < 0, nxt, prev).clamp(0, k - 1), torch.where(nxt >= k, prev, nxt).clamp(0, k - 1)
+    p0, p1 = pos[prev], pos[nxt]
+    w = torch.where(p1 > p0, (t - p0) / (p1 - p0).clamp_min(1), torch.zeros_like(t, dtype=guide.dtype))
+    pick = lambda i: torch.gather(guide, 1, i[..., None].expand(-1, -1, guide.shape[-1]))  # noqa: E731
+    g0 = pick(prev)
+    track = g0 + w[..., None].to(guide.dtype) * (pick(nxt) - g0)
+    return torch.where(counts.any(1)[:, None, None], track, torch.zeros_like(track))
+
+
 def extract_guide_poses(motion: Tensor, stride: int = 30, mask: Tensor | None = None) -> tuple[Tensor, Tensor | None]:
     """motion (B, T, C) -> guide poses (B, ceil(T / stride), C) and their validity (B, K) from `mask`."""
     poses = motion[:, ::stride]
@@ -50,7 +71,7 @@ class BodyDiffusion(ConditionalDiffusion):
         cond_dim = self.audio_encoder.dim if self.audio_encoder is not None else None
         guide_dim = config.body_dim if config.use_guide_poses else None
         self.denoiser = FiLMTransformer(config.denoiser, config.body_dim, cond_dim, guide_dim,
-                                        num_people=config.num_people)
+                                        num_people=config.num_people, guide_track=config.guide_track)
 
     @property
     def is_conditional(self) -> bool:
@@ -63,18 +84,20 @@ class BodyDiffusion(ConditionalDiffusion):
             raise ValueError("this body model is conditioned on audio: pass audio")
         return self.audio_encoder(audio, num_frames, mask)
 
-    def _encode(self, feats: Tensor | None, guide_poses: Tensor | None, mask: Tensor | None,
+    def _encode(self, feats: Tensor | None, guide_poses: Tensor | None, num_frames: int, mask: Tensor | None,
                 cond_drop: Tensor | None, guide_drop: Tensor | None, guide_mask: Tensor | None,
                 person: Tensor | None = None, batch: int | None = None) -> Conditioning:
-        positions = None
+        positions = track = None
         if self.config.use_guide_poses:
             if guide_poses is None:
                 raise ValueError("this body model is conditioned on guide poses: pass guide_poses")
             positions = guide_positions(guide_poses.shape[1], self.config.guide_stride, guide_poses.device)
             if guide_mask is None and mask is not None:
                 guide_mask = mask[:, positions.clamp_max(mask.shape[1] - 1)] & (positions < mask.shape[1])
+            if self.config.guide_track:
+                track = guide_track(guide_poses, positions, guide_mask, num_frames)
         return self.denoiser.encode_condition(feats, mask, cond_drop, guide_poses, positions, guide_mask, guide_drop,
-                                              person=person, batch=batch)
+                                              person=person, batch=batch, guide_track=track)
 
     def encode_condition(self, audio: Tensor | None, guide_poses: Tensor | None, num_frames: int,
                          mask: Tensor | None = None, cond_drop: Tensor | None = None,
@@ -82,8 +105,8 @@ class BodyDiffusion(ConditionalDiffusion):
                          person: Tensor | None = None, batch: int | None = None) -> Conditioning:
         """Audio -> memory tokens; guide poses (B, K, body_dim) at frames 0, stride, ... -> guide tokens;
         person (B,) -> who moves (person-conditioned models)."""
-        return self._encode(self.condition_features(audio, num_frames, mask), guide_poses, mask, cond_drop, guide_drop,
-                            guide_mask, person, batch)
+        return self._encode(self.condition_features(audio, num_frames, mask), guide_poses, num_frames, mask, cond_drop,
+                            guide_drop, guide_mask, person, batch)
 
     def forward(self, x_t: Tensor, t: Tensor, audio: Tensor | None, guide_poses: Tensor | None,
                 mask: Tensor | None = None, cond_drop: Tensor | None = None, guide_drop: Tensor | None = None,
@@ -147,7 +170,7 @@ class BodyDiffusion(ConditionalDiffusion):
         with self.eval_mode():
             feats = self.condition_features(audio, num_frames, mask)  # once per clip, not per step
             def encode(drop: Tensor | None) -> Conditioning:
-                return self._encode(feats, guide_poses, mask, drop, drop, None, person, b)
+                return self._encode(feats, guide_poses, num_frames, mask, drop, drop, None, person, b)
 
             return self.guided_sample(encode, b,
                                       num_frames, device, guidance_scale=guidance_scale, sampler=sampler, steps=steps,

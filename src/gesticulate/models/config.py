@@ -110,6 +110,11 @@ class BodyDiffusionConfig:
     guide_vq_prob: float = 0.0
     guide_noise: float = 0.0
     guide_keyframe_drop: float = 0.0
+    # Beyond the paper: the guide poses also enter every frame's input as a track, interpolated linearly
+    # between the keyframes that count. Cross-attention alone snaps each frame towards the nearest
+    # keyframe (the body slowed at every keyframe and sped between them, its FD_k 5x the ground truth's
+    # even with the ground truth's own keyframes); the track makes "between two keyframes" explicit.
+    guide_track: bool = False
 
     @property
     def augments_guide_poses(self) -> bool:
@@ -179,8 +184,10 @@ def preset(name: str, *, body_dim: int, face_dim: int, num_lip_keypoints: int) -
         rvq = RVQConfig(pose_dim=body_dim, latent_dim=64, hidden_dim=128, num_quantizers=2, codebook_size=64)
         guide = GuideTransformerConfig(codebook_size=64, num_quantizers=2, audio=_audio(name), dim=64, depth=4, heads=4,
                                        ff_dim=256)
-        # and a body trained on sampling-like guide poses, with a heavier velocity loss against frame jitter
-        body_guides = dict(guide_jitter=6, guide_vq_prob=0.5, guide_noise=0.05, guide_keyframe_drop=0.1, lambda_vel=8.0)
+        # and a body trained on sampling-like guide poses, given their interpolated track too, with a heavier
+        # velocity loss against frame jitter
+        body_guides = dict(guide_jitter=6, guide_vq_prob=0.5, guide_noise=0.05, guide_keyframe_drop=0.1, lambda_vel=8.0,
+                           guide_track=True)
     else:
         lip = LipRegressorConfig(num_keypoints=num_lip_keypoints, audio=_audio(name), dim=512, depth=6, heads=4, ff_dim=1024)
         face_net = FiLMTransformerConfig(dim=512, depth=8, heads=8, ff_dim=1024, cond_encoder_depth=2)

@@ -161,6 +161,7 @@ class Conditioning:
     guide_positions: Tensor | None = None  # (K,) their frame indices
     guide_mask: Tensor | None = None  # (B, K)
     person: Tensor | None = None  # (B, D) who moves, added to the FiLM vector (kept when the rest is dropped)
+    track: Tensor | None = None  # (B, T, D) the guide poses interpolated to every frame, added to the input
 
     def cat(self, other: "Conditioning") -> "Conditioning":
         """Batch two conditionings (e.g. conditional + null for one guided forward)."""
@@ -170,12 +171,12 @@ class Conditioning:
         return Conditioning(_cat(self.memory, other.memory), _cat(self.memory_mask, other.memory_mask),
                             _cat(self.pooled, other.pooled), _cat(self.guide, other.guide),
                             self.guide_positions, _cat(self.guide_mask, other.guide_mask),
-                            _cat(self.person, other.person))
+                            _cat(self.person, other.person), _cat(self.track, other.track))
 
 
 class FiLMTransformer(nn.Module):
     def __init__(self, config: FiLMTransformerConfig, motion_dim: int, cond_dim: int | None = None,
-                 guide_dim: int | None = None, num_people: int = 0):
+                 guide_dim: int | None = None, num_people: int = 0, guide_track: bool = False):
         super().__init__()
         d, heads = config.dim, config.heads
         self.config, self.motion_dim, self.cond_dim, self.guide_dim = config, motion_dim, cond_dim, guide_dim
@@ -203,14 +204,19 @@ class FiLMTransformer(nn.Module):
         nn.init.zeros_(self.output_proj.bias)
         # last, and only when asked for: a person-free model has exactly the parameters (and init draws) it had
         self.person_embedding = PersonEmbedding(num_people, d) if num_people > 0 else None
+        if guide_track and not guide_dim:
+            raise ValueError("a guide track needs guide poses (guide_dim)")
+        self.track_proj = nn.Linear(guide_dim, d) if guide_track else None
+        self.null_track = nn.Parameter(torch.zeros(d)) if guide_track else None
 
     def encode_condition(self, cond: Tensor | None = None, cond_mask: Tensor | None = None, cond_drop: Tensor | None = None,
                          guide: Tensor | None = None, guide_positions: Tensor | None = None,
                          guide_mask: Tensor | None = None, guide_drop: Tensor | None = None,
-                         person: Tensor | None = None, batch: int | None = None) -> Conditioning:
+                         person: Tensor | None = None, batch: int | None = None,
+                         guide_track: Tensor | None = None) -> Conditioning:
         """cond (B, L, cond_dim) on the motion frames; guide (B, K, guide_dim) at `guide_positions` (K,) frames;
         person (B,) indices of who moves (person-conditioned models only; `batch`: B when neither cond nor guide
-        says it).
+        says it); guide_track (B, T, guide_dim) the guide poses on every frame (models built with guide_track).
 
         cond_drop / guide_drop (B,) bool: those samples get the learned null vector instead (never the person).
         """
@@ -241,6 +247,11 @@ class FiLMTransformer(nn.Module):
             tokens = self.guide_norm(self.guide_proj(guide))
             tokens = torch.where(drop[:, None, None], self.null_guide.expand_as(tokens), tokens)
             out.guide, out.guide_positions, out.guide_mask = tokens, guide_positions, guide_mask
+            if self.track_proj is not None:
+                if guide_track is None:
+                    raise ValueError("this model takes the guide poses' track: pass guide_track")
+                track = self.track_proj(guide_track)
+                out.track = torch.where(drop[:, None, None], self.null_track.expand_as(track), track)
         return out
 
     def new_caches(self) -> list[LayerCache]:
@@ -252,6 +263,8 @@ class FiLMTransformer(nn.Module):
         """x_t (B, T, motion_dim) noisy motion, t (B,) integer steps -> predicted x0 (B, T, motion_dim)."""
         frames = x_t.shape[1]
         x = self.input_proj(x_t)
+        if cond.track is not None:
+            x = x + cond.track
         film = self.time_embed(t)
         if cond.pooled is not None:
             film = film + cond.pooled
