@@ -25,6 +25,26 @@ def test_official_dims_load(official_corpus: Path) -> None:
     assert scene.audio.shape == (700 * 1600, 2) and scene.missing_face[10:20].all() and scene.missing_face.sum() == 10
 
 
+class _Payload:
+    """Unpickling this runs code: it touches a file."""
+
+    def __init__(self, marker: Path):
+        self.marker = marker
+
+    def __reduce__(self):
+        return (Path.touch, (self.marker,))
+
+
+def test_a_stats_pickle_with_a_payload_is_refused_unrun(official_corpus: Path) -> None:
+    import torch
+
+    marker = official_corpus / "payload-ran"
+    torch.save({"pose_mean": np.zeros(104), "evil": _Payload(marker)}, official_corpus / "data_stats.pth")
+    with pytest.raises(CorpusError, match="not a readable stats file of plain arrays"):
+        Corpus(official_corpus).stats  # noqa: B018 - read on first use
+    assert not marker.exists()
+
+
 def test_our_dims_with_rig_and_computed_stats(tmp_path: Path) -> None:
     d = make_corpus(tmp_path / "ours", MANNEQUIN.body_dim, MANNEQUIN.face_dim)
     MANNEQUIN.save(d)

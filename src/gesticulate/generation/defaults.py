@@ -2,9 +2,11 @@
 
 from pathlib import Path
 
-# the official README's guidance scales (face 10, body 2) and generate.py's top-p
-GUIDANCE_FACE = 10.0
+# Guidance scales chosen on the validation scenes (benchmarks/settings_sweep.py): the official
+# README's face 10 exaggerates our face (Div_g 1.5x the data's, FD_g 4x that at 3); body 2 as there.
+GUIDANCE_FACE = 3.0
 GUIDANCE_BODY = 2.0
+# generate.py's top-p
 TOP_P = 0.94
 # DPM-Solver++(2M) in 20 steps lands as close to a 1000-step solve of the sampling ODE as DDIM does
 # in 50 (RMS 0.10 of the data's spread on a Gaussian mixture with an exact denoiser; 10 steps double

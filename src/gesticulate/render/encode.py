@@ -2,7 +2,9 @@
 
 Frames go to ffmpeg through a pipe as they are rendered, so memory stays constant however
 long the clip. The audio is padded or trimmed to exactly the video's duration first
-(frames / fps seconds), so the two streams end together.
+(frames / fps seconds), so the two streams end together. The file is written under a hidden
+temporary name beside the target and renamed when ffmpeg has finished it: a crash or a kill never
+leaves half a video under the final name.
 """
 
 from __future__ import annotations
@@ -13,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
+from gesticulate.io import put_in_place
 from gesticulate.timebase import FPS, SAMPLE_RATE
 
 
@@ -39,6 +42,7 @@ class VideoWriter:
         self._quality = quality
         self._writer = None
         self._wav: str | None = None
+        self._partial: Path | None = None
         self.written = 0
 
     def __enter__(self) -> VideoWriter:
@@ -56,8 +60,11 @@ class VideoWriter:
             audio = fit_audio(self._audio, self._frames, self.fps, self._sample_rate)
             soundfile.write(self._wav, np.clip(audio, -1.0, 1.0), self._sample_rate, subtype="PCM_16")
             audio_path = self._wav
+        fd, partial = tempfile.mkstemp(prefix=f".{self.path.name}.", suffix=self.path.suffix, dir=self.path.parent)
+        os.close(fd)
+        self._partial = Path(partial)
         self._writer = imageio_ffmpeg.write_frames(
-            str(self.path), self.size, fps=self.fps, codec="libx264", pix_fmt_out="yuv420p",
+            str(self._partial), self.size, fps=self.fps, codec="libx264", pix_fmt_out="yuv420p",
             quality=self._quality, macro_block_size=2, audio_path=audio_path,
             audio_codec="aac" if audio_path else None,
             output_params=["-movflags", "+faststart"], ffmpeg_log_level="error",
@@ -76,6 +83,10 @@ class VideoWriter:
         try:
             if self._writer is not None:
                 self._writer.close()
+            if exc_type is None and self._partial is not None:
+                put_in_place(self._partial, self.path)
         finally:
             if self._wav is not None:
                 Path(self._wav).unlink(missing_ok=True)
+            if self._partial is not None:
+                self._partial.unlink(missing_ok=True)
