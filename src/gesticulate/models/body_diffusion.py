@@ -71,7 +71,8 @@ class BodyDiffusion(ConditionalDiffusion):
         cond_dim = self.audio_encoder.dim if self.audio_encoder is not None else None
         guide_dim = config.body_dim if config.use_guide_poses else None
         self.denoiser = FiLMTransformer(config.denoiser, config.body_dim, cond_dim, guide_dim,
-                                        num_people=config.num_people, guide_track=config.guide_track)
+                                        num_people=config.num_people,
+                                        guide_track=config.guide_track and config.use_guide_poses)
 
     @property
     def is_conditional(self) -> bool:
