@@ -32,7 +32,7 @@ from gesticulate.models import (
 from gesticulate.rig import MANNEQUIN
 from gesticulate.training import Recipe, TrainingError, ablation_slug, model_dir, recipe, train_all, train_model
 from gesticulate.training.callbacks import ema_decay_at
-from gesticulate.training.datasets import EpochSampler, ModelWindows, WindowInputs, silence_level
+from gesticulate.training.datasets import ModelWindows, StepSampler, WindowInputs, silence_level
 from gesticulate.training.lip_targets import LipKeypointStats
 from gesticulate.training.modules import module_class
 from gesticulate.training.recipes import lr_factor
@@ -135,13 +135,13 @@ def test_feature_stats_match_the_pooled_definition(rig_corpus):
     assert np.allclose(mean, ref_mean.numpy(), atol=1e-3) and np.allclose(std, ref_std.numpy(), atol=1e-3)
 
 
-def test_epoch_sampler_draws_new_windows_every_epoch():
-    s = EpochSampler(8, seed=1)
-    first = list(s)
-    s.set_epoch(1)
-    second = list(s)
-    assert sorted(first) == list(range(8)) and sorted(second) == list(range(8, 16))
-    assert len(s) == 8
+def test_step_sampler_draws_the_windows_of_each_step_wherever_it_starts():
+    s = StepSampler(batches=3, batch_size=2)
+    first, second = list(s), list(s)
+    assert first == list(range(6)) and second == list(range(6, 12)) and len(s) == 6  # new windows every epoch
+    resumed = StepSampler(batches=3, batch_size=2)
+    resumed.steps_done = lambda: 4  # a run resumed at step 4
+    assert list(resumed)[:4] == second[2:]
 
 
 # --- recipes ---------------------------------------------------------------------------------------
@@ -334,6 +334,21 @@ def test_a_killed_run_resumes_from_its_last_checkpoint(rig_corpus, rig_configs, 
     train_model("body", rig_corpus, out, recipe=steps(7), callbacks=[again], **run)
     assert again.count == 0  # nothing left to train: the EMA weights are exported again, not the live ones
     assert all(torch.equal(v, load_model(out / "body").state_dict()[k]) for k, v in exported.items())
+
+
+@pytest.mark.parametrize("kind", ["vq", "body"])
+def test_a_resumed_run_lands_on_the_weights_of_an_uninterrupted_one(kind, rig_corpus, rig_configs, tmp_path):
+    steps = lambda n: dataclasses.replace(RECIPE, steps=n, checkpoint_every=2, ema_decay=0.99)  # noqa: E731
+    run = dict(configs=rig_configs, window=WINDOW, progress=False)
+    for out in (tmp_path / "whole", tmp_path / "resumed"):
+        if kind == "body":
+            train_model("vq", rig_corpus, out, recipe=steps(2), **run)
+    train_model(kind, rig_corpus, tmp_path / "whole", recipe=steps(5), **run)
+    with pytest.raises(RuntimeError, match="killed"):
+        train_model(kind, rig_corpus, tmp_path / "resumed", recipe=steps(5), callbacks=[_StopAt(3)], **run)
+    train_model(kind, rig_corpus, tmp_path / "resumed", recipe=steps(5), **run)
+    whole, resumed = (load_model(tmp_path / d / kind).state_dict() for d in ("whole", "resumed"))
+    assert all(torch.equal(v, resumed[k]) for k, v in whole.items())
 
 
 def test_dependencies_are_required_with_the_command_to_run(rig_corpus, rig_configs, tmp_path):

@@ -29,6 +29,11 @@ class Stats:
     audio_mean: np.ndarray  # (2,) per channel
     audio_std_flat: np.ndarray  # (1,) one scale for both channels, as in the official code
 
+    def __post_init__(self) -> None:
+        # float32 as the file holds them: stats just computed normalise exactly as the same stats read back
+        for name in self.__dataclass_fields__:
+            setattr(self, name, np.asarray(getattr(self, name), dtype=np.float32).reshape(-1))
+
     def normalise_body(self, x: np.ndarray) -> np.ndarray:
         return ((x - self.pose_mean) / self.pose_std).astype(np.float32)
 
@@ -52,7 +57,7 @@ class Stats:
         missing = [k for k in cls.__dataclass_fields__ if k not in raw]
         if missing:
             raise CorpusError(f"{source}: normalisation stats lack {', '.join(missing)}")
-        return cls(**{k: np.asarray(raw[k], dtype=np.float32).reshape(-1) for k in cls.__dataclass_fields__})
+        return cls(**{k: raw[k] for k in cls.__dataclass_fields__})
 
 
 def compute_stats(bodies: list[np.ndarray], faces: list[np.ndarray], audios: Iterable[np.ndarray],

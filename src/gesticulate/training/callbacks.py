@@ -1,4 +1,5 @@
-"""Lightning callbacks of our training runs: EMA with warm-up, step timing, a checkpoint at the end."""
+"""Lightning callbacks of our training runs: EMA with warm-up, step timing, a checkpoint at the end, resumes
+that land where an uninterrupted run does."""
 
 from __future__ import annotations
 
@@ -7,6 +8,7 @@ import time
 from pathlib import Path
 
 import lightning as L
+import numpy as np
 import torch
 from lightning.pytorch.callbacks import Callback, RichProgressBar, WeightAveraging
 
@@ -47,6 +49,23 @@ class WarmupEMA(WeightAveraging):
         if not self.applied and self._average_model is not None:
             self._copy_average_to_current(pl_module)
             self.applied = True
+
+
+class StepDraws(Callback):
+    """Every random draw of a step a function of (seed, step), so that a resumed run lands on the weights of
+    an uninterrupted one: the train loader's StepSampler starts each epoch at the trainer's step, and each step
+    reseeds torch (diffusion steps and noise, dropout, the VQ's dead-code draws) from (seed, step),
+    not from wherever the global stream was when the run stopped."""
+
+    def __init__(self, sampler, seed: int) -> None:
+        self.sampler, self.seed = sampler, seed
+
+    def setup(self, trainer, pl_module, stage: str) -> None:
+        if hasattr(self.sampler, "steps_done"):
+            self.sampler.steps_done = lambda: trainer.global_step
+
+    def on_train_batch_start(self, trainer, pl_module, batch, batch_idx) -> None:
+        torch.manual_seed(int(np.random.SeedSequence((self.seed, trainer.global_step)).generate_state(1)[0]))
 
 
 class StepTimer(Callback):

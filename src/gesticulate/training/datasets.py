@@ -15,6 +15,7 @@ normalised alike, each item saying whose it is ("person").
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -122,35 +123,35 @@ def _rank_and_world() -> tuple[int, int]:
     return 0, 1
 
 
-class EpochSampler(Sampler[int]):
-    """`num_samples` window indices per epoch, new ones every epoch, split across DDP ranks.
+class StepSampler(Sampler[int]):
+    """Window indices by optimizer step, split across DDP ranks: item j of step s's batch on rank r of W is
+    window (s * W + r) * batch_size + j, new windows every step (TrainingWindows seeds a window by its index).
 
-    Item i of epoch e is window index e * num_samples + i, so each epoch draws different windows
-    (TrainingWindows seeds a window by its index). Lightning calls set_epoch, resumed runs too.
+    An epoch is `batches` steps from the step it starts at: `steps_done()` when set (trainer.fit sets it to
+    the trainer's step, which is where a resumed run resumes), else the steps of the epochs before. A
+    resumed run thus draws exactly the windows an uninterrupted run draws at every step.
     """
 
-    def __init__(self, num_samples: int, seed: int = 0) -> None:
-        self.num_samples, self.seed, self.epoch = num_samples, seed, 0
-
-    def set_epoch(self, epoch: int) -> None:
-        self.epoch = epoch
+    def __init__(self, batches: int, batch_size: int) -> None:
+        self.batches, self.batch_size, self.epochs = batches, batch_size, 0
+        self.steps_done: Callable[[], int] | None = None
 
     def __len__(self) -> int:
-        return self.num_samples // _rank_and_world()[1]
+        return self.batches * self.batch_size
 
     def __iter__(self):
         rank, world = _rank_and_world()
-        order = np.random.default_rng((self.seed, self.epoch)).permutation(self.num_samples)
-        mine = order[rank::world][: self.num_samples // world]
-        return iter((self.epoch * self.num_samples + mine).tolist())
+        first = self.steps_done() if self.steps_done is not None else self.epochs * self.batches
+        self.epochs += 1
+        b = self.batch_size
+        return iter([(s * world + rank) * b + j for s in range(first, first + self.batches) for j in range(b)])
 
 
-def train_loader(dataset: ModelWindows | PeopleWindows, batch_size: int, *, num_workers: int = 0, seed: int = 0,
+def train_loader(dataset: ModelWindows | PeopleWindows, batch_size: int, *, num_workers: int = 0,
                  min_batches_per_epoch: int = 16) -> DataLoader:
-    """Shuffled fresh windows; an epoch is at least `min_batches_per_epoch` batches (tiny corpora)."""
-    num_samples = max(len(dataset), batch_size * min_batches_per_epoch)
-    num_samples = math.ceil(num_samples / batch_size) * batch_size
-    return DataLoader(dataset, batch_size=batch_size, sampler=EpochSampler(num_samples, seed), drop_last=True,
+    """Fresh windows every step; an epoch is at least `min_batches_per_epoch` batches (tiny corpora)."""
+    batches = max(math.ceil(len(dataset) / batch_size), min_batches_per_epoch)
+    return DataLoader(dataset, batch_size=batch_size, sampler=StepSampler(batches, batch_size), drop_last=True,
                       num_workers=num_workers, persistent_workers=num_workers > 0)
 
 

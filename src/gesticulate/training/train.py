@@ -231,7 +231,7 @@ def _loaders(kind: ModelKind, model: nn.Module, data: TrainingData, r: Recipe, l
         def windows(split: str, seed: int, length: int | None = None) -> ModelWindows:
             return ModelWindows(data.corpus, split, window, inputs, seed=seed, length=length)
     train = windows("train", seed)
-    loaders = [train_loader(train, r.batch_size, num_workers=num_workers, seed=seed)]
+    loaders = [train_loader(train, r.batch_size, num_workers=num_workers)]
     try:
         val = windows("val", seed + 1, r.val_batches * r.batch_size)
         loaders.append(val_loader(val, r.batch_size))
@@ -311,6 +311,7 @@ def train_model(
             shutil.rmtree(run_dir)
         (directory / TRAINING_FILE).unlink(missing_ok=True)  # not finished until this run is
 
+    torch.manual_seed(seed)  # the initial weights too are the seed's, whatever ran before in this process
     model, frozen = _build(what, config, out_dir, data_dir, corpus)
     needs_features = audio_input(model) == "features"
     if needs_features:

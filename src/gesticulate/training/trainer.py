@@ -20,7 +20,7 @@ import lightning as L
 from lightning.pytorch.callbacks import Callback, LearningRateMonitor, ModelCheckpoint
 from lightning.pytorch.loggers import CSVLogger
 
-from gesticulate.training.callbacks import FinalCheckpoint, StepProgressBar, StepTimer, WarmupEMA
+from gesticulate.training.callbacks import FinalCheckpoint, StepDraws, StepProgressBar, StepTimer, WarmupEMA
 
 
 @dataclass
@@ -46,7 +46,7 @@ _EXPECTED_WARNINGS = (
     r".*does not have many workers.*",  # 0 workers is our default on small CPUs
     r".*module\(s\) in eval mode at the start of training.*",  # the frozen lip regressor / VQ, on purpose
     r".*isinstance\(treespec, LeafSpec\)` is deprecated.*",
-    # a resumed epoch starts its (random) windows over; the optimizer steps continue exactly
+    # a resumed epoch restarts: its StepSampler draws the windows of the steps from there on (StepDraws)
     r".*resuming from a checkpoint that ended before the epoch ended.*",
     r".*defined a `validation_step` but have no `val_dataloader`.*",  # a corpus without val windows (we say so)
 )
@@ -92,6 +92,7 @@ def fit(module: L.LightningModule, train_loader, run_dir: str | Path, settings: 
     callbacks: list[Callback] = [
         ModelCheckpoint(dirpath=run_dir / "checkpoints", save_last=True, save_top_k=0, every_n_train_steps=every),
         LearningRateMonitor(logging_interval="step"),
+        StepDraws(getattr(train_loader, "sampler", None), settings.seed),
         timer,
         *settings.callbacks,
     ]
@@ -120,7 +121,7 @@ def fit(module: L.LightningModule, train_loader, run_dir: str | Path, settings: 
         limit_val_batches=settings.val_batches if validate else 0,
         val_check_interval=max(1, min(settings.val_every, settings.max_steps)) if validate else None,
         check_val_every_n_epoch=None if validate else 1,
-        use_distributed_sampler=False,  # our EpochSampler shards by rank itself
+        use_distributed_sampler=False,  # our StepSampler shards by rank itself
     )
     with warnings.catch_warnings():
         for pattern in _EXPECTED_WARNINGS:
