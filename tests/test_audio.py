@@ -59,3 +59,25 @@ def test_bad_audio(tmp_path: Path, speech: Path) -> None:
     sf.write(many, np.zeros((16000, 3), np.float32), 16000)
     with pytest.raises(AudioError, match="3 channels"):
         load_conversation(many)
+
+
+def test_block_by_block_reading_matches_resampling_the_whole_file(speech: Path, monkeypatch) -> None:
+    import soxr
+
+    from gesticulate.audio import load
+
+    raw, rate = sf.read(speech, dtype="float32")
+    whole = soxr.resample(raw, rate, 48000, quality="HQ")
+    monkeypatch.setattr(load, "BLOCK", 1000)  # many blocks, none aligned to anything
+    audio = load_conversation(speech)
+    assert len(audio) - len(whole) in range(0, 1600)  # padded to whole frames only
+    np.testing.assert_allclose(audio[: len(whole), 0], whole, atol=1e-4)
+
+
+def test_audio_that_cannot_fit_in_memory_is_refused_before_reading(speech: Path, monkeypatch) -> None:
+    from gesticulate.audio import load
+
+    monkeypatch.setattr(load, "_available_bytes", lambda: 1 << 10)  # 1 KiB free
+    monkeypatch.setattr(load, "_stream_into", lambda *a: pytest.fail("read although it cannot fit"))
+    with pytest.raises(AudioError, match=r"GiB at 48 kHz stereo and 0.0 GiB of memory is free; split"):
+        load_conversation(speech)
