@@ -31,7 +31,7 @@ from gesticulate.pipeline import Pipeline
 
 
 def validation_chunks(people_dir: Path, per_person: int) -> list[TestChunk]:
-    return [TestChunk(corpus, person, scene, start) for person, corpus in open_people(people_dir)
+    return [TestChunk(corpus, person, scene, start) for person, corpus in open_people(people_dir).items()
             for scene, start in evaluation_chunks(corpus, "val", CHUNK)[:per_person]]
 
 
