@@ -112,8 +112,6 @@ def load_conversation(path: str | Path, partner: str | Path | None = None, *, mi
     elif info.channels == 2:
         sources.append((path, info, 1))
     n = max(_resampled_length(i) for _, i, _ in sources)
-    if n / SAMPLE_RATE < min_seconds:
-        raise AudioError(f"{path}: {n / SAMPLE_RATE:.2f} s of audio; at least {min_seconds:g} s is needed")
     frames = -(-n // SAMPLES_PER_FRAME)
     needed, available = frames * SAMPLES_PER_FRAME * 2 * 4, _available_bytes()
     if available is not None and needed > available:
@@ -123,6 +121,6 @@ def load_conversation(path: str | Path, partner: str | Path | None = None, *, mi
     n = max(_stream_into(out, column, *source) for column, source in enumerate(sources))
     if n == 0:
         raise AudioError(f"{path}: the file holds no samples")
-    if n / SAMPLE_RATE < min_seconds:  # the header claimed more than the file holds
+    if n / SAMPLE_RATE < min_seconds:
         raise AudioError(f"{path}: {n / SAMPLE_RATE:.2f} s of audio; at least {min_seconds:g} s is needed")
     return out[: -(-n // SAMPLES_PER_FRAME) * SAMPLES_PER_FRAME]

@@ -7,7 +7,7 @@ for the lip regressor, the normalised lip-keypoint targets. Padding is silence: 
 zero audio (the log floor), which is what zero-padding the waveform, as the official loader does,
 turns into.
 
-Every epoch draws fresh windows (EpochSampler), and each DDP rank draws its own share of them.
+Every step draws fresh windows, a function of the step (StepSampler), and each DDP rank draws its own share of them.
 A model of several people (a people directory) trains on PeopleWindows: every person's windows,
 normalised alike, each item saying whose it is ("person").
 """
