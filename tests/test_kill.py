@@ -62,7 +62,7 @@ def check_file(path: Path) -> None:
     elif kind in (".flac", ".wav"):
         sf.read(path)
     elif kind == ".ckpt":
-        torch.load(path, map_location="cpu", weights_only=False)  # our own checkpoint: Lightning's format
+        torch.load(path, map_location="cpu", weights_only=True)  # as training resumes from it
     elif kind == ".mp4":
         import imageio_ffmpeg
 
@@ -81,13 +81,11 @@ def complete_files(root: Path) -> int:
     return len(files)
 
 
-def kills(args: list[str], root: Path, longest: float, seed: int) -> list[float]:
+def kills(args: list[str], root: Path, longest: float, seed: int) -> None:
     """KILLS runs of `args`, each killed at a random moment of its first `longest` s; the files checked after each."""
-    moments = np.random.default_rng(seed).uniform(0.3, longest, KILLS)
-    for moment in moments:
+    for moment in np.random.default_rng(seed).uniform(0.3, longest, KILLS):
         run(args, kill_after=float(moment))
         complete_files(root)
-    return moments.tolist()
 
 
 @pytest.fixture(scope="module")

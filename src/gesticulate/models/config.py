@@ -112,7 +112,7 @@ class BodyDiffusionConfig:
     guide_keyframe_drop: float = 0.0
     # Beyond the paper: the guide poses also enter every frame's input as a track, interpolated linearly
     # between the keyframes that count. Cross-attention alone snaps each frame towards the nearest
-    # keyframe (the body slowed at every keyframe and sped between them, its FD_k 5x the ground truth's
+    # keyframe (the body slowed at every keyframe and sped between them, its FD_k 5.6x the ground truth's
     # even with the ground truth's own keyframes); the track makes "between two keyframes" explicit.
     guide_track: bool = False
 
