@@ -1,5 +1,6 @@
-"""Rendering speed: frames per second at 512x512 for one avatar and for the dyad, and where the
-time goes (skinning, face mesh, normals, GL draw + readback, H.264 encoding).
+"""Rendering speed: frames per second at 512x512 for one avatar and for the dyad, with FXAA (the default)
+and 4x MSAA, where the time goes (skinning, face mesh, normals, GL draw + readback, H.264 encoding), and
+how close each edge smoothing comes to a 16-sample supersampled image of the same frame.
 
     python benchmarks/render_speed.py [--frames 90] [--size 512]
 """
@@ -16,9 +17,10 @@ import numpy as np
 from gesticulate.render import MannequinAvatar, render_video
 from gesticulate.render.demo_poses import gesture_pose, resting_pose
 from gesticulate.render.encode import VideoWriter
-from gesticulate.render.gl import GLRenderer
+from gesticulate.render.gl import ANTIALIAS, GLRenderer
 from gesticulate.render.mesh import NormalEstimator
-from gesticulate.render.scene import SingleScene
+from gesticulate.render.scene import DyadicScene, SingleScene
+from gesticulate.render.video import PARTNER_SHIRT
 from gesticulate.rig import face as rig_face
 from gesticulate.rig.blendshapes import FACE_DIM, blendshape_index
 
@@ -70,6 +72,25 @@ def stage_times(body: np.ndarray, face: np.ndarray, size: int) -> dict[str, floa
     return times
 
 
+def edge_errors(body: np.ndarray, face: np.ndarray, size: int) -> dict[str, float]:
+    """Each antialias mode's image of one dyadic frame against the same frame drawn at 4x the size
+    without smoothing and averaged down 4 x 4 (the reference an antialiaser approximates), on the
+    pixels an edge crosses."""
+    t = len(body) // 3
+    partner = body[::-1].copy()
+    scene = DyadicScene(MannequinAvatar(), MannequinAvatar(PARTNER_SHIRT, key="partner"), body, partner)
+    meshes, camera = scene.frame(body[t], face[t], partner[t], face[t])
+    with GLRenderer((4 * size, 4 * size), "none") as renderer:
+        blocks = renderer.draw(meshes, camera).reshape(size, 4, size, 4, 3).astype(float)
+    reference = blocks.mean((1, 3))
+    edges = blocks.std((1, 3)).max(-1) > 8  # pixels whose 16 samples disagree: where aliasing shows
+    errors = {}
+    for mode in ANTIALIAS:
+        with GLRenderer((size, size), mode) as renderer:
+            errors[mode] = float(np.abs(renderer.draw(meshes, camera) - reference)[edges].mean())
+    return errors
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--frames", type=int, default=90)
@@ -81,14 +102,17 @@ def main() -> None:
 
     print(f"{args.frames} frames at {args.size}x{args.size}")
     with tempfile.TemporaryDirectory() as tmp:
-        runs = (("single avatar", None, 4), ("dyadic scene", (body[::-1].copy(), face), 4),
-                ("single, no MSAA", None, 0))
+        dyad = (body[::-1].copy(), face)
+        runs = (("single avatar", None, "fxaa"), ("dyadic scene", dyad, "fxaa"), ("single, MSAA", None, "msaa"),
+                ("dyadic, MSAA", dyad, "msaa"), ("single, no AA", None, "none"))
         for name, partner, antialias in runs:
             start = time.perf_counter()
             render_video(Path(tmp) / "clip.mp4", body, face, audio, partner=partner, size=args.size,
                          antialias=antialias)
             elapsed = time.perf_counter() - start
             print(f"  render_video, {name:15s}: {args.frames / elapsed:6.1f} frames/s ({elapsed:.1f} s, with audio)")
+    print("  edge pixels' mean absolute error (0-255) against 16 samples per pixel, one dyadic frame:",
+          ", ".join(f"{mode} {err:.3f}" for mode, err in edge_errors(body, face, args.size).items()))
 
     print("  per frame, single avatar:")
     for stage, ms in stage_times(body, face, args.size).items():

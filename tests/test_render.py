@@ -153,3 +153,34 @@ def test_other_avatars_plug_in():
     image = render_frame(rig_pose.rest_pose(), face(), SIZE, avatar=box)
     center = image[SIZE // 2 - 5: SIZE // 2 + 5, SIZE // 2 - 5: SIZE // 2 + 5]
     assert center.std() < 10 and image.std() > 10
+
+
+def _frame_meshes(pose: np.ndarray):
+    from gesticulate.render.frame import default_avatar
+    from gesticulate.render.scene import SingleScene, facing_yaw
+
+    return SingleScene(default_avatar(), facing_yaw(pose)).frame(pose, face())
+
+
+def test_antialiasing_brings_edges_towards_the_supersampled_image():
+    from gesticulate.render.gl import GLRenderer
+
+    meshes, camera = _frame_meshes(gesture_pose("open"))
+    size = 128
+    with GLRenderer((4 * size, 4 * size), "none") as renderer:
+        blocks = renderer.draw(meshes, camera).reshape(size, 4, size, 4, 3).astype(float)
+    reference, edges = blocks.mean((1, 3)), blocks.std((1, 3)).max(-1) > 8
+    errors = {}
+    for mode in ("none", "fxaa", "msaa"):
+        with GLRenderer((size, size), mode) as renderer:
+            errors[mode] = np.abs(renderer.draw(meshes, camera) - reference)[edges].mean()
+    assert errors["msaa"] < errors["fxaa"] < 0.85 * errors["none"], errors
+    with pytest.raises(ValueError, match="fxaa, msaa, none"):
+        GLRenderer((size, size), "ssaa")
+
+
+def test_renderers_of_one_process_each_draw_into_their_own_context():
+    body = gesture_pose("open")
+    first = render_frame(body, face(), 128)
+    render_frame(body, face(), (160, 96))  # a second size: a second renderer and context
+    np.testing.assert_array_equal(render_frame(body, face(), 128), first)

@@ -88,11 +88,17 @@ def render(
     dyadic: bool = typer.Option(False, help="Also draw the partner, facing the self."),
     takes: bool = typer.Option(False, help="Render every ground-truth take of the scene side by side."),
     size: int = typer.Option(512, min=64, help="Frame height in pixels (square frames; the dyadic scene is 16:9)."),
+    antialias: str = typer.Option("fxaa", help="Edge smoothing: fxaa (fast), msaa (4x, about twice the time on a "
+                                               "CPU) or none."),
 ) -> None:
     """Render the ground-truth motion of a corpus scene to an MP4 with its audio."""
     from gesticulate.data.corpus import Corpus
     from gesticulate.data.layout import CorpusError
 
+    from gesticulate.render.gl import ANTIALIAS
+
+    if antialias not in ANTIALIAS:
+        fail(f"--antialias {antialias!r}: choose one of {', '.join(ANTIALIAS)}")
     try:
         c = Corpus(corpus)
     except CorpusError as err:
@@ -110,12 +116,12 @@ def render(
     with progress_bar(f"rendering {name}") as update:
         if takes:
             clips = [(b[:stop], f[:stop]) for b, f in c.takes(name)]
-            render_takes(out, clips, audio, size=size, progress=update)
+            render_takes(out, clips, audio, size=size, progress=update, antialias=antialias)
         else:
             partner = partner_motion(c.directory, name, stop) if dyadic else None
             frame = (16 * size // 9 // 2 * 2, size) if dyadic else size  # wide frames show both people hips up
             render_video(out, np.asarray(c.body(name)[:stop]), np.asarray(c.face(name)[:stop]), audio,
-                         partner=partner, size=frame, progress=update)
+                         partner=partner, size=frame, progress=update, antialias=antialias)
     console.print(f"wrote {out}")
 
 

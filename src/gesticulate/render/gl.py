@@ -1,12 +1,17 @@
 """Headless OpenGL drawing with moderngl over EGL (Mesa llvmpipe on machines without a GPU).
 
-One `GLRenderer` owns a context, a multisampled framebuffer and the GPU buffers of every mesh key
-it has seen, so a video reuses all of them from frame to frame and only uploads vertex positions.
+One `GLRenderer` owns a context, its framebuffers and the GPU buffers of every mesh key it has
+seen, so a video reuses all of them from frame to frame and only uploads vertex positions.
+
+Edges are smoothed by FXAA by default: one screen pass after the scene, where 4x MSAA shades
+every pixel's four samples. On llvmpipe that shading is CPU time, and FXAA draws the dyadic scene
+in about half of MSAA's time (docs/rig.md, "Rendering"); "msaa" stays for stills that want it.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import Literal, get_args
 
 import numpy as np
 
@@ -72,6 +77,49 @@ out vec4 frag_color;
 void main() { frag_color = vec4(mix(bottom, top, v_height), 1.0); }
 """
 
+# FXAA (after Lottes' FXAA 2): from the luma of the four diagonal neighbours, the direction along the
+# edge; two and four taps along it, the four-tap blend unless its luma leaves the neighbourhood's range.
+_FXAA_FRAGMENT = """
+#version 330
+uniform sampler2D image;
+uniform vec2 texel;
+in vec2 v_uv;
+out vec4 frag_color;
+const vec3 LUMA = vec3(0.299, 0.587, 0.114);
+const float REDUCE_MIN = 1.0 / 128.0;
+const float REDUCE_MUL = 1.0 / 8.0;
+const float SPAN_MAX = 8.0;
+void main() {
+    float nw = dot(texture(image, v_uv + vec2(-1.0, -1.0) * texel).rgb, LUMA);
+    float ne = dot(texture(image, v_uv + vec2(1.0, -1.0) * texel).rgb, LUMA);
+    float sw = dot(texture(image, v_uv + vec2(-1.0, 1.0) * texel).rgb, LUMA);
+    float se = dot(texture(image, v_uv + vec2(1.0, 1.0) * texel).rgb, LUMA);
+    vec3 centre = texture(image, v_uv).rgb;
+    float m = dot(centre, LUMA);
+    float lo = min(m, min(min(nw, ne), min(sw, se)));
+    float hi = max(m, max(max(nw, ne), max(sw, se)));
+    vec2 dir = vec2(-((nw + ne) - (sw + se)), (nw + sw) - (ne + se));
+    float reduce = max((nw + ne + sw + se) * 0.25 * REDUCE_MUL, REDUCE_MIN);
+    dir = clamp(dir / (min(abs(dir.x), abs(dir.y)) + reduce), -SPAN_MAX, SPAN_MAX) * texel;
+    vec3 two = 0.5 * (texture(image, v_uv + dir * (1.0 / 3.0 - 0.5)).rgb
+                      + texture(image, v_uv + dir * (2.0 / 3.0 - 0.5)).rgb);
+    vec3 four = 0.5 * two + 0.25 * (texture(image, v_uv - 0.5 * dir).rgb + texture(image, v_uv + 0.5 * dir).rgb);
+    float four_luma = dot(four, LUMA);
+    frag_color = vec4((four_luma < lo || four_luma > hi) ? two : four, 1.0);
+}
+"""
+
+_SCREEN_VERTEX = """
+#version 330
+in vec2 in_xy;
+out vec2 v_uv;
+void main() { gl_Position = vec4(in_xy, 0.0, 1.0); v_uv = in_xy * 0.5 + 0.5; }
+"""
+
+Antialias = Literal["fxaa", "msaa", "none"]
+ANTIALIAS: tuple[str, ...] = get_args(Antialias)
+MSAA_SAMPLES = 4
+
 BACKGROUND_TOP = (0.80, 0.82, 0.85)
 BACKGROUND_BOTTOM = (0.62, 0.63, 0.66)
 
@@ -111,13 +159,16 @@ class _Buffers:
 class GLRenderer:
     """Draws lists of meshes into (H, W, 3) uint8 images of a fixed size."""
 
-    def __init__(self, size: tuple[int, int] = (512, 512), samples: int = 4) -> None:
+    def __init__(self, size: tuple[int, int] = (512, 512), antialias: Antialias = "fxaa") -> None:
         width, height = size
         if width < 1 or height < 1:
             raise ValueError(f"image size must be positive, got {size}")
+        if antialias not in ANTIALIAS:
+            raise ValueError(f"unknown antialias {antialias!r}; choose from {', '.join(ANTIALIAS)}")
         self.size = (int(width), int(height))
+        self.antialias = antialias
         self.ctx = _context()
-        self.samples = max(0, min(samples, self.ctx.max_samples))
+        samples = min(MSAA_SAMPLES, self.ctx.max_samples) if antialias == "msaa" else 0
         self._program = self.ctx.program(vertex_shader=_VERTEX_SHADER, fragment_shader=_FRAGMENT_SHADER)
         self._background = self.ctx.program(vertex_shader=_BACKGROUND_VERTEX, fragment_shader=_BACKGROUND_FRAGMENT)
         quad = np.array([-1, -1, 1, -1, -1, 1, 1, 1], np.float32)
@@ -125,11 +176,22 @@ class GLRenderer:
         self._quad = self.ctx.vertex_array(self._background, [(self._quad_buffer, "2f", "in_xy")])
         self._background["top"].value = BACKGROUND_TOP
         self._background["bottom"].value = BACKGROUND_BOTTOM
-        self._msaa = self.ctx.framebuffer(
-            color_attachments=[self.ctx.renderbuffer(self.size, 4, samples=self.samples)],
-            depth_attachment=self.ctx.depth_renderbuffer(self.size, samples=self.samples),
-        )
-        self._resolved = self.ctx.framebuffer(color_attachments=[self.ctx.renderbuffer(self.size, 4)])
+        # the scene is drawn into `_scene`; `_out` is what is read back (MSAA resolved, or FXAA applied)
+        self._out = self.ctx.framebuffer(color_attachments=[self.ctx.renderbuffer(self.size, 4)])
+        if antialias == "fxaa":
+            self._image = self.ctx.texture(self.size, 4)
+            self._image.filter = (self.ctx.LINEAR, self.ctx.LINEAR)
+            self._image.repeat_x = self._image.repeat_y = False
+            self._scene = self.ctx.framebuffer(color_attachments=[self._image],
+                                               depth_attachment=self.ctx.depth_renderbuffer(self.size))
+            self._fxaa = self.ctx.program(vertex_shader=_SCREEN_VERTEX, fragment_shader=_FXAA_FRAGMENT)
+            self._fxaa["texel"].value = (1.0 / width, 1.0 / height)
+            self._fxaa_quad = self.ctx.vertex_array(self._fxaa, [(self._quad_buffer, "2f", "in_xy")])
+        else:
+            self._scene = self.ctx.framebuffer(
+                color_attachments=[self.ctx.renderbuffer(self.size, 4, samples=samples)],
+                depth_attachment=self.ctx.depth_renderbuffer(self.size, samples=samples),
+            )
         self._buffers: dict[str, _Buffers] = {}
 
     def _buffers_for(self, mesh: Mesh) -> _Buffers:
@@ -143,11 +205,15 @@ class GLRenderer:
 
     def draw(self, meshes: Sequence[Mesh], camera: Camera) -> np.ndarray:
         """Render meshes seen by `camera`; returns the image, top row first."""
+        with self.ctx:  # current: another renderer of this process may have been drawing
+            return self._draw(meshes, camera)
+
+    def _draw(self, meshes: Sequence[Mesh], camera: Camera) -> np.ndarray:
         width, height = self.size
-        self._msaa.use()
+        self._scene.use()
         self.ctx.viewport = (0, 0, width, height)
         self.ctx.disable(self.ctx.DEPTH_TEST | self.ctx.CULL_FACE)
-        self._msaa.clear(*BACKGROUND_BOTTOM, 1.0, depth=1.0)
+        self._scene.clear(*BACKGROUND_BOTTOM, 1.0, depth=1.0)
         self._quad.render(mode=self.ctx.TRIANGLE_STRIP)
         self.ctx.enable(self.ctx.DEPTH_TEST)
 
@@ -168,8 +234,14 @@ class GLRenderer:
             else:
                 self.ctx.disable(self.ctx.CULL_FACE)
             buffers.vao.render()
-        self.ctx.copy_framebuffer(self._resolved, self._msaa)
-        raw = self._resolved.read(components=3, alignment=1)
+        if self.antialias == "fxaa":
+            self._out.use()
+            self.ctx.disable(self.ctx.DEPTH_TEST | self.ctx.CULL_FACE)
+            self._image.use(0)
+            self._fxaa_quad.render(mode=self.ctx.TRIANGLE_STRIP)
+        else:
+            self.ctx.copy_framebuffer(self._out, self._scene)
+        raw = self._out.read(components=3, alignment=1)
         return np.frombuffer(raw, np.uint8).reshape(height, width, 3)[::-1].copy()
 
     def release(self) -> None:

@@ -12,7 +12,7 @@ from gesticulate.render import checks
 from gesticulate.render.avatar import Avatar, MannequinAvatar
 from gesticulate.render.encode import VideoWriter
 from gesticulate.render.frame import default_avatar
-from gesticulate.render.gl import GLRenderer
+from gesticulate.render.gl import Antialias, GLRenderer
 from gesticulate.render.scene import DyadicScene, SingleScene, facing_yaw
 from gesticulate.timebase import FPS, SAMPLE_RATE
 
@@ -33,13 +33,13 @@ def render_video(
     progress: Progress | None = None,
     avatar: Avatar | None = None,
     partner_avatar: Avatar | None = None,
-    antialias: int = 4,
+    antialias: Antialias = "fxaa",
 ) -> Path:
     """Write an MP4 of body (T, 315) + face (T, 52) motion with `audio` (N, C) muxed in.
 
     With `partner` = (body, face) of the other person, both are shown facing each other. The
-    audio is fitted to T / fps seconds so video and audio end together. `antialias` is the MSAA
-    sample count (0 draws faster, with jagged edges).
+    audio is fitted to T / fps seconds so video and audio end together. `antialias`: "fxaa" (the
+    default), "msaa" (4x, slower on a CPU) or "none" (jagged edges).
     """
     body = checks.body_clip(body)
     frames = len(body)
@@ -89,7 +89,7 @@ def render_takes(
     labels: Sequence[str] | None = None,
     progress: Progress | None = None,
     avatar: Avatar | None = None,
-    antialias: int = 4,
+    antialias: Antialias = "fxaa",
 ) -> Path:
     """Several takes (body (T, 315), face (T, 52)) of the same clip side by side, one panel of
     `size` each, with the clip's audio. `labels` (one per take) are drawn in a corner."""
