@@ -77,7 +77,7 @@ def test_block_by_block_reading_matches_resampling_the_whole_file(speech: Path, 
 def test_audio_that_cannot_fit_in_memory_is_refused_before_reading(speech: Path, monkeypatch) -> None:
     from gesticulate.audio import load
 
-    monkeypatch.setattr(load, "_available_bytes", lambda: 1 << 10)  # 1 KiB free
+    monkeypatch.setattr(load, "available_memory", lambda: 1 << 10)  # 1 KiB free
     monkeypatch.setattr(load, "_stream_into", lambda *a: pytest.fail("read although it cannot fit"))
     with pytest.raises(AudioError, match=r"GiB at 48 kHz stereo and 0.0 GiB of memory is free; split"):
         load_conversation(speech)

@@ -149,6 +149,26 @@ def motion_case(rng: np.random.Generator, good: Path, directory: Path) -> Path:
     return path
 
 
+def synth_out(rng: np.random.Generator, directory: Path) -> Path:
+    """Where synth is asked to write: a new directory, an existing file, a non-empty directory, a path under a file."""
+    how = rng.integers(4)
+    if how == 0:
+        return directory / "corpus"
+    (directory / "file").write_text("not a directory")
+    (directory / "full").mkdir()
+    (directory / "full" / "notes.txt").write_text("someone's work")
+    return [directory / "file", directory / "full", directory / "file" / "under"][how - 1]
+
+
+def synth_options(rng: np.random.Generator) -> list[str]:
+    """Sizes a user might mistype: zero, negative, huge, not a number (and small good ones)."""
+    bad = ["0", "-1", "x", "1e12", "nan", ""]
+    options = {"--scenes": "1", "--minutes": "0.05", "--people": "1", "--takes": "1"}
+    option = sorted(options)[rng.integers(len(options))]
+    options[option] = bad[rng.integers(len(bad))]
+    return [part for key, value in options.items() for part in (key, value)]
+
+
 @pytest.fixture(scope="module")
 def world(tmp_path_factory):
     root = tmp_path_factory.mktemp("fuzz")
@@ -158,8 +178,12 @@ def world(tmp_path_factory):
     bundle = write_random_bundle(root / "bundle")
     corpus = make_corpus(root / "corpus", MANNEQUIN.body_dim, MANNEQUIN.face_dim, scenes=7, frames=120)
     MANNEQUIN.save(corpus)
+    # long enough for a training window and a 20-s test chunk: train and evaluate get past the corpus' size
+    long_corpus = make_corpus(root / "long", MANNEQUIN.body_dim, MANNEQUIN.face_dim, scenes=7, frames=660)
+    MANNEQUIN.save(long_corpus)
     motion = Motion(face=rng.uniform(0, 1, (1, 40, 52)), body=np.zeros((1, 40, 315)), fps=30, rig=MANNEQUIN)
-    return dict(root=root, audio=good_audio, bundle=bundle, corpus=corpus, motion=motion.save(root / "motion.npz"))
+    return dict(root=root, audio=good_audio, bundle=bundle, corpus=corpus, long_corpus=long_corpus,
+                motion=motion.save(root / "motion.npz"))
 
 
 def _cases(world: dict, count: int, seed: int) -> list[tuple[str, Callable[[Path], list[str]]]]:
@@ -175,11 +199,21 @@ def _cases(world: dict, count: int, seed: int) -> list[tuple[str, Callable[[Path
                               "--out", str(d / "out"), *generate]),
         ("corpus", lambda d: ["data", "check", str(corpus_case(rng, world["corpus"], d))]),
         ("motion", lambda d: ["export", str(motion_case(rng, world["motion"], d)), "--out", str(d / "x.bvh")]),
+        ("render", lambda d: ["render", str(corpus_case(rng, world["corpus"], d)), "--seconds", "0.2",
+                              "--size", "64", "--out", str(d / "x.mp4")]),
+        ("train", lambda d: ["train", "vq", "--data", str(corpus_case(rng, world["long_corpus"], d)),
+                             "--out", str(d / "b"), "--steps", "1", "--batch-size", "1"]),
+        ("evaluate", lambda d: ["evaluate", "--model", str(bundle_case(rng, world["bundle"], d)),
+                                "--data", str(world["long_corpus"]), "--out", str(d / "e"), "--samples", "2",
+                                "--chunks", "1", "--steps", "1"]),
+        ("synth", lambda d: ["synth", "--out", str(synth_out(rng, d)), *synth_options(rng)]),
     ]
     return [kinds[i % len(kinds)] for i in range(count)]
 
 
 def _run(world: dict, count: int, seed: int) -> dict[str, int]:
+    import lightning.pytorch  # noqa: F401 - imported here, its log handler keeps this process' stderr, not a case's
+
     runner, outcomes = CliRunner(), {}
     for i, (label, make) in enumerate(_cases(world, count, seed)):
         directory = world["root"] / f"case{seed}_{i}"

@@ -33,6 +33,7 @@ from gesticulate.synth import (
     partner_motion,
     sanity_figures,
     synthesize_corpus,
+    synthesize_people,
 )
 from gesticulate.synth.corpus import INFO_FILE, corpus_specs, run_scene
 from gesticulate.synth.phones import Phone
@@ -215,6 +216,14 @@ def test_refuses_to_mix_with_another_corpus(corpus: Path, tmp_path: Path) -> Non
     shutil.copytree(corpus, tmp_path / "old")
     with pytest.raises(FileExistsError):
         synthesize_corpus(tmp_path / "old", 2, 0.05, 0)
+
+
+def test_too_large_a_corpus_is_refused_before_any_work(tmp_path: Path) -> None:
+    with pytest.raises(ValueError, match="GB is free under"):
+        synthesize_corpus(tmp_path / "huge", 100_000_000, 0.05, 0)  # 85 TB
+    with pytest.raises(ValueError, match="GB of memory is free"):
+        synthesize_people(tmp_path / "long", 1, 1, 1e6, 0)  # one scene of 1e6 minutes
+    assert not (tmp_path / "huge").exists() and not (tmp_path / "long").exists()
 
 
 def test_specs_split_and_small_corpora() -> None:

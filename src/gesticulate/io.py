@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import shutil
 import tempfile
 import tokenize
 import zipfile
@@ -11,6 +12,25 @@ from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
+
+
+def available_memory() -> int | None:
+    """Bytes of memory the system can still give (Linux's MemAvailable), or None where it does not say."""
+    try:
+        for line in Path("/proc/meminfo").read_text().splitlines():
+            if line.startswith("MemAvailable:"):
+                return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    return None
+
+
+def free_disk(path: str | Path) -> int:
+    """Bytes free on the file system that `path` (or its nearest existing parent) is on."""
+    path = Path(path).absolute()
+    while not path.exists() and path != path.parent:
+        path = path.parent
+    return shutil.disk_usage(path).free
 
 
 def atomic_write(path: str | Path, write: Callable[[Path], None]) -> Path:

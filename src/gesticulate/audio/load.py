@@ -13,6 +13,7 @@ import numpy as np
 import soundfile as sf
 import soxr
 
+from gesticulate.io import available_memory
 from gesticulate.timebase import SAMPLE_RATE, SAMPLES_PER_FRAME
 
 
@@ -73,17 +74,6 @@ def _stream_into(out: np.ndarray, column: int, path: Path, info: sf._SoundFileIn
     return written
 
 
-def _available_bytes() -> int | None:
-    """Memory the system can still give (Linux's MemAvailable), or None where it does not say."""
-    try:
-        for line in Path("/proc/meminfo").read_text().splitlines():
-            if line.startswith("MemAvailable:"):
-                return int(line.split()[1]) * 1024
-    except OSError:
-        pass
-    return None
-
-
 def resample(audio: np.ndarray, rate: int, target: int = SAMPLE_RATE) -> np.ndarray:
     """(N, C) float32 at `rate` -> `target` Hz with soxr (high quality)."""
     if rate == target:
@@ -113,7 +103,7 @@ def load_conversation(path: str | Path, partner: str | Path | None = None, *, mi
         sources.append((path, info, 1))
     n = max(_resampled_length(i) for _, i, _ in sources)
     frames = -(-n // SAMPLES_PER_FRAME)
-    needed, available = frames * SAMPLES_PER_FRAME * 2 * 4, _available_bytes()
+    needed, available = frames * SAMPLES_PER_FRAME * 2 * 4, available_memory()
     if available is not None and needed > available:
         raise AudioError(f"{path}: {n / SAMPLE_RATE / 3600:.1f} hours of audio need {needed / 2**30:.1f} GiB at 48 kHz "
                          f"stereo and {available / 2**30:.1f} GiB of memory is free; split the conversation into parts")

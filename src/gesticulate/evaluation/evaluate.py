@@ -39,6 +39,7 @@ from gesticulate.evaluation.beat import audio_onsets, beat_consistency, motion_b
 from gesticulate.evaluation.lip_metrics import lip_errors
 from gesticulate.models.kinds import PAPER_ABLATIONS
 from gesticulate.rig import face as face_rig
+from gesticulate.timebase import FPS
 
 if TYPE_CHECKING:
     from gesticulate.pipeline import Pipeline
@@ -190,6 +191,12 @@ def evaluate(model_dir, data_dir, *, samples: int = 5, steps: int | None = None,
 
     corpora, todo = test_set(data_dir)
     todo = todo[:chunks]
+    banks = {person: SegmentBank(corpus, CHUNK) for person, corpus in corpora.items()}  # the data, before the models
+    for person, bank in banks.items():
+        if len(bank.segments) < samples:
+            raise ValueError(f"{bank.corpus.directory}: its train scenes hold {len(bank.segments)} segments of "
+                             f"{CHUNK / FPS:g} s and Random and KNN draw one per sample; use --samples "
+                             f"{len(bank.segments)} or less, or a corpus with more training motion")
     pipe = Pipeline.from_pretrained(model_dir)
     ablated, missing = _ablation_pipelines(Path(model_dir), Path(ablations_dir or model_dir))
     audio = [c.audio() for c in todo]
@@ -198,7 +205,6 @@ def evaluate(model_dir, data_dir, *, samples: int = 5, steps: int | None = None,
     gt_takes = MethodMotion(np.stack([np.stack([t[r][0] for t in takes]) for r in range(n_takes)]),
                             np.stack([np.stack([t[r][1] for t in takes]) for r in range(n_takes)]))
     gt = MethodMotion(gt_takes.body[0], gt_takes.face[0])
-    banks = {person: SegmentBank(corpus, CHUNK) for person, corpus in corpora.items()}
     sampling = {} if steps is None else {"steps": steps}
     runs: dict[str, list[MethodMotion]] = defaultdict(list)
     for r in range(repeats):

@@ -28,7 +28,7 @@ import numpy as np
 
 from gesticulate.data.layout import FPS, N_TEST, N_VAL, split_scenes
 from gesticulate.data.people import is_corpus, person_corpora
-from gesticulate.io import atomic_write_text
+from gesticulate.io import atomic_write_text, available_memory, free_disk
 from gesticulate.rig.metadata import MANNEQUIN
 from gesticulate.synth.people import PEOPLE, Person, person
 from gesticulate.synth.scene import SceneSpec
@@ -152,6 +152,29 @@ def _run_all(jobs: list[tuple[SceneSpec, Path]], workers: int | None,
     return info
 
 
+# Measured on `synth --people 1 --scenes 1`: 16.8 MB on disk per scene-minute (48 kHz stereo audio and both
+# people's motion), 2.7 MB more per extra take; a scene's worker peaks at 0.56 GB for 2 minutes, 1.04 GB for 4.
+DISK_PER_MINUTE = 17e6
+DISK_PER_TAKE_MINUTE = 2.7e6
+MEMORY_PER_MINUTE = 250e6
+MEMORY_PER_SCENE = 1e8
+
+
+def check_resources(out: Path, corpora: int, scenes: int, minutes: float, takes: int, workers: int | None) -> None:
+    """Refuse, before any work, a corpus that would not fit on the disk or a scene that would not fit in memory."""
+    running = min(workers or default_workers(), corpora * scenes)
+    memory, available = running * (minutes * MEMORY_PER_MINUTE + MEMORY_PER_SCENE), available_memory()
+    if available is not None and memory > available:
+        raise ValueError(f"{running} scene(s) of {minutes:g} minutes at once need about {memory / 1e9:,.1f} GB of memory "
+                         f"and {available / 1e9:,.1f} GB of memory is free; write shorter scenes")
+    test = min(N_TEST, scenes)
+    disk = corpora * minutes * (scenes * DISK_PER_MINUTE + test * (takes - 1) * DISK_PER_TAKE_MINUTE)
+    free = free_disk(out)
+    if disk > free:
+        raise ValueError(f"{corpora * scenes} scenes of {minutes:g} minutes need about {disk / 1e9:,.1f} GB and "
+                         f"{free / 1e9:,.1f} GB is free under {out}; write fewer or shorter scenes")
+
+
 def _check_empty(out: Path, specs: list[SceneSpec]) -> None:
     stale = _stale_files(out, specs)
     if stale:
@@ -185,6 +208,7 @@ def synthesize_corpus(
     `person_name` (one of people.PEOPLE) makes it that person's corpus; else each self is a stranger.
     """
     out = Path(out_dir)
+    check_resources(out, 1, scenes, minutes, takes, workers)
     specs = corpus_specs(scenes, minutes, seed, takes, person_name)
     _check_empty(out, specs)
     out.mkdir(parents=True, exist_ok=True)
@@ -210,6 +234,7 @@ def synthesize_people(
     """
     out = Path(out_dir)
     cast_ = cast_people(people)
+    check_resources(out, people, scenes, minutes, takes, workers)
     if is_corpus(out):
         raise FileExistsError(f"{out} is a corpus itself; a people directory holds one corpus per person: "
                               "write to an empty directory")
