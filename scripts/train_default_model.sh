@@ -11,7 +11,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 work=${1:-out/default-model}
 corpus=$work/people bundle=$work/bundle
-[ -x .venv/bin/gesticulate ] || bash scripts/setup.sh
+bash scripts/setup.sh all
 g=.venv/bin/gesticulate
 mkdir -p "$work"
 
