@@ -1,5 +1,6 @@
 """The still images of docs/rig.md: expressions (head close-ups and the default upper-body
-view) and hand shapes. Run `python -m gesticulate.render.stills docs/stills` to remake them."""
+view), hand shapes and the edge smoothings side by side. Run `python -m gesticulate.render.stills
+docs/stills` to remake them."""
 
 from __future__ import annotations
 
@@ -10,7 +11,9 @@ from pathlib import Path
 import numpy as np
 
 from gesticulate.render import demo_poses
-from gesticulate.render.frame import render_frame
+from gesticulate.render.frame import default_avatar, render_frame
+from gesticulate.render.gl import ANTIALIAS, GLRenderer
+from gesticulate.render.scene import SingleScene, facing_yaw
 from gesticulate.rig.blendshapes import FACE_DIM, blendshape_index
 
 # Left/right are the avatar's own sides (ARKit), so "gaze_left" looks to the viewer's right.
@@ -63,6 +66,24 @@ def write_stills(directory: str | Path, size: int = 512) -> list[Path]:
     for name, make_pose in HAND_STILLS.items():
         path = directory / f"{name}.png"
         Image.fromarray(render_frame(make_pose(), face_vector(EXPRESSIONS["smile"]), size)).save(path)
+        written.append(path)
+    return written + antialias_stills(directory, size)
+
+
+def antialias_stills(directory: Path, size: int = 512) -> list[Path]:
+    """antialias_<mode>.png: the open-hand frame drawn with each edge smoothing, its arm and hand
+    cropped and enlarged 2x (pixel for pixel), so the edges can be compared."""
+    from PIL import Image
+
+    body, face = demo_poses.gesture_pose("open"), face_vector({})
+    meshes, camera = SingleScene(default_avatar(), facing_yaw(body)).frame(body, face)
+    crop = (size * 7 // 32, size * 3 // 16, size * 19 // 32, size * 9 // 16)  # the arm and hand on the left
+    written = []
+    for mode in ANTIALIAS:
+        with GLRenderer((size, size), mode) as renderer:
+            image = Image.fromarray(renderer.draw(meshes, camera)).crop(crop)
+        path = directory / f"antialias_{mode}.png"
+        image.resize((image.width * 2, image.height * 2), Image.NEAREST).save(path)
         written.append(path)
     return written
 
