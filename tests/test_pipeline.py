@@ -494,6 +494,13 @@ def test_a_release_keeps_the_full_models_and_names_the_default_person(people_bun
     assert Pipeline.from_pretrained(release)(audio, steps=STEPS, seed=3).settings["person"] == "bram"
     with pytest.raises(BundleError, match="no person 'zed' to move by default; choose from ada, bram"):
         release_bundle(trained, tmp_path / "other", default_person="zed")
+    # the ablations' own release: only them, which evaluation swaps into the full release
+    ablations = release_bundle(trained, tmp_path / "ablations", ablations=True)
+    assert {d.name for d in ablations.iterdir() if d.is_dir()} == {"body-wo-A"}
+    swapped = Pipeline.from_pretrained(release, body=str(ablations / "body-wo-A"))
+    assert swapped(audio, steps=STEPS, seed=3).body.shape == (1, 30, 315)
+    with pytest.raises(BundleError, match="no trained ablation model"):
+        release_bundle(people_bundle, tmp_path / "none", ablations=True)
     (release / "people.json").write_text(json.dumps({"people": ["ada", "bram"], "default": "zed"}))
     with pytest.raises(BundleError, match="default person 'zed' is not one of its people"):
         Pipeline.from_pretrained(release)

@@ -149,13 +149,15 @@ def release_command(
     to: Path = typer.Option(..., "--to", help="Directory for the release copy."),
     person: Optional[str] = typer.Option(None, "--person", help="Whom a person-conditioned release moves when a "
                                                                 "generation names nobody (default: its first person)."),
+    ablations: bool = typer.Option(False, "--ablations", help="Copy the paper's ablation models instead, for "
+                                                              "`evaluate --ablations`."),
 ) -> None:
     """Copy a trained bundle's full models without their ablations and training runs, weights in half precision
     (half the size)."""
     from gesticulate.bundle import BundleError, release_bundle
 
     try:
-        release_bundle(out, to, default_person=person)
+        release_bundle(out, to, default_person=person, ablations=ablations)
     except BundleError as err:
         fail(str(err))
     console.print(f"wrote {to}")

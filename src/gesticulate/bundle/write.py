@@ -22,13 +22,14 @@ from gesticulate.bundle.layout import (
     STATS_FILE,
     TRAINING_FILE,
     WEIGHTS_FILE,
+    model_dir,
 )
 from gesticulate.bundle.layout import BundleError
 from gesticulate.bundle.people import read_people
 from gesticulate.data.corpus import Corpus
 from gesticulate.data.stats import Stats
 from gesticulate.io import atomic_write, atomic_write_text, read_npz
-from gesticulate.models.kinds import KINDS
+from gesticulate.models.kinds import KINDS, PAPER_ABLATIONS
 from gesticulate.rig.metadata import RigMetadata
 
 
@@ -106,9 +107,11 @@ def write_feature_stats(out_dir: str | Path, mean: np.ndarray, std: np.ndarray) 
 
 
 def release_bundle(out_dir: str | Path, release_dir: str | Path, dtype: torch.dtype = torch.float16, *,
-                   default_person: str | None = None) -> Path:
+                   default_person: str | None = None, ablations: bool = False) -> Path:
     """Copy a trained bundle's full models (not its ablations, not its training runs), floating weights
     stored as `dtype`; `default_person` names whom a person-conditioned release moves by default.
+    `ablations`: copy the paper's ablation models instead (BUNDLE/body-wo-P, ...): the companion that
+    `evaluate --ablations` reads beside a release.
 
     Half precision halves the size (what lets the default model live in the repository); models
     load it into their float32 parameters as usual.
@@ -128,9 +131,12 @@ def release_bundle(out_dir: str | Path, release_dir: str | Path, dtype: torch.dt
             shutil.copyfile(out_dir / shared, release_dir / shared)
     if default_person is not None:
         write_people(release_dir, people, default_person)
-    models = sorted(p.parent for p in out_dir.glob(f"*/{WEIGHTS_FILE}") if p.parent.name in KINDS)
+    wanted = ({model_dir(out_dir, kind, ablation).name for kind, ablation in PAPER_ABLATIONS} if ablations
+              else set(KINDS))
+    models = sorted(p.parent for p in out_dir.glob(f"*/{WEIGHTS_FILE}") if p.parent.name in wanted)
     if not models:
-        raise BundleError(f"{out_dir}: no trained model in it (run `gesticulate train all` first)")
+        raise BundleError(f"{out_dir}: no trained {'ablation ' if ablations else ''}model in it "
+                          f"(run `gesticulate train {'KIND --ablation A' if ablations else 'all'}` first)")
     for src in models:
         dst = release_dir / src.name
         dst.mkdir(exist_ok=True)

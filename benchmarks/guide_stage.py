@@ -1,0 +1,95 @@
+"""Where does the guide stage lose? Body FD_g on the validation scenes of guide poses of each origin.
+
+    python benchmarks/guide_stage.py BUNDLE PEOPLE_DIR [--chunks-per-person 9] [--samples 4]
+                                     [--sampling '{"top_p": 1.0}' ...] [--body]
+
+Rows, each against the ground truth of every person's validation chunks (never the test scenes):
+- the ground truth's 1 fps keyframes, linearly upsampled: what a perfect guide could give unaided;
+- the same keyframes through the bundle's VQ-VAE (encoded, decoded), upsampled: the tokenisation's cost;
+- the guide transformer's sampled keyframes, upsampled (the evaluation's VQ-only), once per --sampling;
+- with --body, the body diffusion given the exact and the VQ-reconstructed keyframes.
+Each row prints FD_g, FD_k, Div_sample and the keyframe step (the mean joint travel between
+consecutive keyframes, m). The guide-only rows skip the body diffusion, so sampling settings are fast
+to compare.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from gesticulate.analysis import keyframe_step
+from gesticulate.evaluation import metrics
+from gesticulate.evaluation.evaluate import CHUNK, upsample_guide_poses
+from gesticulate.pipeline import Pipeline
+from settings_sweep import validation_chunks
+
+
+def row(name: str, gt: np.ndarray, motion: np.ndarray) -> str:
+    """motion (S, N, T, D) against gt (N, T, D)."""
+    step = keyframe_step(list(motion.reshape(-1, *motion.shape[2:])))
+    spread = f"  Div_sample {metrics.div_sample(motion):.4f}" if len(motion) > 1 else ""
+    return (f"{name:34s} FD_g {metrics.fd_g(gt, motion):.4f}  FD_k {metrics.fd_k(gt, motion):.5f}{spread}"
+            f"  keyframe step {step:.4f}")
+
+
+def reconstructed(pipe: Pipeline, keyframes: np.ndarray) -> np.ndarray:
+    """Raw keyframes (N, K, D) encoded to the bundle's tokens and decoded back."""
+    st, vq = pipe.bundle.stats, pipe.bundle.vq
+    with torch.no_grad():
+        x = torch.from_numpy(((keyframes - st.pose_mean) / st.pose_std).astype(np.float32)).to(pipe.device)
+        decoded = vq.decode(vq.encode(x.to(next(vq.parameters()).dtype))).float().cpu().numpy()
+    return decoded * st.pose_std + st.pose_mean
+
+
+def sampled_guides(pipe: Pipeline, chunks, audio, samples: int, sampling: dict) -> np.ndarray:
+    """(S, N, K, D) guide poses the guide transformer samples for each chunk, the body diffusion skipped."""
+    body, real_sample = pipe.bundle.body, pipe.bundle.body.sample
+    dim = pipe.bundle.stats.pose_mean.shape[-1]
+    body.sample = lambda inputs, frames, guide, **_: torch.zeros(guide.shape[0], frames, dim)  # guide stage only
+    try:
+        return np.stack([pipe(a, parts=("body",), samples=samples, seed=i, person=c.person, **sampling).guide_poses
+                         for i, (c, a) in enumerate(zip(chunks, audio, strict=True))], 1)
+    finally:
+        body.sample = real_sample
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("bundle", type=Path)
+    parser.add_argument("people", type=Path)
+    parser.add_argument("--chunks-per-person", type=int, default=9)
+    parser.add_argument("--samples", type=int, default=4)
+    parser.add_argument("--sampling", type=json.loads, nargs="*", default=[{}],
+                        help="JSON objects of SamplingSettings fields, one sampled row each")
+    parser.add_argument("--body", action="store_true", help="also the body diffusion on exact / VQ keyframes")
+    args = parser.parse_args()
+
+    pipe = Pipeline.from_pretrained(args.bundle)
+    chunks = validation_chunks(args.people, args.chunks_per_person)
+    gt = np.stack([c.takes()[0][0] for c in chunks])
+    audio = [c.audio() for c in chunks]
+    keys = gt[:, :: pipe.stride]
+    vq_keys = reconstructed(pipe, keys)
+    print(f"{len(chunks)} validation chunks of {CHUNK // 30} s")
+    print(row("GT keyframes, upsampled", gt, upsample_guide_poses(keys, CHUNK, pipe.stride)[None]))
+    print(row("VQ(GT keyframes), upsampled", gt, upsample_guide_poses(vq_keys, CHUNK, pipe.stride)[None]), flush=True)
+    for sampling in args.sampling:
+        start = time.perf_counter()
+        guides = sampled_guides(pipe, chunks, audio, args.samples, sampling)
+        up = np.stack([upsample_guide_poses(g, CHUNK, pipe.stride) for g in guides])
+        print(row(f"sampled {json.dumps(sampling)}", gt, up) + f"  ({time.perf_counter() - start:.0f} s)", flush=True)
+    if args.body:
+        for name, given in (("body | GT keyframes", keys), ("body | VQ(GT keyframes)", vq_keys)):
+            body = np.stack([pipe(a, parts=("body",), samples=1, seed=i, person=c.person, guide_poses=g).body
+                             for i, (c, a, g) in enumerate(zip(chunks, audio, given, strict=True))], 1)
+            print(row(name, gt, body), flush=True)
+
+
+if __name__ == "__main__":
+    main()
