@@ -20,27 +20,28 @@ from __future__ import annotations
 
 import time
 from collections import defaultdict
-from collections.abc import Callable
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import asdict, dataclass, fields, replace
 from pathlib import Path
 
 import numpy as np
 import torch
 
-from gesticulate.audio.load import SAMPLES_PER_FRAME
+from gesticulate.audio.load import SAMPLE_RATE, SAMPLES_PER_FRAME, AudioError
 from gesticulate.bundle import Bundle, load_bundle
 from gesticulate.generation.audio_input import AudioInput, conversation
 from gesticulate.generation.defaults import FADE, OVERLAP, WINDOW
 from gesticulate.generation.features import InputSpec, WindowInputs
 from gesticulate.generation.guide_track import GuideTrack
 from gesticulate.generation.settings import PARTS, SamplingSettings
+from gesticulate.generation.streaming import MotionChunk, StreamAudio
 from gesticulate.generation.windows import Window, blend, known_frames, plan_windows
 from gesticulate.models import num_guide_poses
 from gesticulate.motion import Motion
 from gesticulate.progress import ProgressFn
 from gesticulate.rig.metadata import RigMetadata
 
-__all__ = ["PARTS", "Pipeline", "SamplingSettings"]
+__all__ = ["PARTS", "MotionChunk", "Pipeline", "SamplingSettings"]
 
 
 def _face_spec(bundle: Bundle) -> InputSpec | None:
@@ -152,6 +153,74 @@ class Pipeline:
         return Motion(face=clip.face, body=clip.body, fps=self.fps, rig=self.rig, settings=settings,
                       guide_poses=clip.guide, timings=dict(timings))
 
+    def stream(self, chunks: Iterable[np.ndarray], sample_rate: int = SAMPLE_RATE,
+               settings: SamplingSettings | None = None, **overrides) -> Iterator[MotionChunk]:
+        """One take of motion for audio that arrives in chunks, handed out as it becomes final.
+
+        chunks: float32 arrays of any size, (n,) for the self alone or (n, 2) for self and partner, at
+        `sample_rate`; the stream ends with them (any length, memory stays bounded). The MotionChunks
+        (start, face (F, face_dim), body (F, body_dim), raw values) join into one gap-free motion,
+        each frame once, in order; with the same settings it is exactly what calling the pipeline on
+        the whole audio gives (generation/streaming.py). A window's motion comes out once its audio and
+        one frame more have arrived, so the pipeline's window length sets the latency.
+        """
+        opts = _settings(settings, overrides)
+        if opts.samples != 1:
+            raise ValueError(f"a stream makes one take, got samples={opts.samples}")
+        index = self.bundle.person_index(opts.person)  # checked now, not at the first chunk
+        person = None if index is None else torch.full((1,), index, dtype=torch.long, device=self.device)
+        return self._stream(iter(chunks), StreamAudio(sample_rate), opts, person)
+
+    def _stream(self, chunks: Iterator[np.ndarray], audio: StreamAudio, opts: SamplingSettings,
+                person: torch.Tensor | None) -> Iterator[MotionChunk]:
+        w, hop, st = self.window, self.window - self.overlap, self.bundle.stats
+        clip = self._new_clip(1, w, "body" in opts.parts, None)  # the buffers hold clip frames [origin, origin + w)
+        gen = torch.Generator(device=self.device).manual_seed(opts.seed)
+        clock = _Clock(defaultdict(float), self.device)
+        origin = final = windows = 0
+
+        def run(frames: int) -> None:
+            context = min(1, origin)  # the frame before the window, which its features read
+            first = windows > 0
+            win = Window(0, frames, (self.overlap - self.fade) * first, self.fade * first)
+            inputs = WindowInputs(audio.samples, context, context + frames, 1, self.device)
+            with torch.inference_mode():  # per window: a generator must not leave it on between yields
+                self._window(clip, inputs, win, opts, gen, clock, lambda done: None, person, origin)
+
+        def final_until(stop: int) -> MotionChunk:
+            a, b = final - origin, stop - origin
+            body = clip.body[0, a:b] * st.pose_std + st.pose_mean
+            face = clip.face[0, a:b] * st.code_std + st.code_mean
+            return MotionChunk(final, face.astype(np.float32), body.astype(np.float32))
+
+        def shift() -> None:  # the next window starts `hop` frames on: keep only what it overlaps
+            nonlocal origin
+            for buffer, step in ((clip.body, hop), (clip.face, hop), (clip.guide, hop // self.stride)):
+                if buffer is not None:
+                    buffer[:, :-step] = buffer[:, step:].copy()
+                    buffer[:, -step:] = 0
+            origin += hop
+            audio.forget_before(origin - 1)
+            if clip.track is not None:
+                clip.track.keep_for(self.bundle.vq, origin // self.stride)
+
+        for chunk in chunks:
+            audio.add(chunk)
+            while audio.frames > origin + w:  # the window's audio and the frame its features look ahead into
+                run(w)
+                windows += 1
+                yield final_until(origin + w - self.fade)  # the rest crossfades into the next window
+                final = origin + w - self.fade
+                shift()
+        audio.close()
+        total = audio.frames
+        if total == 0:
+            raise AudioError("the stream held no audio")
+        if windows == 0 or total > origin + self.overlap:  # where offline generation plans one more window
+            run(total - origin)
+        if total > final:
+            yield final_until(total)
+
     def _new_clip(self, samples: int, frames: int, body: bool, given: np.ndarray | None) -> _Clip:
         b = self.bundle
         track = guide = None
@@ -182,9 +251,11 @@ class Pipeline:
         return np.broadcast_to(normalised, (samples, keyframes, normalised.shape[-1])).copy()  # a writable copy
 
     def _window(self, clip: _Clip, inputs: WindowInputs, win: Window, opts: SamplingSettings, gen: torch.Generator,
-                clock: "_Clock", report: Callable[[int], None], person: torch.Tensor | None = None) -> None:
+                clock: "_Clock", report: Callable[[int], None], person: torch.Tensor | None = None,
+                origin: int = 0) -> None:
         """Guide poses, then body, then face for one window, joined into the clip's buffers; person (S,): who moves
-        (a person-conditioned bundle), None otherwise."""
+        (a person-conditioned bundle), None otherwise. `win` is in the buffers' frames, whose first is frame
+        `origin` of the clip (a stream keeps only its recent frames; a multiple of the guide stride)."""
         b, done = self.bundle, 0
         diffusion = dict(sampler=opts.sampler, steps=opts.steps, generator=gen, batch_size=opts.samples)
         used = {"guide": clip.track is not None, "body": "body" in opts.parts, "face": "face" in opts.parts}
@@ -194,7 +265,7 @@ class Pipeline:
         guide_poses = None
         if clip.track is not None:
             with clock("guide"):
-                guide_poses = self._guide_poses(clip.track, inputs, win, opts, gen, person)
+                guide_poses = self._guide_poses(clip.track, inputs, win, opts, gen, person, origin)
                 first = win.start // self.stride
                 clip.guide[:, first : first + guide_poses.shape[1]] = guide_poses.cpu().numpy()
             done += 1
@@ -223,9 +294,9 @@ class Pipeline:
         return None if spec is None else inputs(spec)
 
     def _guide_poses(self, track: GuideTrack, inputs: WindowInputs, win: Window, opts: SamplingSettings,
-                     gen: torch.Generator, person: torch.Tensor | None = None) -> torch.Tensor:
+                     gen: torch.Generator, person: torch.Tensor | None = None, origin: int = 0) -> torch.Tensor:
         """Sample this window's guide tokens, continuing the overlap's, and decode them to guide poses."""
-        first, count = win.start // self.stride, num_guide_poses(win.frames, self.stride)
+        first, count = (origin + win.start) // self.stride, num_guide_poses(win.frames, self.stride)
         tokens = self.bundle.guide.sample(self._input(inputs, "guide"), count, num_frames=win.frames, top_p=opts.top_p,
                                           temperature=opts.temperature, generator=gen,
                                           prefix=track.prefix(first, count), guidance_scale=opts.guidance_guide,

@@ -20,23 +20,39 @@ def receptive_field(module: nn.Module) -> int:
 
 
 class GuideTrack:
+    """Tokens (S, keyframes, Q) of keyframes [origin, filled): a whole clip's, or a stream's recent ones
+    (grown as they are sampled, and forgotten before what the next window can still need)."""
+
     def __init__(self, samples: int, num_keyframes: int, num_quantizers: int, device: torch.device | str):
         self.tokens = torch.zeros(samples, num_keyframes, num_quantizers, dtype=torch.long, device=device)
-        self.filled = 0  # keyframes [0, filled) are sampled
+        self.origin = 0  # the keyframe of self.tokens[:, 0]
+        self.filled = 0  # keyframes [origin, filled) are sampled
 
     def prefix(self, first: int, count: int) -> Tensor | None:
         """Already-sampled tokens (S, P, Q) of keyframes [first, first + count), or None."""
         stop = min(self.filled, first + count)
-        return self.tokens[:, first:stop] if stop > first else None
+        return self.tokens[:, first - self.origin : stop - self.origin] if stop > first else None
 
     def write(self, first: int, tokens: Tensor) -> None:
         if first > self.filled:
             raise ValueError(f"keyframes {self.filled}..{first - 1} were never sampled")
-        self.tokens[:, first : first + tokens.shape[1]] = tokens
+        need = first + tokens.shape[1] - self.origin - self.tokens.shape[1]
+        if need > 0:  # a stream: room for them
+            self.tokens = torch.cat([self.tokens, self.tokens.new_zeros(len(self.tokens), need, self.tokens.shape[2])], 1)
+        self.tokens[:, first - self.origin : first - self.origin + tokens.shape[1]] = tokens
         self.filled = max(self.filled, first + tokens.shape[1])
+
+    def forget_before(self, keyframe: int) -> None:
+        """Drop the tokens of keyframes before `keyframe` (a stream keeps only what is still decoded)."""
+        drop = min(max(0, keyframe - self.origin), self.filled - self.origin)
+        self.tokens, self.origin = self.tokens[:, drop:], self.origin + drop
+
+    def keep_for(self, vq: GuidePoseVQ, first: int) -> None:
+        """Forget all but what decoding from keyframe `first` on still reads (the decoder's receptive field)."""
+        self.forget_before(first - receptive_field(vq.decoder) + 1)
 
     @torch.no_grad()
     def poses(self, vq: GuidePoseVQ, first: int, count: int) -> Tensor:
         """Normalised guide poses (S, count, pose_dim) of keyframes [first, first + count), decoded in context."""
-        lo = max(0, first - receptive_field(vq.decoder) + 1)
-        return vq.decode(self.tokens[:, lo : first + count])[:, first - lo :]
+        lo = max(self.origin, first - receptive_field(vq.decoder) + 1)
+        return vq.decode(self.tokens[:, lo - self.origin : first + count - self.origin])[:, first - lo :]

@@ -1,0 +1,72 @@
+"""Pipeline.stream: audio in chunks of any size, motion out as it becomes final, exactly the offline motion."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from gesticulate.audio.load import AudioError
+from gesticulate.generation.random_bundle import write_random_bundle
+from gesticulate.pipeline import Pipeline
+
+STEPS = 2
+pytestmark = pytest.mark.usefixtures("one_thread")
+
+
+@pytest.fixture(scope="module")
+def pipe(tmp_path_factory) -> Pipeline:
+    # short windows, so a short clip spans several (the bundled model's are 20 s)
+    return Pipeline.from_pretrained(write_random_bundle(tmp_path_factory.mktemp("bundle") / "tiny"),
+                                    window=150, overlap=60, fade=30)
+
+
+def chunked(audio: np.ndarray, rng: np.random.Generator, largest: int = 9000) -> list[np.ndarray]:
+    cuts = np.cumsum(rng.integers(1, largest, len(audio) // 2 + 1))
+    return np.split(audio, cuts[cuts < len(audio)])
+
+
+def joined(chunks) -> tuple[np.ndarray, np.ndarray, list[int]]:
+    chunks = list(chunks)
+    starts = [c.start for c in chunks]
+    assert starts[0] == 0 and all(a.stop == b.start for a, b in zip(chunks, chunks[1:])), "gap-free, each frame once"
+    return np.concatenate([c.face for c in chunks]), np.concatenate([c.body for c in chunks]), starts
+
+
+@pytest.mark.parametrize("seconds, channels", [(13.3, 2), (4.0, 1), (7.0, 2)])
+def test_a_stream_gives_exactly_the_offline_motion(pipe: Pipeline, seconds: float, channels: int) -> None:
+    rng = np.random.default_rng(int(seconds * 10))
+    n = int(seconds * 48_000)
+    audio = (0.1 * rng.standard_normal((n, 2))).astype(np.float32)[:, :channels].squeeze()
+    offline = pipe(audio, steps=STEPS, seed=4, person=None)
+    face, body, starts = joined(pipe.stream(chunked(audio, rng), steps=STEPS, seed=4))
+    assert body.shape == offline.body[0].shape and face.shape == offline.face[0].shape
+    np.testing.assert_array_equal(body, offline.body[0])
+    np.testing.assert_array_equal(face, offline.face[0])
+    if seconds > 10:
+        assert len(starts) > 2  # motion came out window by window, not at the end
+
+
+def test_a_stream_at_another_rate_and_a_generator_of_chunks(pipe: Pipeline) -> None:
+    rng = np.random.default_rng(1)
+
+    def microphone():  # 16 kHz mono in 100 ms chunks, for 6.05 s
+        for _ in range(60):
+            yield (0.1 * rng.standard_normal(1600)).astype(np.float32)
+        yield np.zeros(800, np.float32)
+
+    face, body, _ = joined(pipe.stream(microphone(), 16_000, steps=STEPS))
+    assert len(body) == len(face) == 182  # 6.05 s at 30 fps, the last frame padded
+    assert np.isfinite(body).all() and np.isfinite(face).all()
+
+
+def test_bad_streams_are_refused_clearly(pipe: Pipeline) -> None:
+    with pytest.raises(AudioError, match="no audio"):
+        list(pipe.stream([], steps=STEPS))
+    with pytest.raises(AudioError, match=r"\(n,\) for the self alone or \(n, 2\)"):
+        list(pipe.stream([np.zeros((100, 3), np.float32)], steps=STEPS))
+    with pytest.raises(AudioError, match="NaN"):
+        list(pipe.stream([np.full(100, np.nan, np.float32)], steps=STEPS))
+    with pytest.raises(AudioError, match="8000 to 384000"):
+        pipe.stream([], 100)
+    with pytest.raises(ValueError, match="one take"):
+        pipe.stream([], samples=2)
