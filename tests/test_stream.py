@@ -6,8 +6,10 @@ import numpy as np
 import pytest
 
 from gesticulate.audio.load import AudioError
+from gesticulate.export.livelink import APPLE_ORDER
 from gesticulate.generation.random_bundle import write_random_bundle
 from gesticulate.pipeline import Pipeline
+from gesticulate.rig.blendshapes import blendshape_index
 
 STEPS = 2
 pytestmark = pytest.mark.usefixtures("one_thread")
@@ -70,3 +72,69 @@ def test_bad_streams_are_refused_clearly(pipe: Pipeline) -> None:
         pipe.stream([], 100)
     with pytest.raises(ValueError, match="one take"):
         pipe.stream([], samples=2)
+
+
+@pytest.fixture(scope="module")
+def bundle_dir(tmp_path_factory):
+    return write_random_bundle(tmp_path_factory.mktemp("bundle") / "cli")
+
+
+def test_the_stream_command_from_a_file_and_from_stdin_with_live_link(bundle_dir, tmp_path) -> None:
+    import json
+    import socket
+
+    import soundfile as sf
+    from typer.testing import CliRunner
+
+    from gesticulate.cli import app
+    from gesticulate.motion import Motion
+    from gesticulate.stream.livelink import decode
+
+    rng = np.random.default_rng(2)
+    audio = (0.1 * rng.standard_normal((3 * 16_000, 2))).astype(np.float32)
+    sf.write(tmp_path / "talk.wav", audio, 16_000)
+    common = ["--model", str(bundle_dir), "--window", "2", "--hop", "1", "--steps", "1", "--out", str(tmp_path / "o")]
+    runner = CliRunner()
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as receiver:
+        receiver.bind(("127.0.0.1", 0))
+        receiver.settimeout(5)
+        port = receiver.getsockname()[1]
+        result = runner.invoke(app, ["stream", str(tmp_path / "talk.wav"), *common, "--livelink", f"127.0.0.1:{port}"])
+        assert result.exit_code == 0, result.output
+        packets = [decode(receiver.recv(4096)) for _ in range(90)]
+    assert [p.frame for p in packets] == list(range(90))
+    motion = Motion.load(tmp_path / "o" / "talk.npz")
+    assert motion.body.shape == (1, 90, 315)
+    jaw = APPLE_ORDER.index("JawOpen")  # what Unreal shows is the motion written
+    np.testing.assert_allclose([p.values[jaw] for p in packets], motion.face[0, :, blendshape_index("jawOpen")],
+                               atol=1e-6)
+    figures = json.loads((tmp_path / "o" / "talk.latency.json").read_text())
+    assert figures["frames"] == 90 and 0 <= figures["latency_p50_s"] <= figures["latency_p95_s"] <= figures["latency_max_s"]
+    assert "latency" in result.output
+
+    pcm = (np.clip(audio[:, 0], -1, 1) * 32767).astype("<i2").tobytes()  # 16-bit mono, as a TTS engine writes it
+    result = runner.invoke(app, ["stream", "--stdin", "--rate", "16000", "--channels", "1", *common], input=pcm)
+    assert result.exit_code == 0, result.output
+    assert Motion.load(tmp_path / "o" / "stdin.npz").body.shape == (1, 90, 315)
+
+
+@pytest.mark.parametrize("args, message", [
+    ([], "an audio file or --stdin"),
+    (["--stdin"], "needs --rate"),
+    (["--stdin", "--rate", "16000", "--channels", "3"], "--channels 1 or 2"),
+    (["X.wav", "--window", "2", "--hop", "2"], "shorter than --window"),
+    (["X.wav", "--livelink", "host:99999"], "HOST:PORT"),
+    (["X.wav", "--samples", "2"], "one take"),
+    (["missing.wav"], "not a readable audio file"),
+])
+def test_the_stream_command_refuses_bad_input_in_one_line(bundle_dir, tmp_path, args, message) -> None:
+    import soundfile as sf
+    from typer.testing import CliRunner
+
+    from gesticulate.cli import app
+
+    sf.write(tmp_path / "X.wav", np.zeros((16_000, 1), np.float32), 16_000)
+    args = [str(tmp_path / a) if a.endswith(".wav") else a for a in args]
+    result = CliRunner().invoke(app, ["stream", *args, "--model", str(bundle_dir), "--out", str(tmp_path / "o")])
+    assert result.exit_code == 2 and message in " ".join(result.output.split()), result.output
+    assert "Traceback" not in result.output

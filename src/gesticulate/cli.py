@@ -11,6 +11,7 @@ from rich.table import Table
 
 from gesticulate.cli_common import fail
 from gesticulate.cli_generate import generate, generate_motion
+from gesticulate.cli_stream import stream
 from gesticulate.cli_train import train_app
 from gesticulate.export import FORMATS
 from gesticulate.progress import progress_bar
@@ -232,6 +233,7 @@ def evaluate(
 
 
 app.command()(generate)
+app.command()(stream)
 
 if __name__ == "__main__":
     app()

@@ -1,0 +1,113 @@
+"""`gesticulate stream`: motion while the audio is still coming, from a file or raw PCM on standard input,
+printed with its latency, optionally sent live as Live Link Face packets; OUT/<name>.npz at the end."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import asdict
+from pathlib import Path
+from typing import Optional
+
+import numpy as np
+import typer
+
+from gesticulate.cli_common import fail
+from gesticulate.cli_generate import _output_directory, console, with_sampling_options
+from gesticulate.generation import defaults
+from gesticulate.generation.settings import SamplingSettings
+
+
+def stream_motion(
+    audio: Optional[Path] = typer.Argument(None, help="Conversation audio file (mono self, or stereo self + partner); "
+                                                      "or --stdin."),
+    out: Path = typer.Option(..., "--out", help="Directory for <name>.npz (the whole motion) and <name>.latency.json."),
+    stdin: bool = typer.Option(False, "--stdin", help="Read raw PCM from standard input instead (e.g. from a TTS "
+                                                      "engine or a phone bridge) until it closes."),
+    rate: int = typer.Option(None, "--rate", help="--stdin: its sample rate in Hz."),
+    channels: int = typer.Option(1, "--channels", help="--stdin: 1 (the self) or 2 (self, partner), interleaved."),
+    sample_format: str = typer.Option("s16", "--sample-format", help="--stdin: s16 (16-bit) or f32, little-endian."),
+    realtime: bool = typer.Option(False, "--realtime", help="Hand a file's audio over no faster than it plays, as a "
+                                                            "live source would."),
+    chunk_ms: int = typer.Option(100, "--chunk-ms", min=1, help="Audio chunk size in milliseconds."),
+    window: int = typer.Option(defaults.WINDOW // 30, "--window", min=2, help="Generation window in seconds: a "
+                                                                              "window's motion comes out once its "
+                                                                              "audio is in."),
+    hop: int = typer.Option((defaults.WINDOW - defaults.OVERLAP) // 30, "--hop", min=1,
+                            help="Seconds from one window to the next (less than --window)."),
+    livelink: Optional[str] = typer.Option(None, "--livelink", help="HOST:PORT: send the face as Live Link Face "
+                                                                    "packets (Unreal / MetaHuman)."),
+    model: Path = typer.Option(defaults.DEFAULT_MODEL, "--model", show_default="the bundled default model",
+                               help="Pipeline bundle directory."),
+    device: str = typer.Option("cpu", "--device", help="Torch device, e.g. cpu or cuda."),
+    settings: SamplingSettings = SamplingSettings(),
+) -> None:
+    """Generate motion while the conversation's audio streams in, and say how far behind it runs."""
+    from gesticulate.audio import AudioError
+    from gesticulate.bundle import BundleError
+    from gesticulate.bundle.people import person_index
+    from gesticulate.stream.feed import SAMPLE_FORMATS, Feed, file_chunks, stdin_chunks
+    from gesticulate.stream.livelink import parse_address
+
+    try:  # everything the user gave, before the models load
+        if (audio is None) == (not stdin):
+            raise ValueError("give an audio file or --stdin (one of them)")
+        if stdin and rate is None:
+            raise ValueError("--stdin needs --rate (the PCM's sample rate in Hz)")
+        if stdin and (channels not in (1, 2) or sample_format not in SAMPLE_FORMATS):
+            raise ValueError(f"--stdin takes --channels 1 or 2 and --sample-format {' or '.join(SAMPLE_FORMATS)}")
+        if not hop < window:
+            raise ValueError(f"--hop ({hop} s) must be shorter than --window ({window} s)")
+        if settings.samples != 1:
+            raise ValueError("a stream makes one take: leave --samples at 1")
+        address = parse_address(livelink) if livelink else None
+        person_index(model, settings.person)
+        chunk_s = chunk_ms / 1000
+        chunks, source_rate = (stdin_chunks(rate, channels, sample_format, chunk_s), rate) if stdin else \
+            file_chunks(audio, chunk_s)
+    except (AudioError, BundleError, ValueError) as err:
+        fail(str(err))
+    _output_directory(out)
+    name = "stdin" if stdin else audio.stem
+    from gesticulate.motion import Motion
+    from gesticulate.pipeline import Pipeline
+    from gesticulate.stream.livelink import LiveLinkSender
+
+    overlap = window - hop
+    feed = Feed(chunks, source_rate, realtime)
+    sender = LiveLinkSender(*address) if address else None
+    faces, bodies, latencies = [], [], []
+    try:
+        pipe = Pipeline.from_pretrained(model, device=device, window=30 * window, overlap=30 * overlap,
+                                        fade=30 * min(1, overlap))
+        for chunk in pipe.stream(feed, source_rate, settings):
+            lag = feed.latencies(chunk.start, chunk.stop)
+            latencies.append(lag)
+            faces.append(chunk.face)
+            bodies.append(chunk.body)
+            if sender is not None:
+                sender.send(chunk.start, chunk.face, chunk.body)
+            console.print(f"frames {chunk.start}-{chunk.stop - 1} ({chunk.stop / 30:.1f} s): latency "
+                          f"{lag.max():.2f} s (oldest frame) to {lag.min():.2f} s (newest)", highlight=False)
+    except (AudioError, BundleError, ValueError) as err:
+        fail(str(err))
+    finally:
+        if sender is not None:
+            sender.close()
+    lag = np.concatenate(latencies)
+    motion = Motion(face=np.concatenate(faces)[None], body=np.concatenate(bodies)[None], fps=pipe.fps, rig=pipe.rig,
+                    settings={**asdict(settings), "parts": list(settings.parts), "stream": True, "window": window,
+                              "hop": hop, "realtime": realtime, "audio": "stdin" if stdin else str(audio)})
+    npz = motion.save(out / f"{name}.npz")
+    figures = {"frames": int(len(lag)), "seconds": len(lag) / pipe.fps, "realtime": realtime, "window_s": window,
+               "hop_s": hop, "chunk_ms": chunk_ms, **{f"latency_{k}_s": float(v) for k, v in
+                                                      (("p50", np.percentile(lag, 50)), ("p95", np.percentile(lag, 95)),
+                                                       ("max", lag.max()))}}
+    from gesticulate.io import atomic_write_text
+
+    atomic_write_text(out / f"{name}.latency.json", json.dumps(figures, indent=2) + "\n")
+    console.print(f"wrote {npz} ({len(lag)} frames); latency p50 {figures['latency_p50_s']:.2f} s, "
+                  f"p95 {figures['latency_p95_s']:.2f} s, max {figures['latency_max_s']:.2f} s")
+
+
+stream = with_sampling_options(stream_motion)
+stream.__name__ = "stream"

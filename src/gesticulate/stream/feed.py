@@ -1,0 +1,100 @@
+"""Audio chunks for `Pipeline.stream` from a file or raw PCM on standard input, optionally paced at real
+time, with when each arrived: the latency of every frame that comes back is measured from that.
+
+A frame's latency is the time from the moment its audio had all arrived (the chunk holding the
+frame's last sample was handed over) to the moment the frame itself came out of the stream.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from collections import deque
+from collections.abc import Iterable, Iterator
+from pathlib import Path
+from typing import BinaryIO
+
+import numpy as np
+
+from gesticulate.audio.load import AudioError
+from gesticulate.timebase import FPS
+
+SAMPLE_FORMATS = {"s16": np.dtype("<i2"), "f32": np.dtype("<f4")}
+
+
+def file_chunks(path: str | Path, chunk_seconds: float) -> tuple[Iterator[np.ndarray], int]:
+    """(chunks of `chunk_seconds` at the file's own rate, that rate) for a mono or stereo audio file."""
+    import soundfile as sf
+
+    try:
+        info = sf.info(str(path))
+    except (RuntimeError, sf.LibsndfileError) as err:
+        raise AudioError(f"{path}: not a readable audio file ({err})") from None
+    if info.channels > 2:
+        raise AudioError(f"{path}: {info.channels} channels; give mono (self only) or stereo (self, partner)")
+    size = max(1, int(chunk_seconds * info.samplerate))
+
+    def read() -> Iterator[np.ndarray]:
+        with sf.SoundFile(str(path)) as f:
+            yield from f.blocks(blocksize=size, dtype="float32")
+
+    return read(), info.samplerate
+
+
+def pcm_chunks(stream: BinaryIO, rate: int, channels: int, sample_format: str,
+               chunk_seconds: float) -> Iterator[np.ndarray]:
+    """Raw little-endian PCM (s16 or f32, `channels` interleaved) -> float32 chunks, until the stream ends."""
+    if channels not in (1, 2):
+        raise AudioError(f"--channels {channels}: give 1 (the self) or 2 (self, partner)")
+    if sample_format not in SAMPLE_FORMATS:
+        raise AudioError(f"--sample-format {sample_format!r}: choose one of {', '.join(SAMPLE_FORMATS)}")
+    dtype = SAMPLE_FORMATS[sample_format]
+    frame_bytes = dtype.itemsize * channels
+    size = max(1, int(chunk_seconds * rate)) * frame_bytes
+    scale = 1.0 / 32768 if sample_format == "s16" else 1.0
+    rest = b""
+    while True:
+        data = stream.read(size - len(rest))
+        if not data:
+            break
+        rest += data
+        whole = len(rest) // frame_bytes * frame_bytes
+        if whole:
+            x = np.frombuffer(rest[:whole], dtype).reshape(-1, channels).astype(np.float32) * scale
+            rest = rest[whole:]
+            yield x if channels == 2 else x[:, 0]
+
+
+def stdin_chunks(rate: int, channels: int, sample_format: str, chunk_seconds: float) -> Iterator[np.ndarray]:
+    return pcm_chunks(sys.stdin.buffer, rate, channels, sample_format, chunk_seconds)
+
+
+class Feed:
+    """Iterates `chunks` (at `rate` Hz), pacing them at real time if asked, and remembers when each arrived."""
+
+    def __init__(self, chunks: Iterable[np.ndarray], rate: int, realtime: bool = False) -> None:
+        self.chunks, self.rate, self.realtime = chunks, rate, realtime
+        self.samples = 0  # handed over so far
+        self._arrived: deque[tuple[int, float]] = deque()  # (samples handed over after a chunk, when)
+        self.started: float | None = None
+
+    def __iter__(self) -> Iterator[np.ndarray]:
+        self.started = time.perf_counter()
+        for chunk in self.chunks:
+            n = len(chunk)
+            if self.realtime:  # a live source hands a chunk over once its last sample has been spoken
+                time.sleep(max(0.0, self.started + (self.samples + n) / self.rate - time.perf_counter()))
+            self.samples += n
+            self._arrived.append((self.samples, time.perf_counter()))
+            yield chunk
+
+    def latencies(self, start: int, stop: int) -> np.ndarray:
+        """Seconds from each of frames [start, stop) having its audio to now (call as the frames come out)."""
+        now = time.perf_counter()
+        out = np.empty(stop - start)
+        for i, frame in enumerate(range(start, stop)):
+            needed = min(self.samples, -(-(frame + 1) * self.rate // FPS))  # the padded last frame: the end
+            while len(self._arrived) > 1 and self._arrived[0][0] < needed:
+                self._arrived.popleft()  # frames come out in order: what is older is never asked again
+            out[i] = now - self._arrived[0][1]
+        return out
