@@ -1,6 +1,7 @@
 """Malformed input of every kind, through the CLI as a user would give it: never a traceback, never a hang.
 
-Each case is a file made broken on purpose (audio, bundle, corpus, motion file); the command must end
+Each case is an input made broken on purpose (audio, bundle, corpus, motion file, synth's sizes, raw PCM
+on stdin) given to generate, data check, export, render, train, evaluate, synth or stream; the command must end
 within its time limit with exit status 0 (it could use the input after all), 1 (`data check` found
 problems) or 2 (a one-line error), and must not raise. A fast sample runs by default; the slow test runs
 1,000 and more (`FUZZ_CASES` to change how many).
@@ -169,6 +170,12 @@ def synth_options(rng: np.random.Generator) -> list[str]:
     return [part for key, value in options.items() for part in (key, value)]
 
 
+def stdin_options(rng: np.random.Generator) -> list[str]:
+    """What raw PCM on stdin is said to be: mostly sensible, sometimes not."""
+    return ["--rate", str(rng.choice([1, 8000, 16000, 44100, 48000, 10**7])), "--channels", str(rng.choice([0, 1, 2, 5])),
+            "--sample-format", str(rng.choice(["s16", "f32", "u8"]))]
+
+
 @pytest.fixture(scope="module")
 def world(tmp_path_factory):
     root = tmp_path_factory.mktemp("fuzz")
@@ -190,6 +197,7 @@ def _cases(world: dict, count: int, seed: int) -> list[tuple[str, Callable[[Path
     """(label, make(dir) -> CLI arguments) for `count` cases, every kind in turn."""
     rng = np.random.default_rng(seed)
     generate = ["--steps", "1", "--samples", "1", "--sampler", "ddim"]
+    stream = ["--window", "2", "--hop", "1", "--steps", "1"]
     kinds = [
         ("audio", lambda d: ["generate", str(audio_case(rng, d)), "--model", str(world["bundle"]),
                              "--out", str(d / "out"), *generate]),
@@ -207,6 +215,10 @@ def _cases(world: dict, count: int, seed: int) -> list[tuple[str, Callable[[Path
                                 "--data", str(world["long_corpus"]), "--out", str(d / "e"), "--samples", "2",
                                 "--chunks", "1", "--steps", "1"]),
         ("synth", lambda d: ["synth", "--out", str(synth_out(rng, d)), *synth_options(rng)]),
+        ("stream", lambda d: ["stream", str(audio_case(rng, d)), "--model", str(world["bundle"]), "--out",
+                              str(d / "out"), *stream]),
+        ("stdin", lambda d: (["stream", "--stdin", "--model", str(world["bundle"]), "--out", str(d / "out"), *stream,
+                              *stdin_options(rng)], rng.bytes(int(rng.integers(0, 200_000))))),
     ]
     return [kinds[i % len(kinds)] for i in range(count)]
 
@@ -218,9 +230,10 @@ def _run(world: dict, count: int, seed: int) -> dict[str, int]:
     for i, (label, make) in enumerate(_cases(world, count, seed)):
         directory = world["root"] / f"case{seed}_{i}"
         directory.mkdir()
-        args = make(directory)
+        made = make(directory)
+        args, data = made if isinstance(made, tuple) else (made, None)  # data: what the command reads on stdin
         start = time.monotonic()
-        result = runner.invoke(app, args)
+        result = runner.invoke(app, args, input=data)
         elapsed = time.monotonic() - start
         shown = f"case {i} ({label}): gesticulate {' '.join(args)}\n{result.output}"
         assert result.exception is None or isinstance(result.exception, SystemExit), \

@@ -35,8 +35,11 @@ def file_chunks(path: str | Path, chunk_seconds: float) -> tuple[Iterator[np.nda
     size = max(1, int(chunk_seconds * info.samplerate))
 
     def read() -> Iterator[np.ndarray]:
-        with sf.SoundFile(str(path)) as f:
-            yield from f.blocks(blocksize=size, dtype="float32")
+        try:
+            with sf.SoundFile(str(path)) as f:
+                yield from f.blocks(blocksize=size, dtype="float32")
+        except (RuntimeError, sf.LibsndfileError) as err:
+            raise AudioError(f"{path}: the audio breaks off part way ({err})") from None
 
     return read(), info.samplerate
 
