@@ -1,0 +1,83 @@
+"""Streaming latency: audio fed at real-time pace in small chunks through Pipeline.stream.
+
+    python benchmarks/streaming.py [--audio FILE] [--minutes 5] [--chunk-ms 100] [--window 4] [--hop 1]
+                                   [--steps 20] [--threads 2] [--paper]
+
+Prints, for the bundled model (and with --paper a paper-preset bundle of random weights: its speed
+only), each frame's latency (from its audio having arrived to the frame coming out) as p50 / p95 /
+max, the p95 of each minute (a lag that grows shows there), the wall time and the CPU time per second
+of audio (above 1 core-second per second on 1 core, or 2 on 2, the stream falls behind) and the peak
+memory. The audio is the bundled demo conversation repeated to
+--minutes, or --audio.
+"""
+
+from __future__ import annotations
+
+import argparse
+import resource
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from gesticulate.generation.audio_input import conversation
+from gesticulate.generation.defaults import DEFAULT_MODEL, DEMO_AUDIO
+from gesticulate.pipeline import Pipeline
+from gesticulate.stream.feed import Feed
+from gesticulate.timebase import FPS, SAMPLE_RATE
+
+
+def run(pipe: Pipeline, audio: np.ndarray, chunk_ms: int, steps: int) -> dict[str, object]:
+    size = SAMPLE_RATE * chunk_ms // 1000
+    feed = Feed((audio[i : i + size] for i in range(0, len(audio), size)), SAMPLE_RATE, realtime=True)
+    lags = []
+    pulled = time.perf_counter()
+    for chunk in pipe.stream(feed, SAMPLE_RATE, steps=steps):
+        lags.append(feed.latencies(chunk.start, chunk.stop))
+        pulled = time.perf_counter()
+    lag = np.concatenate(lags)
+    per_minute = [float(np.percentile(lag[a : a + 60 * FPS], 95)) for a in range(0, len(lag), 60 * FPS)]
+    return {"frames": len(lag), "p50": np.percentile(lag, 50), "p95": np.percentile(lag, 95), "max": lag.max(),
+            "per_minute_p95": per_minute, "wall": pulled - feed.started}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--audio", type=Path, default=DEMO_AUDIO)
+    parser.add_argument("--minutes", type=float, default=5.0)
+    parser.add_argument("--chunk-ms", type=int, default=100)
+    parser.add_argument("--window", type=int, default=4, help="seconds")
+    parser.add_argument("--hop", type=int, default=1, help="seconds")
+    parser.add_argument("--steps", type=int, default=20)
+    parser.add_argument("--threads", type=int, default=2)
+    parser.add_argument("--paper", action="store_true", help="also a paper-preset bundle (random weights)")
+    args = parser.parse_args()
+    torch.set_num_threads(args.threads)
+    clip = conversation(args.audio)
+    audio = np.tile(clip, (int(np.ceil(args.minutes * 60 * SAMPLE_RATE / len(clip))), 1))[: int(args.minutes * 60
+                                                                                                  * SAMPLE_RATE)]
+    bundles = [("bundled model", DEFAULT_MODEL)]
+    tmp = tempfile.TemporaryDirectory()
+    if args.paper:
+        from gesticulate.generation.random_bundle import write_random_bundle
+
+        bundles.append(("paper preset", write_random_bundle(Path(tmp.name) / "paper", size="paper")))
+    windows = dict(window=30 * args.window, overlap=30 * (args.window - args.hop), fade=30)
+    print(f"{args.minutes:g} min of {args.audio.name} at real-time pace in {args.chunk_ms} ms chunks; windows of "
+          f"{args.window} s every {args.hop} s; {args.steps} diffusion steps; {args.threads} torch thread(s)")
+    for name, bundle in bundles:
+        pipe = Pipeline.from_pretrained(bundle, **windows)
+        start = time.process_time()
+        r = run(pipe, audio, args.chunk_ms, args.steps)
+        cpu = time.process_time() - start
+        print(f"  {name}: latency p50 {r['p50']:.2f} s, p95 {r['p95']:.2f} s, max {r['max']:.2f} s over {r['frames']} "
+              f"frames; p95 per minute {', '.join(f'{v:.2f}' for v in r['per_minute_p95'])} s; "
+              f"{r['wall'] / (r['frames'] / FPS):.2f} s of wall time per second of audio, CPU {cpu / (r['frames'] / FPS):.2f} "
+              f"core-s per s; peak memory {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 2**20:.2f} GiB",
+              flush=True)
+
+
+if __name__ == "__main__":
+    main()
