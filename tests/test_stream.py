@@ -34,7 +34,8 @@ def joined(chunks) -> tuple[np.ndarray, np.ndarray, list[int]]:
     return np.concatenate([c.face for c in chunks]), np.concatenate([c.body for c in chunks]), starts
 
 
-@pytest.mark.parametrize("seconds, channels", [(13.3, 2), (4.0, 1), (7.0, 2)])
+@pytest.mark.parametrize("seconds, channels", [(13.3, 2), (4.0, 1), (7.0, 2), (5.0167, 2)])  # the last: a window
+# whose lookahead frame is only the padding of the stream's last, partial frame
 def test_a_stream_gives_exactly_the_offline_motion(pipe: Pipeline, seconds: float, channels: int) -> None:
     rng = np.random.default_rng(int(seconds * 10))
     n = int(seconds * 48_000)

@@ -204,15 +204,20 @@ class Pipeline:
             if clip.track is not None:
                 clip.track.keep_for(self.bundle.vq, origin // self.stride)
 
-        for chunk in chunks:
-            audio.add(chunk)
+        def whole_windows() -> Iterator[MotionChunk]:
+            nonlocal final, windows
             while audio.frames > origin + w:  # the window's audio and the frame its features look ahead into
                 run(w)
                 windows += 1
                 yield final_until(origin + w - self.fade)  # the rest crossfades into the next window
                 final = origin + w - self.fade
                 shift()
+
+        for chunk in chunks:
+            audio.add(chunk)
+            yield from whole_windows()
         audio.close()
+        yield from whole_windows()  # the silence that completes the last frame may complete a window too
         total = audio.frames
         if total == 0:
             raise AudioError("the stream held no audio")
