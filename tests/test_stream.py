@@ -139,3 +139,20 @@ def test_the_stream_command_refuses_bad_input_in_one_line(bundle_dir, tmp_path, 
     result = CliRunner().invoke(app, ["stream", *args, "--model", str(bundle_dir), "--out", str(tmp_path / "o")])
     assert result.exit_code == 2 and message in " ".join(result.output.split()), result.output
     assert "Traceback" not in result.output
+
+
+def test_a_long_stream_keeps_memory_bounded(pipe: Pipeline) -> None:
+    import tracemalloc
+
+    def peak(seconds: float) -> int:
+        rng = np.random.default_rng(3)
+        chunks = ((0.1 * rng.standard_normal((4800, 2))).astype(np.float32) for _ in range(int(seconds * 10)))
+        tracemalloc.start()
+        frames = sum(len(c.body) for c in pipe.stream(chunks, steps=1))
+        _, top = tracemalloc.get_traced_memory()
+        tracemalloc.stop()
+        assert frames == int(seconds * 30)
+        return top
+
+    short, long = peak(10), peak(40)
+    assert long < 1.2 * short, (short, long)  # four times the audio, not four times the memory
