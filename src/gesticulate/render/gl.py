@@ -4,8 +4,8 @@ One `GLRenderer` owns a context, its framebuffers and the GPU buffers of every m
 seen, so a video reuses all of them from frame to frame and only uploads vertex positions.
 
 Edges are smoothed by FXAA by default: one screen pass after the scene, where 4x MSAA shades
-every pixel's four samples. On llvmpipe that shading is CPU time, and FXAA draws the dyadic scene
-in about half of MSAA's time (docs/rig.md, "Rendering"); "msaa" stays for stills that want it.
+every pixel's four samples. On llvmpipe that shading is CPU time: with FXAA a dyadic frame takes
+two thirds of MSAA's time (benchmarks/render_speed.py); "msaa" stays for stills that want it.
 """
 
 from __future__ import annotations
