@@ -78,7 +78,7 @@ def stream_motion(
     faces, bodies, latencies = [], [], []
     try:
         pipe = Pipeline.from_pretrained(model, device=device, window=30 * window, overlap=30 * overlap,
-                                        fade=30 * min(1, overlap))
+                                        fade=30)  # the last second of each overlap crossfades, as offline
         for chunk in pipe.stream(feed, source_rate, settings):
             lag = feed.latencies(chunk.start, chunk.stop)
             latencies.append(lag)
