@@ -19,6 +19,12 @@ from gesticulate.io import put_in_place
 from gesticulate.timebase import FPS, SAMPLE_RATE
 
 
+# x264's "veryfast" against its default "medium" on 90 rendered frames at CRF 15: half the encoding time
+# (5.8 against 11.5 ms a frame), the same size (192 kB), PSNR 41.9 against 42.4 dB. The encoder shares the
+# renderer's cores, so its time is frames not drawn.
+PRESET = "veryfast"
+
+
 def fit_audio(audio: np.ndarray, frames: int, fps: float, sample_rate: int) -> np.ndarray:
     """Pad with silence or trim (N, C) audio to the duration of `frames` video frames."""
     target = int(round(frames * sample_rate / fps))
@@ -67,7 +73,7 @@ class VideoWriter:
             str(self._partial), self.size, fps=self.fps, codec="libx264", pix_fmt_out="yuv420p",
             quality=self._quality, macro_block_size=2, audio_path=audio_path,
             audio_codec="aac" if audio_path else None,
-            output_params=["-movflags", "+faststart"], ffmpeg_log_level="error",
+            output_params=["-preset", PRESET, "-movflags", "+faststart"], ffmpeg_log_level="error",
         )
         self._writer.send(None)
         return self
