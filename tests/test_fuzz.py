@@ -256,3 +256,50 @@ def test_a_thousand_broken_inputs(world) -> None:
     count = int(os.environ.get("FUZZ_CASES", 1000))
     outcomes = _run(world, count, seed=2)
     print("fuzz outcomes (kind:exit status -> cases):", json.dumps(outcomes, sort_keys=True))
+
+
+def _free_port() -> int:
+    import socket
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def _answers(port: int) -> bool:
+    import socket
+
+    with socket.socket() as s:
+        return s.connect_ex(("127.0.0.1", port)) == 0
+
+
+@pytest.mark.slow
+def test_serve_with_broken_bundles(world) -> None:
+    """`serve` runs until stopped, so each case is its own process: it must either refuse the bundle in one
+    line or come up and answer on its port (then it is stopped); never a traceback."""
+    import subprocess
+    import sys
+
+    rng = np.random.default_rng(4)
+    outcomes = {"refused": 0, "served": 0}
+    for i in range(int(os.environ.get("FUZZ_SERVE_CASES", 12))):
+        directory = world["root"] / f"serve{i}"
+        directory.mkdir()
+        bundle, port = bundle_case(rng, world["bundle"], directory), _free_port()
+        args = ["serve", "--model", str(bundle), "--port", str(port)]
+        proc = subprocess.Popen([sys.executable, "-c", "from gesticulate.cli import app; app()", *args],
+                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        deadline, answered = time.monotonic() + 120, False
+        while proc.poll() is None and not answered and time.monotonic() < deadline:
+            time.sleep(0.5)
+            answered = _answers(port)
+        served = proc.poll() is None
+        if served:
+            proc.terminate()
+        output = proc.communicate(timeout=30)[0]
+        shown = f"case {i}: gesticulate {' '.join(args)}\n{output}"
+        assert "Traceback" not in output, shown
+        assert answered if served else proc.returncode == 2, shown  # up and answering, or refused in one line
+        outcomes["served" if served else "refused"] += 1
+        shutil.rmtree(directory, ignore_errors=True)
+    print("serve outcomes:", outcomes)
