@@ -98,10 +98,10 @@ def stream_motion(
                     settings={**asdict(settings), "parts": list(settings.parts), "stream": True, "window": window,
                               "hop": hop, "realtime": realtime, "audio": "stdin" if stdin else str(audio)})
     npz = motion.save(out / f"{name}.npz")
-    figures = {"frames": int(len(lag)), "seconds": len(lag) / pipe.fps, "realtime": realtime, "window_s": window,
-               "hop_s": hop, "chunk_ms": chunk_ms, **{f"latency_{k}_s": float(v) for k, v in
-                                                      (("p50", np.percentile(lag, 50)), ("p95", np.percentile(lag, 95)),
-                                                       ("max", lag.max()))}}
+    p50, p95 = np.percentile(lag, [50, 95])
+    figures = {"frames": len(lag), "seconds": len(lag) / pipe.fps, "realtime": realtime, "window_s": window,
+               "hop_s": hop, "chunk_ms": chunk_ms, "latency_p50_s": float(p50), "latency_p95_s": float(p95),
+               "latency_max_s": float(lag.max())}
     from gesticulate.io import atomic_write_text
 
     atomic_write_text(out / f"{name}.latency.json", json.dumps(figures, indent=2) + "\n")
