@@ -56,7 +56,6 @@ class StreamAudio:
             self._resampler = soxr.ResampleStream(sample_rate, SAMPLE_RATE, 2, dtype="float32", quality="HQ")
         self.samples = np.zeros((0, 2), np.float32)
         self.first_frame = 0
-        self.closed = False
 
     def add(self, chunk: np.ndarray) -> None:
         x = stereo(chunk)
@@ -71,7 +70,6 @@ class StreamAudio:
                                                                                           last=True)])
         pad = -len(self.samples) % SAMPLES_PER_FRAME
         self.samples = np.concatenate([self.samples, np.zeros((pad, 2), np.float32)])
-        self.closed = True
 
     @property
     def frames(self) -> int:
