@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The bundled default model's whole recipe (docs/models.md): the people corpus, the five models,
-# the paper's ablations and the half-precision release into src/gesticulate/assets/default-model.
+# the paper's ablations and the half-precision releases into src/gesticulate/assets/default-model
+# and models/default-ablations.
 #
 #   bash scripts/train_default_model.sh [WORKDIR]        (default WORKDIR: out/default-model)
 #
@@ -41,3 +42,5 @@ wait $body || { status=1; echo "the body chain failed: $work/body_chain.log" >&2
 
 # the demo conversation's self speaks with bram's voice (piper/joe), so bram is whom generate moves by default
 $g train release --out "$bundle" --to src/gesticulate/assets/default-model --person bram
+# and its ablations beside it, for `gesticulate evaluate --ablations models/default-ablations`
+$g train release --out "$bundle" --to models/default-ablations --ablations
