@@ -319,6 +319,22 @@ def test_body_model_with_a_guide_track_uses_it_and_drops_it_with_the_guide():
     assert body.denoiser.track_proj.weight.grad.abs().sum() > 0
 
 
+def test_residual_body_model_diffuses_the_motion_minus_the_guide_track():
+    body = BodyDiffusion(body_cfg(guide_track=True, guide_residual=True))  # output_proj zero at init: residual 0
+    t = 61
+    x, audio = torch.randn(2, t, BODY), feats(2, t)
+    guide, _ = extract_guide_poses(x)
+    track = guide_track(guide, guide_positions(guide.shape[1]), None, t)
+    torch.testing.assert_close(body.training_loss(x, audio)["mse"], masked_mse(torch.zeros_like(x), x - track))
+    g = torch.Generator().manual_seed(0)
+    torch.testing.assert_close(body.sample(audio, t, guide, guidance_scale=2.0, steps=5, generator=g), track)
+    known = torch.zeros(2, t, dtype=torch.bool)
+    known[:, :10] = True
+    out = body.sample(audio, t, guide, steps=5, known=x, known_mask=known, generator=g)
+    torch.testing.assert_close(out[:, :10], x[:, :10])  # in-painting keeps the given motion, not its residual
+    torch.testing.assert_close(out[:, 10:], track[:, 10:])
+
+
 def test_tiny_face_model_overfits_one_example():
     face = FaceDiffusion(dataclasses.replace(face_cfg(), cond_drop_prob=0.0))
     t = 30

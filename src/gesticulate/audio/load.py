@@ -27,7 +27,7 @@ class AudioError(ValueError):
 BLOCK = 1 << 16  # samples read (and resampled) at a time: a long file is never in memory at its own rate
 
 
-def _open(path: str | Path) -> sf._SoundFileInfo:
+def audio_info(path: str | Path) -> sf._SoundFileInfo:
     """The file's header, checked: readable, a sample rate we take, some samples."""
     path = Path(path)
     if not path.is_file():
@@ -93,12 +93,12 @@ def load_conversation(path: str | Path, partner: str | Path | None = None, *, mi
     in the memory left is refused before it is read.
     """
     path = Path(path)
-    info = _open(path)
+    info = audio_info(path)
     if info.channels > 2 and partner is None:
         raise AudioError(f"{path}: {info.channels} channels; give mono (self only) or stereo (self, partner)")
     sources = [(path, info, 0)]
     if partner is not None:
-        sources.append((Path(partner), _open(partner), 0))
+        sources.append((Path(partner), audio_info(partner), 0))
     elif info.channels == 2:
         sources.append((path, info, 1))
     n = max(_resampled_length(i) for _, i, _ in sources)

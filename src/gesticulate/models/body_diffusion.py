@@ -4,7 +4,8 @@ Guide poses P are body poses at 1 fps (frames 0, 30, 60, ...): ground truth at t
 guide transformer's samples decoded by the RVQ-VAE at inference. They are a separate key
 sequence whose rotary positions are their frame indices, so frame t "knows" how far it is
 from each guide pose; any number of them works (the official code caps them at 20). With
-config.guide_track (ours) they are also interpolated to every frame and added to its input.
+config.guide_track (ours) they are also interpolated to every frame and added to its input, and with
+config.guide_residual (ours) the diffusion runs on the motion minus that track.
 Training loss = masked x0 MSE + lambda_vel (2.0) x velocity MSE.
 """
 
@@ -85,18 +86,30 @@ class BodyDiffusion(ConditionalDiffusion):
             raise ValueError("this body model is conditioned on audio: pass audio")
         return self.audio_encoder(audio, num_frames, mask)
 
+    @property
+    def is_residual(self) -> bool:
+        """Whether the diffusion runs on the motion minus the guide poses' track (config.guide_residual)."""
+        c = self.config
+        return c.guide_residual and c.guide_track and c.use_guide_poses
+
+    def _guides(self, guide_poses: Tensor | None, num_frames: int, mask: Tensor | None,
+                guide_mask: Tensor | None) -> tuple[Tensor | None, Tensor | None, Tensor | None]:
+        """Guide poses -> their frame positions (K,), which count (B, K) and their track (B, T, D) (None where
+        the model has no use for one)."""
+        if not self.config.use_guide_poses:
+            return None, guide_mask, None
+        if guide_poses is None:
+            raise ValueError("this body model is conditioned on guide poses: pass guide_poses")
+        positions = guide_positions(guide_poses.shape[1], self.config.guide_stride, guide_poses.device)
+        if guide_mask is None and mask is not None:
+            guide_mask = mask[:, positions.clamp_max(mask.shape[1] - 1)] & (positions < mask.shape[1])
+        track = guide_track(guide_poses, positions, guide_mask, num_frames) if self.config.guide_track else None
+        return positions, guide_mask, track
+
     def _encode(self, feats: Tensor | None, guide_poses: Tensor | None, num_frames: int, mask: Tensor | None,
                 cond_drop: Tensor | None, guide_drop: Tensor | None, guide_mask: Tensor | None,
                 person: Tensor | None = None, batch: int | None = None) -> Conditioning:
-        positions = track = None
-        if self.config.use_guide_poses:
-            if guide_poses is None:
-                raise ValueError("this body model is conditioned on guide poses: pass guide_poses")
-            positions = guide_positions(guide_poses.shape[1], self.config.guide_stride, guide_poses.device)
-            if guide_mask is None and mask is not None:
-                guide_mask = mask[:, positions.clamp_max(mask.shape[1] - 1)] & (positions < mask.shape[1])
-            if self.config.guide_track:
-                track = guide_track(guide_poses, positions, guide_mask, num_frames)
+        positions, guide_mask, track = self._guides(guide_poses, num_frames, mask, guide_mask)
         return self.denoiser.encode_condition(feats, mask, cond_drop, guide_poses, positions, guide_mask, guide_drop,
                                               person=person, batch=batch, guide_track=track)
 
@@ -112,7 +125,8 @@ class BodyDiffusion(ConditionalDiffusion):
     def forward(self, x_t: Tensor, t: Tensor, audio: Tensor | None, guide_poses: Tensor | None,
                 mask: Tensor | None = None, cond_drop: Tensor | None = None, guide_drop: Tensor | None = None,
                 guide_mask: Tensor | None = None, person: Tensor | None = None) -> Tensor:
-        """x_t (B, T, body_dim), t (B,) -> predicted clean body motion (B, T, body_dim)."""
+        """x_t (B, T, body_dim), t (B,) -> predicted clean body motion (B, T, body_dim); for a residual model
+        both are the motion minus the guide poses' track."""
         cond = self.encode_condition(audio, guide_poses, x_t.shape[1], mask, cond_drop, guide_drop, guide_mask,
                                      person, x_t.shape[0])
         return self.denoiser(x_t, t, cond, mask)
@@ -152,6 +166,8 @@ class BodyDiffusion(ConditionalDiffusion):
                 guide_poses, guide_mask = self.training_guide_poses(body, mask, vq, generator)
             else:
                 guide_poses, _ = extract_guide_poses(body, self.config.guide_stride)
+        if self.is_residual:  # the same losses on motion and residual: the track cancels in both
+            body = body - self._guides(guide_poses, body.shape[1], mask, guide_mask)[2]
         t, x_t = self.noised(body, generator)
         cond_drop = self.dropped(b, self.config.cond_drop_prob, body.device, generator)
         guide_drop = self.dropped(b, self.config.guide_drop_prob, body.device, generator)
@@ -173,6 +189,9 @@ class BodyDiffusion(ConditionalDiffusion):
             def encode(drop: Tensor | None) -> Conditioning:
                 return self._encode(feats, guide_poses, num_frames, mask, drop, drop, None, person, b)
 
-            return self.guided_sample(encode, b,
-                                      num_frames, device, guidance_scale=guidance_scale, sampler=sampler, steps=steps,
-                                      generator=generator, known=known, known_mask=known_mask, mask=mask)
+            track = self._guides(guide_poses, num_frames, mask, None)[2] if self.is_residual else None
+            if track is not None and known is not None:
+                known = known - track
+            out = self.guided_sample(encode, b, num_frames, device, guidance_scale=guidance_scale, sampler=sampler,
+                                     steps=steps, generator=generator, known=known, known_mask=known_mask, mask=mask)
+            return out if track is None else out + track

@@ -115,6 +115,9 @@ class BodyDiffusionConfig:
     # keyframe (the body slowed at every keyframe and sped between them, its FD_k 5.6x the ground truth's
     # even with the ground truth's own keyframes); the track makes "between two keyframes" explicit.
     guide_track: bool = False
+    # Beyond the paper: the diffusion runs on the motion minus that track (x0 = track + a predicted residual),
+    # so the body follows the guide poses between keyframes instead of re-drawing the poses near them.
+    guide_residual: bool = False
 
     @property
     def augments_guide_poses(self) -> bool:
@@ -187,7 +190,7 @@ def preset(name: str, *, body_dim: int, face_dim: int, num_lip_keypoints: int) -
         # and a body trained on sampling-like guide poses, given their interpolated track too, with a heavier
         # velocity loss against frame jitter
         body_guides = dict(guide_jitter=6, guide_vq_prob=0.5, guide_noise=0.05, guide_keyframe_drop=0.1, lambda_vel=8.0,
-                           guide_track=True)
+                           guide_track=True, guide_residual=True)
     else:
         lip = LipRegressorConfig(num_keypoints=num_lip_keypoints, audio=_audio(name), dim=512, depth=6, heads=4, ff_dim=1024)
         face_net = FiLMTransformerConfig(dim=512, depth=8, heads=8, ff_dim=1024, cond_encoder_depth=2)

@@ -16,7 +16,7 @@ from typing import BinaryIO
 
 import numpy as np
 
-from gesticulate.audio.load import AudioError
+from gesticulate.audio.load import AudioError, audio_info
 from gesticulate.timebase import FPS
 
 SAMPLE_FORMATS = {"s16": np.dtype("<i2"), "f32": np.dtype("<f4")}
@@ -26,10 +26,7 @@ def file_chunks(path: str | Path, chunk_seconds: float) -> tuple[Iterator[np.nda
     """(chunks of `chunk_seconds` at the file's own rate, that rate) for a mono or stereo audio file."""
     import soundfile as sf
 
-    try:
-        info = sf.info(str(path))
-    except (RuntimeError, sf.LibsndfileError) as err:
-        raise AudioError(f"{path}: not a readable audio file ({err})") from None
+    info = audio_info(path)
     if info.channels > 2:
         raise AudioError(f"{path}: {info.channels} channels; give mono (self only) or stereo (self, partner)")
     size = max(1, int(chunk_seconds * info.samplerate))
