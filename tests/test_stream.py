@@ -126,7 +126,7 @@ def test_the_stream_command_from_a_file_and_from_stdin_with_live_link(bundle_dir
     (["X.wav", "--window", "2", "--hop", "2"], "shorter than --window"),
     (["X.wav", "--livelink", "host:99999"], "HOST:PORT"),
     (["X.wav", "--samples", "2"], "one take"),
-    (["missing.wav"], "not a readable audio file"),
+    (["missing.wav"], "no such audio file"),
 ])
 def test_the_stream_command_refuses_bad_input_in_one_line(bundle_dir, tmp_path, args, message) -> None:
     import soundfile as sf
