@@ -23,7 +23,7 @@ import numpy as np
 import torch
 
 from gesticulate.generation.audio_input import conversation
-from gesticulate.generation.defaults import DEFAULT_MODEL, DEMO_AUDIO
+from gesticulate.generation.defaults import DEFAULT_MODEL, DEMO_AUDIO, STREAM_HOP, STREAM_WINDOW
 from gesticulate.pipeline import Pipeline
 from gesticulate.stream.feed import Feed
 from gesticulate.timebase import FPS, SAMPLE_RATE
@@ -48,8 +48,8 @@ def main() -> None:
     parser.add_argument("--audio", type=Path, default=DEMO_AUDIO)
     parser.add_argument("--minutes", type=float, default=5.0)
     parser.add_argument("--chunk-ms", type=int, default=100)
-    parser.add_argument("--window", type=int, default=4, help="seconds")
-    parser.add_argument("--hop", type=int, default=1, help="seconds")
+    parser.add_argument("--window", type=int, default=STREAM_WINDOW // FPS, help="seconds")
+    parser.add_argument("--hop", type=int, default=STREAM_HOP // FPS, help="seconds")
     parser.add_argument("--steps", type=int, default=20)
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--paper", action="store_true", help="also a paper-preset bundle (random weights)")
@@ -64,7 +64,7 @@ def main() -> None:
         from gesticulate.generation.random_bundle import write_random_bundle
 
         bundles.append(("paper preset", write_random_bundle(Path(tmp.name) / "paper", size="paper")))
-    windows = dict(window=30 * args.window, overlap=30 * (args.window - args.hop), fade=30)
+    windows = dict(window=FPS * args.window, overlap=FPS * (args.window - args.hop))
     print(f"{args.minutes:g} min of {args.audio.name} at real-time pace in {args.chunk_ms} ms chunks; windows of "
           f"{args.window} s every {args.hop} s; {args.steps} diffusion steps; {args.threads} torch thread(s)")
     for name, bundle in bundles:

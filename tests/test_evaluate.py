@@ -53,15 +53,16 @@ def test_evaluate_writes_the_report(tmp_path: Path) -> None:
     body, face = data["table1"]["body"], data["table1"]["face"]
     assert data["chunks"] == 2 and body["Ours"]["FD_g"]["mean"] >= 0
     assert list(body) == ["GT (other takes)", "Random", "KNN", "VQ-only", "Diffusion-only (w/o P)", "Ours w/o A", "Ours",
-                          "Ours (GT guide poses)"]
-    assert list(face) == ["GT (other takes)", "Random", "KNN", "Ours w/o L", "Ours"]  # body ablations make no face
-    assert list(data["table2"]) == ["Random", "KNN", "Ours w/o L", "Ours"]
+                          "Ours (streaming)", "Ours (GT guide poses)"]
+    assert list(face) == ["GT (other takes)", "Random", "KNN", "Ours w/o L", "Ours", "Ours (streaming)"]  # body
+    assert list(data["table2"]) == ["Random", "KNN", "Ours w/o L", "Ours", "Ours (streaming)"]  # ablations: no face
     assert set(data["behaviour"]["Ours w/o L"]) == {"mouth~loudness"}
     assert set(data["behaviour"]["Ours w/o A"]) == {"listener/speaker", "beat", "keyframe speed peak",
                                                           "keyframe step"}
     assert set(data["figure7"]) == {"audio", "GT", "Ours", "Diffusion-only (w/o P)", "VQ-only"}
     # the swapped-in models are the ablations': other weights, so other motion than the model's own
     assert body["Diffusion-only (w/o P)"]["FD_g"]["mean"] != body["Ours"]["FD_g"]["mean"]
+    assert body["Ours (streaming)"]["FD_g"]["mean"] != body["Ours"]["FD_g"]["mean"]  # other windows, other motion
     assert all((out / f).is_file() for f in ("figure7.png", "fd_vs_diversity_body.png", "fd_vs_diversity_face.png"))
 
 

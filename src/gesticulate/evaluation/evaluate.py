@@ -8,7 +8,9 @@ Beside the full model:
   (= the diffusion-only, LDA-like baseline), "w/o A", and face "w/o L", each swapped into the full
   pipeline and run with the same seeds;
 - "Ours (GT guide poses)": the body driven by the ground truth's own 1 fps poses, a perfect guide
-  transformer.
+  transformer;
+- "Ours (streaming)": the full model in live streaming's short windows (generation.defaults.STREAM_*),
+  which `Pipeline.stream` reproduces exactly (tests/test_stream.py): what real time costs the motion.
 The ground truth gives each metric's floor and ceiling: FD between independent ground-truth takes
 of the same audio (the best FD any model can reach) and the takes' own Div_sample.
 
@@ -37,6 +39,7 @@ from gesticulate.evaluation import metrics
 from gesticulate.evaluation.baselines import SegmentBank
 from gesticulate.evaluation.beat import audio_onsets, beat_consistency, motion_beats
 from gesticulate.evaluation.lip_metrics import lip_errors
+from gesticulate.generation.defaults import STREAM_HOP, STREAM_WINDOW
 from gesticulate.models.kinds import PAPER_ABLATIONS
 from gesticulate.rig import face as face_rig
 from gesticulate.timebase import FPS
@@ -51,7 +54,9 @@ ABLATION_ROWS = {("body", "uncond"): "Ours Uncond", ("body", "w/o P"): DIFFUSION
 # a diagnostic beyond the paper: the body model driven by the ground truth's own poses at 1 fps, i.e. a
 # perfect guide transformer; its gap to "Ours" is what the sampled guide poses cost
 ORACLE = "Ours (GT guide poses)"
-ROWS = ("Random", "KNN", "VQ-only", DIFFUSION_ONLY, "Ours Uncond", "Ours w/o A", "Ours w/o L", "Ours", ORACLE)
+STREAMING = "Ours (streaming)"
+ROWS = ("Random", "KNN", "VQ-only", DIFFUSION_ONLY, "Ours Uncond", "Ours w/o A", "Ours w/o L", "Ours", STREAMING,
+        ORACLE)
 FIGURE7 = ("Ours", DIFFUSION_ONLY, "VQ-only")
 
 
@@ -150,7 +155,8 @@ def _ablation_pipelines(model_dir: Path, ablations_dir: Path) -> tuple[dict[str,
     return found, missing
 
 
-def _one_repeat(pipe: "Pipeline", ablated: dict[str, tuple["Pipeline", str]], banks: dict[str | None, SegmentBank],
+def _one_repeat(pipe: "Pipeline", streaming: "Pipeline", ablated: dict[str, tuple["Pipeline", str]],
+                banks: dict[str | None, SegmentBank],
                 todo: list[TestChunk], audio: list[np.ndarray], gt: MethodMotion, samples: int, bank_seed: int,
                 seed: int, sampling: dict, report: Callable[[int], None] | None) -> dict[str, MethodMotion]:
     """Every method's motion for every chunk, in the order of ROWS."""
@@ -163,6 +169,9 @@ def _one_repeat(pipe: "Pipeline", ablated: dict[str, tuple["Pipeline", str]], ba
         parts["Ours"]["body"].append(motion.body)
         parts["Ours"]["face"].append(motion.face)
         parts["VQ-only"]["body"].append(upsample_guide_poses(motion.guide_poses, CHUNK, pipe.stride))
+        live = streaming(a, **common)
+        parts[STREAMING]["body"].append(live.body)
+        parts[STREAMING]["face"].append(live.face)
         oracle = pipe(a, parts=("body",), guide_poses=gt.body[i, ::pipe.stride], **common)
         parts[ORACLE]["body"].append(oracle.body)
         for name, (ablation, kind) in ablated.items():
@@ -198,6 +207,7 @@ def evaluate(model_dir, data_dir, *, samples: int = 5, steps: int | None = None,
                              f"{CHUNK / FPS:g} s and Random and KNN draw one per sample; use --samples "
                              f"{len(bank.segments)} or less, or a corpus with more training motion")
     pipe = Pipeline.from_pretrained(model_dir)
+    streaming = Pipeline.from_pretrained(model_dir, window=STREAM_WINDOW, overlap=STREAM_WINDOW - STREAM_HOP)
     ablated, missing = _ablation_pipelines(Path(model_dir), Path(ablations_dir or model_dir))
     audio = [c.audio() for c in todo]
     takes = [c.takes() for c in todo]
@@ -209,7 +219,7 @@ def evaluate(model_dir, data_dir, *, samples: int = 5, steps: int | None = None,
     runs: dict[str, list[MethodMotion]] = defaultdict(list)
     for r in range(repeats):
         report = None if progress is None else lambda i, r=r: progress(r * len(audio) + i, repeats * len(audio))
-        for name, motion in _one_repeat(pipe, ablated, banks, todo, audio, gt, samples, seed + r, seed + 1000 * r,
+        for name, motion in _one_repeat(pipe, streaming, ablated, banks, todo, audio, gt, samples, seed + r, seed + 1000 * r,
                                         sampling, report).items():
             runs[name].append(motion)
 

@@ -16,6 +16,10 @@ SAMPLER = "dpmsolver++"
 WINDOW = 600  # 20 s: the training window
 OVERLAP = 90  # 3 guide keyframes shared by consecutive windows
 FADE = 30  # of which the last second crossfades; the first two are in-painted
+# live streaming's windows: 4 s every second, so a frame's motion comes out 1 to 2 s after its audio (plus the
+# time to generate a window) instead of up to 20 s
+STREAM_WINDOW = 120
+STREAM_HOP = 30
 
 # shipped with the package: the default model (trained on the synthetic corpus, docs/models.md)
 # and a demo conversation (the start of a held-out test scene of that corpus)
