@@ -122,7 +122,9 @@ def test_the_stream_command_from_a_file_and_from_stdin_with_live_link(bundle_dir
 @pytest.mark.parametrize("args, message", [
     ([], "an audio file or --stdin"),
     (["--stdin"], "needs --rate"),
-    (["--stdin", "--rate", "16000", "--channels", "3"], "--channels 1 or 2"),
+    (["--stdin", "--rate", "16000", "--channels", "3"], "--channels 3: give 1 (the self) or 2"),
+    (["--stdin", "--rate", "16000", "--sample-format", "u8"], "--sample-format 'u8': choose one of s16, f32"),
+    (["--stdin", "--rate", "100"], "--rate 100: 8000 to 384000 Hz"),
     (["X.wav", "--window", "2", "--hop", "2"], "shorter than --window"),
     (["X.wav", "--livelink", "host:99999"], "HOST:PORT"),
     (["X.wav", "--samples", "2"], "one take"),

@@ -45,7 +45,7 @@ def stream_motion(
     from gesticulate.audio import AudioError
     from gesticulate.bundle import BundleError
     from gesticulate.bundle.people import person_index
-    from gesticulate.stream.feed import SAMPLE_FORMATS, Feed, file_chunks, stdin_chunks
+    from gesticulate.stream.feed import Feed, file_chunks, stdin_chunks
     from gesticulate.stream.livelink import parse_address
 
     try:  # everything the user gave, before the models load
@@ -53,8 +53,6 @@ def stream_motion(
             raise ValueError("give an audio file or --stdin (one of them)")
         if stdin and rate is None:
             raise ValueError("--stdin needs --rate (the PCM's sample rate in Hz)")
-        if stdin and (channels not in (1, 2) or sample_format not in SAMPLE_FORMATS):
-            raise ValueError(f"--stdin takes --channels 1 or 2 and --sample-format {' or '.join(SAMPLE_FORMATS)}")
         if not hop < window:
             raise ValueError(f"--hop ({hop} s) must be shorter than --window ({window} s)")
         if settings.samples != 1:

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from gesticulate.audio.load import AudioError
+from gesticulate.audio.load import MAX_RATE, MIN_RATE, AudioError
 from gesticulate.timebase import SAMPLE_RATE, SAMPLES_PER_FRAME
 
 
@@ -47,8 +47,8 @@ class StreamAudio:
     """The conversation so far at 48 kHz stereo, from clip frame `first_frame` on (older audio is dropped)."""
 
     def __init__(self, sample_rate: int = SAMPLE_RATE) -> None:
-        if not isinstance(sample_rate, int) or not 8_000 <= sample_rate <= 384_000:
-            raise AudioError(f"sample rate {sample_rate!r}: give the stream's rate in Hz, 8000 to 384000")
+        if not isinstance(sample_rate, int) or not MIN_RATE <= sample_rate <= MAX_RATE:
+            raise AudioError(f"sample rate {sample_rate!r}: give the stream's rate in Hz, {MIN_RATE} to {MAX_RATE}")
         self._resampler = None
         if sample_rate != SAMPLE_RATE:
             import soxr

@@ -16,7 +16,7 @@ from typing import BinaryIO
 
 import numpy as np
 
-from gesticulate.audio.load import AudioError, audio_info
+from gesticulate.audio.load import MAX_RATE, MIN_RATE, AudioError, audio_info
 from gesticulate.timebase import FPS
 
 SAMPLE_FORMATS = {"s16": np.dtype("<i2"), "f32": np.dtype("<f4")}
@@ -43,7 +43,10 @@ def file_chunks(path: str | Path, chunk_seconds: float) -> tuple[Iterator[np.nda
 
 def pcm_chunks(stream: BinaryIO, rate: int, channels: int, sample_format: str,
                chunk_seconds: float) -> Iterator[np.ndarray]:
-    """Raw little-endian PCM (s16 or f32, `channels` interleaved) -> float32 chunks, until the stream ends."""
+    """Raw little-endian PCM (s16 or f32, `channels` interleaved) -> float32 chunks, until the stream ends.
+    The format is checked here, before the first read."""
+    if not MIN_RATE <= rate <= MAX_RATE:
+        raise AudioError(f"--rate {rate}: {MIN_RATE} to {MAX_RATE} Hz is accepted")
     if channels not in (1, 2):
         raise AudioError(f"--channels {channels}: give 1 (the self) or 2 (self, partner)")
     if sample_format not in SAMPLE_FORMATS:
@@ -52,17 +55,18 @@ def pcm_chunks(stream: BinaryIO, rate: int, channels: int, sample_format: str,
     frame_bytes = dtype.itemsize * channels
     size = max(1, int(chunk_seconds * rate)) * frame_bytes
     scale = 1.0 / 32768 if sample_format == "s16" else 1.0
-    rest = b""
-    while True:
-        data = stream.read(size - len(rest))
-        if not data:
-            break
-        rest += data
-        whole = len(rest) // frame_bytes * frame_bytes
-        if whole:
-            x = np.frombuffer(rest[:whole], dtype).reshape(-1, channels).astype(np.float32) * scale
-            rest = rest[whole:]
-            yield x if channels == 2 else x[:, 0]
+
+    def read() -> Iterator[np.ndarray]:
+        rest = b""
+        while data := stream.read(size - len(rest)):
+            rest += data
+            whole = len(rest) // frame_bytes * frame_bytes
+            if whole:
+                x = np.frombuffer(rest[:whole], dtype).reshape(-1, channels).astype(np.float32) * scale
+                rest = rest[whole:]
+                yield x if channels == 2 else x[:, 0]
+
+    return read()
 
 
 def stdin_chunks(rate: int, channels: int, sample_format: str, chunk_seconds: float) -> Iterator[np.ndarray]:
