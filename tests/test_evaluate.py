@@ -42,12 +42,12 @@ def test_evaluate_writes_the_report(tmp_path: Path) -> None:
     out = tmp_path / "report"
     result = CliRunner().invoke(app, ["evaluate", "--model", str(model), "--data", str(corpus), "--out", str(out),
                                       "--samples", "2", "--steps", "2", "--chunks", "2",
-                                      "--ablations", str(ablations)])
+                                      "--ablations", str(ablations), "--streaming"])
     assert result.exit_code == 0, result.output
     report = (out / "report.md").read_text()
     for heading in ("Table 1: body", "Table 1: face", "Table 2: lips", "| Ours |", "| KNN |", "| Random |",
                     "| VQ-only |", "| GT (other takes) |", "| Diffusion-only (w/o P) |", "| Ours w/o A |",
-                    "| Ours w/o L |", "Not trained, so not in the tables: body-uncond"):
+                    "| Ours w/o L |", "| Ours (streaming) |", "Not trained, so not in the tables: body-uncond"):
         assert heading in report
     data = json.loads((out / "results.json").read_text())
     body, face = data["table1"]["body"], data["table1"]["face"]
@@ -86,3 +86,4 @@ def test_evaluate_a_people_directory_person_by_person(tmp_path: Path) -> None:
     result = evaluate(model, people, samples=2, steps=2, chunks=4)
     assert result["people"] == {"ada": 2, "bram": 2} and result["test_scenes"] == 4 and result["seconds"] == 80
     assert result["table1"]["body"]["Ours"]["FD_g"]["mean"] >= 0
+    assert "Ours (streaming)" not in result["table1"]["body"]  # only when asked for

@@ -213,6 +213,8 @@ def evaluate(
     seed: int = typer.Option(0, help="Random seed."),
     ablations: Path = typer.Option(None, help="Bundle holding the ablation models body-uncond, body-wo-P, body-wo-A, "
                                    "face-wo-L (default: --model); those present are evaluated too."),
+    streaming: bool = typer.Option(False, "--streaming", help="Also the full model in live streaming's short windows "
+                                   "(row 'Ours (streaming)'; about three times the full model's generation time)."),
 ) -> None:
     """The paper's Table 1 and 2 for the model, its ablations and the Random, KNN and VQ-only baselines."""
     import sys
@@ -225,7 +227,8 @@ def evaluate(
     try:
         with progress_bar("evaluating test chunks") as update:
             result = run_evaluation(model, data, samples=samples, steps=steps, chunks=chunks, repeats=repeats,
-                                    seed=seed, ablations_dir=ablations, progress=update)
+                                    seed=seed, ablations_dir=ablations, streaming=streaming,
+                                    progress=update)
     except (CorpusError, BundleError, ValueError) as err:
         fail(str(err))
     report = write_report(result, out, "gesticulate " + " ".join(sys.argv[1:]))

@@ -155,7 +155,7 @@ def _ablation_pipelines(model_dir: Path, ablations_dir: Path) -> tuple[dict[str,
     return found, missing
 
 
-def _one_repeat(pipe: "Pipeline", streaming: "Pipeline", ablated: dict[str, tuple["Pipeline", str]],
+def _one_repeat(pipe: "Pipeline", streaming: "Pipeline | None", ablated: dict[str, tuple["Pipeline", str]],
                 banks: dict[str | None, SegmentBank],
                 todo: list[TestChunk], audio: list[np.ndarray], gt: MethodMotion, samples: int, bank_seed: int,
                 seed: int, sampling: dict, report: Callable[[int], None] | None) -> dict[str, MethodMotion]:
@@ -169,9 +169,10 @@ def _one_repeat(pipe: "Pipeline", streaming: "Pipeline", ablated: dict[str, tupl
         parts["Ours"]["body"].append(motion.body)
         parts["Ours"]["face"].append(motion.face)
         parts["VQ-only"]["body"].append(upsample_guide_poses(motion.guide_poses, CHUNK, pipe.stride))
-        live = streaming(a, **common)
-        parts[STREAMING]["body"].append(live.body)
-        parts[STREAMING]["face"].append(live.face)
+        if streaming is not None:
+            live = streaming(a, **common)
+            parts[STREAMING]["body"].append(live.body)
+            parts[STREAMING]["face"].append(live.face)
         oracle = pipe(a, parts=("body",), guide_poses=gt.body[i, ::pipe.stride], **common)
         parts[ORACLE]["body"].append(oracle.body)
         for name, (ablation, kind) in ablated.items():
@@ -188,13 +189,14 @@ def _one_repeat(pipe: "Pipeline", streaming: "Pipeline", ablated: dict[str, tupl
 
 
 def evaluate(model_dir, data_dir, *, samples: int = 5, steps: int | None = None, chunks: int | None = None,
-             repeats: int = 1, seed: int = 0, ablations_dir=None,
+             repeats: int = 1, seed: int = 0, ablations_dir=None, streaming: bool = False,
              progress: Callable[[int, int], None] | None = None) -> dict:
     """Table 1 (body, face), Table 2 (lips) and behaviour figures for the model, its ablations and the baselines.
 
     data_dir: a corpus, or a people directory (every person's test chunks, figures pooled over them).
     ablations_dir: the bundle whose body-uncond, body-wo-P, body-wo-A and face-wo-L models are
     evaluated in place of the model's own body / face (default: model_dir); absent ones are skipped.
+    streaming: also the STREAMING row (its 4 s windows cost about three times the full model's time).
     """
     from gesticulate.pipeline import Pipeline
 
@@ -207,7 +209,8 @@ def evaluate(model_dir, data_dir, *, samples: int = 5, steps: int | None = None,
                              f"{CHUNK / FPS:g} s and Random and KNN draw one per sample; use --samples "
                              f"{len(bank.segments)} or less, or a corpus with more training motion")
     pipe = Pipeline.from_pretrained(model_dir)
-    streaming = Pipeline.from_pretrained(model_dir, window=STREAM_WINDOW, overlap=STREAM_WINDOW - STREAM_HOP)
+    live = Pipeline.from_pretrained(model_dir, window=STREAM_WINDOW, overlap=STREAM_WINDOW - STREAM_HOP) \
+        if streaming else None
     ablated, missing = _ablation_pipelines(Path(model_dir), Path(ablations_dir or model_dir))
     audio = [c.audio() for c in todo]
     takes = [c.takes() for c in todo]
@@ -219,7 +222,7 @@ def evaluate(model_dir, data_dir, *, samples: int = 5, steps: int | None = None,
     runs: dict[str, list[MethodMotion]] = defaultdict(list)
     for r in range(repeats):
         report = None if progress is None else lambda i, r=r: progress(r * len(audio) + i, repeats * len(audio))
-        for name, motion in _one_repeat(pipe, streaming, ablated, banks, todo, audio, gt, samples, seed + r, seed + 1000 * r,
+        for name, motion in _one_repeat(pipe, live, ablated, banks, todo, audio, gt, samples, seed + r, seed + 1000 * r,
                                         sampling, report).items():
             runs[name].append(motion)
 

@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
+from gesticulate.evaluation.evaluate import STREAMING
 from gesticulate.generation.defaults import STREAM_HOP, STREAM_WINDOW
 from gesticulate.io import atomic_write_text
 from gesticulate.timebase import FPS, SAMPLE_RATE
@@ -77,10 +78,10 @@ def write_report(result: dict, out: str | Path, command: str) -> Path:
         "(mean ± standard deviation over repeats). Raw rig space: 315-d pose vectors, 52 ARKit coefficients.",
         "'GT (other takes)': the ground truth's other takes of the same audio against take 0: the floor of FD and "
         "the ceiling of Div_sample. 'Ours (GT guide poses)': the body model driven by the ground truth's own "
-        "poses at 1 fps (a perfect guide transformer; not a method, a diagnostic of the guide stage). "
-        f"'Ours (streaming)': the full model in live streaming's {STREAM_WINDOW // FPS} s windows every "
-        f"{STREAM_HOP // FPS} s (`gesticulate stream --window {STREAM_WINDOW // FPS} --hop {STREAM_HOP // FPS}`), "
-        "which a stream reproduces exactly.",
+        "poses at 1 fps (a perfect guide transformer; not a method, a diagnostic of the guide stage)."
+        + (f" 'Ours (streaming)': the full model in live streaming's {STREAM_WINDOW // FPS} s windows every "
+           f"{STREAM_HOP // FPS} s (`gesticulate stream --window {STREAM_WINDOW // FPS} --hop {STREAM_HOP // FPS}`), "
+           "which a stream reproduces exactly." if STREAMING in result["table1"]["body"] else ""),
         *([f"Not trained, so not in the tables: {', '.join(result['ablations_missing'])} "
            "(`gesticulate train body|face --ablation ...`)."] if result.get("ablations_missing") else []), "",
         "## Table 1: body", "", *_table(result["table1"]["body"], TABLE1), "",
