@@ -54,7 +54,6 @@ def pcm_chunks(stream: BinaryIO, rate: int, channels: int, sample_format: str,
     dtype = SAMPLE_FORMATS[sample_format]
     frame_bytes = dtype.itemsize * channels
     size = max(1, int(chunk_seconds * rate)) * frame_bytes
-    scale = 1.0 / 32768 if sample_format == "s16" else 1.0
 
     def read() -> Iterator[np.ndarray]:
         rest = b""
@@ -62,7 +61,9 @@ def pcm_chunks(stream: BinaryIO, rate: int, channels: int, sample_format: str,
             rest += data
             whole = len(rest) // frame_bytes * frame_bytes
             if whole:
-                x = np.frombuffer(rest[:whole], dtype).reshape(-1, channels).astype(np.float32) * scale
+                x = np.frombuffer(rest[:whole], dtype).reshape(-1, channels).astype(np.float32)
+                if sample_format == "s16":  # f32 passes as it is (NaNs too: the stream refuses them with a message)
+                    x *= 1.0 / 32768
                 rest = rest[whole:]
                 yield x if channels == 2 else x[:, 0]
 
