@@ -196,7 +196,7 @@ def evaluate(model_dir, data_dir, *, samples: int = 5, steps: int | None = None,
     data_dir: a corpus, or a people directory (every person's test chunks, figures pooled over them).
     ablations_dir: the bundle whose body-uncond, body-wo-P, body-wo-A and face-wo-L models are
     evaluated in place of the model's own body / face (default: model_dir); absent ones are skipped.
-    streaming: also the STREAMING row (its 4 s windows cost about three times the full model's time).
+    streaming: also the STREAMING row (its short windows cost about three times the full model's time).
     """
     from gesticulate.pipeline import Pipeline
 
