@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import socket
 from pathlib import Path
 
 import numpy as np
@@ -10,6 +11,13 @@ import torch
 
 from gesticulate.data.layout import write_scene
 from gesticulate.timebase import SAMPLES_PER_FRAME
+
+
+def free_port() -> int:
+    """A TCP port on 127.0.0.1 that nothing listens on now (for a server a test starts)."""
+    with socket.socket() as sock:
+        sock.bind(("127.0.0.1", 0))
+        return sock.getsockname()[1]
 
 
 def make_corpus(directory: Path, body_dim: int, face_dim: int, scenes: int = 8, frames: int = 700,

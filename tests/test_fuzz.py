@@ -22,7 +22,7 @@ import pytest
 import soundfile as sf
 from typer.testing import CliRunner
 
-from conftest import make_corpus
+from conftest import free_port, make_corpus
 from gesticulate.cli import app
 from gesticulate.generation.random_bundle import write_random_bundle
 from gesticulate.motion import Motion
@@ -258,14 +258,6 @@ def test_a_thousand_broken_inputs(world) -> None:
     print("fuzz outcomes (kind:exit status -> cases):", json.dumps(outcomes, sort_keys=True))
 
 
-def _free_port() -> int:
-    import socket
-
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
 def _answers(port: int) -> bool:
     import socket
 
@@ -285,7 +277,7 @@ def test_serve_with_broken_bundles(world) -> None:
     for i in range(int(os.environ.get("FUZZ_SERVE_CASES", 12))):
         directory = world["root"] / f"serve{i}"
         directory.mkdir()
-        bundle, port = bundle_case(rng, world["bundle"], directory), _free_port()
+        bundle, port = bundle_case(rng, world["bundle"], directory), free_port()
         args = ["serve", "--model", str(bundle), "--port", str(port)]
         proc = subprocess.Popen([sys.executable, "-c", "from gesticulate.cli import app; app()", *args],
                                 stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)

@@ -5,7 +5,6 @@ from __future__ import annotations
 import json
 import os
 import shutil
-import socket
 import subprocess
 import sys
 import time
@@ -18,6 +17,7 @@ import soundfile as sf
 
 gradio_client = pytest.importorskip("gradio_client")
 
+from conftest import free_port  # noqa: E402
 from gesticulate.generation import defaults  # noqa: E402
 from gesticulate.generation.random_bundle import write_random_bundle  # noqa: E402
 
@@ -26,17 +26,11 @@ ROOT = Path(__file__).resolve().parents[1]
 SECONDS = 3.0
 
 
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
 @pytest.fixture(scope="module")
 def server(tmp_path_factory):
     """`gesticulate serve` on a tiny random bundle (the page and the API are what is tested, not the motion)."""
     bundle = write_random_bundle(tmp_path_factory.mktemp("web") / "bundle", people=("ada", "bram"))
-    port = _free_port()
+    port = free_port()
     env = {**os.environ, "OMP_NUM_THREADS": "1", "GRADIO_ANALYTICS_ENABLED": "False"}
     log = tmp_path_factory.mktemp("log") / "serve.log"
     with open(log, "w") as out:
