@@ -15,6 +15,7 @@ from typer.testing import CliRunner
 
 from gesticulate.audio.features import LogMelConfig
 from gesticulate.data.corpus import Corpus
+from gesticulate.data.layout import CorpusError
 from gesticulate.data.feature_cache import cache_dir, corpus_feature_stats, scenes_feature_stats
 from gesticulate.data.windows import TrainingWindows, WindowConfig
 from gesticulate.models import (
@@ -358,6 +359,16 @@ def test_dependencies_are_required_with_the_command_to_run(rig_corpus, rig_confi
         train_model("guide", rig_corpus, tmp_path / "a", configs=rig_configs, **tiny())
     with pytest.raises(TrainingError, match="does not apply"):
         train_model("vq", rig_corpus, tmp_path / "a", configs=rig_configs, ablation="w/o P", **tiny())
+
+
+def test_a_corpus_that_would_not_fit_in_memory_is_refused_before_any_model(rig_corpus, rig_configs, tmp_path,
+                                                                           monkeypatch):
+    from gesticulate.training import data
+
+    monkeypatch.setattr(data, "available_memory", lambda: 1 << 20)  # 1 MiB free: the corpus' motion needs more
+    with pytest.raises(CorpusError, match=r"GiB in memory to train on and 0\.0 GiB is free"):
+        train_model("vq", rig_corpus, tmp_path / "a", configs=rig_configs, **tiny())
+    assert not (tmp_path / "a").exists()  # refused before the bundle was started
 
 
 def test_official_corpus_trains_the_face_without_lip_regressor(official_corpus, bundle, tmp_path):

@@ -15,6 +15,8 @@ from gesticulate.data.corpus import Corpus
 from gesticulate.data.layout import CorpusError
 from gesticulate.data.people import is_corpus, open_people, people_stats, person_corpora
 from gesticulate.data.stats import Stats
+from gesticulate.io import available_memory
+from gesticulate.timebase import FPS
 
 
 @dataclass
@@ -59,3 +61,16 @@ def open_training_data(directory: str | Path) -> TrainingData:
     corpora = open_people(directory)
     _check_same_rig(directory, corpora)
     return TrainingData(directory, corpora, tuple(corpora))
+
+
+def check_fits_memory(data: TrainingData, lip_keypoints: int = 0) -> None:
+    """Refuse, before any model is built, a corpus whose training copy would not fit in the memory left: the
+    windows hold every train and val scene's normalised motion (float32, plus a face-visibility byte and, for the
+    lip regressor, `lip_keypoints` 3-d targets per frame); the corpus files themselves are only memory-mapped."""
+    frames = sum(c.frames(n) for split in ("train", "val") for c, n in data.split(split))
+    needed = frames * ((data.corpus.body_dim + data.corpus.face_dim + 3 * lip_keypoints) * 4 + 1)
+    available = available_memory()
+    if available is not None and needed > available:
+        raise CorpusError(f"{data.directory}: its {frames / FPS / 3600:.1f} hours of train and val motion need "
+                          f"{needed / 2**30:.1f} GiB in memory to train on and {available / 2**30:.1f} GiB is free; "
+                          "train on fewer scenes (a split of the corpus) or on a machine with more memory")

@@ -49,7 +49,7 @@ from gesticulate.models import (
 )
 from gesticulate.models.config import config_from_dict, config_to_dict, with_people
 from gesticulate.models.kinds import FULL
-from gesticulate.training.data import TrainingData, open_training_data
+from gesticulate.training.data import TrainingData, check_fits_memory, open_training_data
 from gesticulate.training.datasets import ModelWindows, PeopleWindows, WindowInputs, train_loader, val_loader
 from gesticulate.training.lip_targets import (
     LipKeypointStats,
@@ -282,6 +282,7 @@ def train_model(
     what = KINDS[kind]
     data_dir, out_dir = Path(data_dir), Path(out_dir)
     data = open_training_data(data_dir)
+    check_fits_memory(data, num_lip_keypoints() if what.learns_lip_keypoints else 0)
     corpus = data.corpus
     configs = configs or model_preset(preset, body_dim=corpus.body_dim, face_dim=corpus.face_dim,
                                       num_lip_keypoints=num_lip_keypoints())
