@@ -2,19 +2,21 @@
 
     python benchmarks/settings_sweep.py BUNDLE PEOPLE_DIR [--part face|body] [--knob guidance_face]
                                         [--values 1 2 3 4 10] [--chunks-per-person 2] [--samples 2]
-                                        [--ablations BUNDLE]
+                                        [--ablations BUNDLE] [--base '{"temperature": 0.8}']
 
 The defaults of generation/defaults.py are chosen with it. KNOB is a field of SamplingSettings
 (guidance_face, guidance_body, top_p, temperature, steps, ...). It runs on every person's validation
 scenes (never the test scenes the evaluation reports on), each chunk generated as its own person.
 Face: FD_g and Div_g against the ground truth, the three lip errors (mm^2) and the mouth's
-correlation with the self's loudness, for the model and, with --ablations, its "w/o L". Body: FD_g,
+correlation with the self's loudness, for the model and, with --ablations, its "w/o L". --base holds the
+other settings fixed at other values than their defaults (a JSON object of SamplingSettings fields). Body: FD_g,
 FD_k, Div_sample and the keyframe speed peak (evaluation/evaluate.py says what each is).
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import time
 from pathlib import Path
 
@@ -57,6 +59,7 @@ def main() -> None:
     parser.add_argument("--chunks-per-person", type=int, default=2)
     parser.add_argument("--samples", type=int, default=2)
     parser.add_argument("--ablations", type=Path, default=None, help="a bundle with face-wo-L (face part only)")
+    parser.add_argument("--base", type=json.loads, default={}, help="other settings for every value (JSON)")
     args = parser.parse_args()
     knob = args.knob or f"guidance_{args.part}"
     kind = type(getattr(SamplingSettings(), knob))
@@ -69,12 +72,13 @@ def main() -> None:
             pipes["Ours w/o L"] = ablated["Ours w/o L"][0]
     audio = [c.audio() for c in chunks]
     gt = np.stack([c.takes()[0][0 if args.part == "body" else 1] for c in chunks])
-    print(f"{len(chunks)} validation chunks of 20 s, {args.samples} samples each, {args.part}")
+    print(f"{len(chunks)} validation chunks of 20 s, {args.samples} samples each, {args.part}"
+          + (f", with {json.dumps(args.base)}" if args.base else ""))
     for name, pipe in pipes.items():
         for value in args.values:
             start = time.perf_counter()
             motion = np.stack([getattr(pipe(a, parts=(args.part,), samples=args.samples, seed=i, person=c.person,
-                                            **{knob: kind(value)}), args.part)
+                                            **{**args.base, knob: kind(value)}), args.part)
                                for i, (c, a) in enumerate(zip(chunks, audio, strict=True))], 1)
             print(f"{name:11s} {knob} {value:4g}: {figures(args.part, gt, motion, audio)}  "
                   f"({time.perf_counter() - start:.0f} s)", flush=True)

@@ -6,6 +6,10 @@ from pathlib import Path
 # README's face 10 exaggerates our face (Div_g 1.5x the data's, FD_g 4x that at 3); body 2 as there.
 GUIDANCE_FACE = 3.0
 GUIDANCE_BODY = 2.0
+# beyond the paper (the official samples its guide tokens unguided): guidance on the guide transformer's token
+# logits brings the sampled guide poses nearer the data, and since the body follows them closely (a residual on
+# their track) the whole body too: on the validation scenes body FD_g 0.363 at 1, 0.263 at 2, 0.318 at 3
+GUIDANCE_GUIDE = 2.0
 # generate.py's top-p
 TOP_P = 0.94
 # DPM-Solver++(2M) in 20 steps lands as close to a 1000-step solve of the sampling ODE as DDIM does

@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field, fields
 from typing import Any
 
-from gesticulate.generation.defaults import GUIDANCE_BODY, GUIDANCE_FACE, SAMPLER, STEPS, TOP_P
+from gesticulate.generation.defaults import GUIDANCE_BODY, GUIDANCE_FACE, GUIDANCE_GUIDE, SAMPLER, STEPS, TOP_P
 from gesticulate.models.config import SAMPLERS
 
 PARTS = ("body", "face")
@@ -26,8 +26,8 @@ class SamplingSettings:
     samples: int = knob(1, "Takes to generate (different motion for the same audio).", min=1)
     guidance_face: float = knob(GUIDANCE_FACE, "Classifier-free guidance scale of the face.")
     guidance_body: float = knob(GUIDANCE_BODY, "Classifier-free guidance scale of the body.")
-    # on the guide transformer's token logits; 1 = off, as in the paper
-    guidance_guide: float = 1.0
+    guidance_guide: float = knob(GUIDANCE_GUIDE, "Classifier-free guidance scale of the guide-pose tokens' logits "
+                                                 "(1 = none, as in the paper).")
     top_p: float = knob(TOP_P, "Nucleus sampling of the guide poses: higher = more diverse.", min=0.0, max=1.0)
     temperature: float = knob(1.0, "Softmax temperature of the guide-pose sampling.", min=0.0)
     steps: int = knob(STEPS, "Diffusion solver steps.", min=1)
