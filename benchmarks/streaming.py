@@ -1,13 +1,14 @@
 """Streaming latency: audio fed at real-time pace in small chunks through Pipeline.stream.
 
     python benchmarks/streaming.py [--audio FILE] [--minutes 5] [--chunk-ms 100] [--window 4] [--hop 1]
-                                   [--steps 20] [--threads 2] [--paper]
+                                   [--every 0.2] [--steps 20] [--threads 2] [--paper]
 
 Prints, for the bundled model (and with --paper a paper-preset bundle of random weights: its speed
 only), each frame's latency (from its audio having arrived to the frame coming out) as p50 / p95 /
 max, the p95 of each minute (a lag that grows shows there), the wall time and the CPU time per second
 of audio (above 1 core-second per second on 1 core, or 2 on 2, the stream falls behind) and the peak
-memory. The audio is the bundled demo conversation repeated to
+memory. --every runs the low-latency stream (a window ending at the newest audio every that many
+seconds, Pipeline.stream's `every`). The audio is the bundled demo conversation repeated to
 --minutes, or --audio.
 """
 
@@ -29,12 +30,12 @@ from gesticulate.stream.feed import Feed
 from gesticulate.timebase import FPS, SAMPLE_RATE
 
 
-def run(pipe: Pipeline, audio: np.ndarray, chunk_ms: int, steps: int) -> dict[str, object]:
+def run(pipe: Pipeline, audio: np.ndarray, chunk_ms: int, steps: int, every: int | None) -> dict[str, object]:
     size = SAMPLE_RATE * chunk_ms // 1000
     feed = Feed((audio[i : i + size] for i in range(0, len(audio), size)), SAMPLE_RATE, realtime=True)
     lags = []
     pulled = time.perf_counter()
-    for chunk in pipe.stream(feed, SAMPLE_RATE, steps=steps):
+    for chunk in pipe.stream(feed, SAMPLE_RATE, steps=steps, every=every):
         lags.append(feed.latencies(chunk.start, chunk.stop))
         pulled = time.perf_counter()
     lag = np.concatenate(lags)
@@ -50,6 +51,7 @@ def main() -> None:
     parser.add_argument("--chunk-ms", type=int, default=100)
     parser.add_argument("--window", type=int, default=STREAM_WINDOW // FPS, help="seconds")
     parser.add_argument("--hop", type=int, default=STREAM_HOP // FPS, help="seconds")
+    parser.add_argument("--every", type=float, default=None, help="seconds (low latency)")
     parser.add_argument("--steps", type=int, default=20)
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--paper", action="store_true", help="also a paper-preset bundle (random weights)")
@@ -66,11 +68,12 @@ def main() -> None:
         bundles.append(("paper preset", write_random_bundle(Path(tmp.name) / "paper", size="paper")))
     windows = dict(window=FPS * args.window, overlap=FPS * (args.window - args.hop))
     print(f"{args.minutes:g} min of {args.audio.name} at real-time pace in {args.chunk_ms} ms chunks; windows of "
-          f"{args.window} s every {args.hop} s; {args.steps} diffusion steps; {args.threads} torch thread(s)")
+          f"{args.window} s every {args.hop} s{'' if args.every is None else f', one ending at the newest audio every {args.every:g} s'}; "
+          f"{args.steps} diffusion steps; {args.threads} torch thread(s)")
     for name, bundle in bundles:
         pipe = Pipeline.from_pretrained(bundle, **windows)
         start = time.process_time()
-        r = run(pipe, audio, args.chunk_ms, args.steps)
+        r = run(pipe, audio, args.chunk_ms, args.steps, None if args.every is None else round(FPS * args.every))
         cpu = time.process_time() - start
         print(f"  {name}: latency p50 {r['p50']:.2f} s, p95 {r['p95']:.2f} s, max {r['max']:.2f} s over {r['frames']} "
               f"frames; p95 per minute {', '.join(f'{v:.2f}' for v in r['per_minute_p95'])} s; "

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import time
+
 import numpy as np
 import pytest
 
@@ -10,6 +12,7 @@ from gesticulate.export.livelink import APPLE_ORDER
 from gesticulate.generation.random_bundle import write_random_bundle
 from gesticulate.pipeline import Pipeline
 from gesticulate.rig.blendshapes import blendshape_index
+from gesticulate.stream.feed import Feed
 
 STEPS = 2
 pytestmark = pytest.mark.usefixtures("one_thread")
@@ -62,6 +65,29 @@ def test_a_stream_at_another_rate_and_a_generator_of_chunks(pipe: Pipeline) -> N
     assert np.isfinite(body).all() and np.isfinite(face).all()
 
 
+def test_a_low_latency_stream_hands_out_each_few_frames_the_same_whatever_the_chunks(pipe: Pipeline) -> None:
+    rng = np.random.default_rng(3)
+    audio = (0.1 * rng.standard_normal((int(7.3 * 48_000), 2))).astype(np.float32)
+    face, body, starts = joined(pipe.stream(chunked(audio, rng), steps=STEPS, seed=4, every=10))
+    assert body.shape == pipe(audio, steps=STEPS, seed=4).body[0].shape and len(face) == len(body)
+    assert starts == list(range(0, starts[-1] + 1, 10))  # out once a second window has seen ten frames past them
+    assert len(body) - starts[-1] <= 20  # and at the end what is left
+    assert np.isfinite(body).all() and np.isfinite(face).all()
+    again = joined(pipe.stream(chunked(audio, np.random.default_rng(9), largest=500), steps=STEPS, seed=4, every=10))
+    np.testing.assert_array_equal(again[1], body)  # the motion depends on the audio, not on how it was cut
+    np.testing.assert_array_equal(again[0], face)
+
+
+def test_a_paced_feed_counts_the_time_a_late_reader_let_the_audio_wait() -> None:
+    feed = Feed([np.zeros(4800, np.float32)] * 3, 48_000, realtime=True)  # 0.1 s chunks
+    chunks = iter(feed)
+    next(chunks)
+    time.sleep(0.4)  # the reader is busy: the second and third chunks were spoken meanwhile
+    next(chunks), next(chunks)
+    lag = feed.latencies(3, 9)  # frames 3-5 in the second chunk, 6-8 in the third
+    assert 0.3 <= lag[:3].min() and 0.2 <= lag[3:].min() < lag[:3].min()
+
+
 def test_bad_streams_are_refused_clearly(pipe: Pipeline) -> None:
     with pytest.raises(AudioError, match="no audio"):
         list(pipe.stream([], steps=STEPS))
@@ -73,6 +99,9 @@ def test_bad_streams_are_refused_clearly(pipe: Pipeline) -> None:
         pipe.stream([], 100)
     with pytest.raises(ValueError, match="one take"):
         pipe.stream([], samples=2)
+    for every in (0, 31, 2.5):
+        with pytest.raises(ValueError, match=r"every=.*1 to half the overlap \(30\)"):
+            pipe.stream([], every=every)
 
 
 @pytest.fixture(scope="module")
@@ -114,9 +143,11 @@ def test_the_stream_command_from_a_file_and_from_stdin_with_live_link(bundle_dir
     assert "latency" in result.output
 
     pcm = (np.clip(audio[:, 0], -1, 1) * 32767).astype("<i2").tobytes()  # 16-bit mono, as a TTS engine writes it
-    result = runner.invoke(app, ["stream", "--stdin", "--rate", "16000", "--channels", "1", *common], input=pcm)
+    result = runner.invoke(app, ["stream", "--stdin", "--rate", "16000", "--channels", "1", *common, "--every", "0.2"],
+                           input=pcm)  # and low latency: out every 6 frames
     assert result.exit_code == 0, result.output
     assert Motion.load(tmp_path / "o" / "stdin.npz").body.shape == (1, 90, 315)
+    assert "frames 0-5 " in result.output and json.loads((tmp_path / "o" / "stdin.latency.json").read_text())["every_s"] == 0.2
 
 
 @pytest.mark.parametrize("args, message", [
@@ -126,6 +157,8 @@ def test_the_stream_command_from_a_file_and_from_stdin_with_live_link(bundle_dir
     (["--stdin", "--rate", "16000", "--sample-format", "u8"], "--sample-format 'u8': choose one of s16, f32"),
     (["--stdin", "--rate", "100"], "--rate 100: 8000 to 384000 Hz"),
     (["X.wav", "--window", "2", "--hop", "2"], "shorter than --window"),
+    (["X.wav", "--window", "4", "--hop", "1", "--every", "2"],
+     "--every 2: give 1/30 s (one frame) to half of --window minus --hop (1.5 s)"),
     (["X.wav", "--livelink", "host:99999"], "HOST:PORT"),
     (["X.wav", "--samples", "2"], "one take"),
     (["missing.wav"], "no such audio file"),

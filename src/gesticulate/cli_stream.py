@@ -34,6 +34,11 @@ def stream_motion(
                                                                               "audio is in."),
     hop: int = typer.Option((defaults.WINDOW - defaults.OVERLAP) // 30, "--hop", min=1,
                             help="Seconds from one window to the next (less than --window)."),
+    every: Optional[float] = typer.Option(None, "--every", help="Low latency: seconds of new audio after which a "
+                                                                "window ending at the newest audio runs and hands out "
+                                                                "the frames two windows have seen (at most half of "
+                                                                "--window minus --hop; the motion is then not the "
+                                                                "offline one)."),
     livelink: Optional[str] = typer.Option(None, "--livelink", help="HOST:PORT: send the face as Live Link Face "
                                                                     "packets (Unreal / MetaHuman)."),
     model: Path = typer.Option(defaults.DEFAULT_MODEL, "--model", show_default="the bundled default model",
@@ -55,6 +60,10 @@ def stream_motion(
             raise ValueError("--stdin needs --rate (the PCM's sample rate in Hz)")
         if not hop < window:
             raise ValueError(f"--hop ({hop} s) must be shorter than --window ({window} s)")
+        every_frames = None if every is None else round(30 * every)
+        if every is not None and not 1 <= every_frames <= 15 * (window - hop):
+            raise ValueError(f"--every {every:g}: give 1/30 s (one frame) to half of --window minus --hop "
+                             f"({(window - hop) / 2:g} s)")
         if settings.samples != 1:
             raise ValueError("a stream makes one take: leave --samples at 1")
         address = parse_address(livelink) if livelink else None
@@ -77,7 +86,7 @@ def stream_motion(
     try:
         pipe = Pipeline.from_pretrained(model, device=device, window=30 * window, overlap=30 * overlap,
                                         fade=30)  # the last second of each overlap crossfades, as offline
-        for chunk in pipe.stream(feed, source_rate, settings):
+        for chunk in pipe.stream(feed, source_rate, settings, every=every_frames):
             lag = feed.latencies(chunk.start, chunk.stop)
             latencies.append(lag)
             faces.append(chunk.face)
@@ -94,11 +103,11 @@ def stream_motion(
     lag = np.concatenate(latencies)
     motion = Motion(face=np.concatenate(faces)[None], body=np.concatenate(bodies)[None], fps=pipe.fps, rig=pipe.rig,
                     settings={**asdict(settings), "parts": list(settings.parts), "stream": True, "window": window,
-                              "hop": hop, "realtime": realtime, "audio": "stdin" if stdin else str(audio)})
+                              "hop": hop, "every": every, "realtime": realtime, "audio": "stdin" if stdin else str(audio)})
     npz = motion.save(out / f"{name}.npz")
     p50, p95 = np.percentile(lag, [50, 95])
     figures = {"frames": len(lag), "seconds": len(lag) / pipe.fps, "realtime": realtime, "window_s": window,
-               "hop_s": hop, "chunk_ms": chunk_ms, "latency_p50_s": float(p50), "latency_p95_s": float(p95),
+               "hop_s": hop, "every_s": every, "chunk_ms": chunk_ms, "latency_p50_s": float(p50), "latency_p95_s": float(p95),
                "latency_max_s": float(lag.max())}
     from gesticulate.io import atomic_write_text
 

@@ -154,7 +154,8 @@ class Pipeline:
                       guide_poses=clip.guide, timings=dict(timings))
 
     def stream(self, chunks: Iterable[np.ndarray], sample_rate: int = SAMPLE_RATE,
-               settings: SamplingSettings | None = None, **overrides) -> Iterator[MotionChunk]:
+               settings: SamplingSettings | None = None, *, every: int | None = None,
+               **overrides) -> Iterator[MotionChunk]:
         """One take of motion for audio that arrives in chunks, handed out as it becomes final.
 
         chunks: float32 arrays of any size, (n,) for the self alone or (n, 2) for self and partner, at
@@ -163,35 +164,49 @@ class Pipeline:
         each frame once, in order; with the same settings it is exactly what calling the pipeline on
         the whole audio gives (generation/streaming.py). A window's motion comes out once its audio and
         one frame more have arrived, so the pipeline's window length sets the latency.
+
+        every (frames, 1 to half the overlap): low latency instead. A window ending at the newest audio runs
+        each time `every` frames more have arrived; it in-paints all the motion already handed out, crossfades
+        from the previous window's newest `every` frames into its own and hands those out, so a frame comes
+        out about 2 x `every` frames plus one window's run after its audio, having been seen by two windows;
+        the motion is then not the offline one (windows of the pipeline's length at most, no more look-ahead).
         """
         opts = _settings(settings, overrides)
         if opts.samples != 1:
             raise ValueError(f"a stream makes one take, got samples={opts.samples}")
+        if every is not None and not (isinstance(every, int) and 1 <= every <= self.overlap // 2):
+            raise ValueError(f"every={every!r}: give a whole number of frames from 1 to half the overlap "
+                             f"({self.overlap // 2})")
         index = self.bundle.person_index(opts.person)  # checked now, not at the first chunk
         person = None if index is None else torch.full((1,), index, dtype=torch.long, device=self.device)
-        return self._stream(iter(chunks), StreamAudio(sample_rate), opts, person)
+        return self._stream(iter(chunks), StreamAudio(sample_rate), opts, person, every)
 
     def _stream(self, chunks: Iterator[np.ndarray], audio: StreamAudio, opts: SamplingSettings,
-                person: torch.Tensor | None) -> Iterator[MotionChunk]:
+                person: torch.Tensor | None, every: int | None) -> Iterator[MotionChunk]:
         w, hop, st = self.window, self.window - self.overlap, self.bundle.stats
         clip = self._new_clip(1, w, "body" in opts.parts, None)  # the buffers hold clip frames [origin, origin + w)
         gen = torch.Generator(device=self.device).manual_seed(opts.seed)
         clock = _Clock(defaultdict(float), self.device)
         origin = final = windows = 0
+        computed = 0  # the clip frames the last window made: [origin, computed)
 
-        def run(frames: int) -> None:
+        def run(stop: int, known: int, fade: int) -> None:
+            """The window of clip frames [origin, stop), its first `known` in-painted, then `fade` crossfading."""
+            nonlocal windows
             context = min(1, origin)  # the frame before the window, which its features read
-            first = windows > 0
-            win = Window(0, frames, (self.overlap - self.fade) * first, self.fade * first)
-            inputs = WindowInputs(audio.samples, context, context + frames, 1, self.device)
+            inputs = WindowInputs(audio.samples, context, context + stop - origin, 1, self.device)
             with torch.inference_mode():  # per window: a generator must not leave it on between yields
-                self._window(clip, inputs, win, opts, gen, clock, lambda done: None, person, origin)
+                self._window(clip, inputs, Window(0, stop - origin, known, fade), opts, gen, clock,
+                             lambda done: None, person, origin)
+            windows += 1
 
-        def final_until(stop: int) -> MotionChunk:
+        def hand_out(stop: int) -> MotionChunk:
+            nonlocal final
             a, b = final - origin, stop - origin
             body = clip.body[0, a:b] * st.pose_std + st.pose_mean
             face = clip.face[0, a:b] * st.code_std + st.code_mean
-            return MotionChunk(final, face.astype(np.float32), body.astype(np.float32))
+            out, final = MotionChunk(final, face.astype(np.float32), body.astype(np.float32)), stop
+            return out
 
         def shift() -> None:  # the next window starts `hop` frames on: keep only what it overlaps
             nonlocal origin
@@ -204,27 +219,43 @@ class Pipeline:
             if clip.track is not None:
                 clip.track.keep_for(self.bundle.vq, origin // self.stride)
 
-        def whole_windows() -> Iterator[MotionChunk]:
-            nonlocal final, windows
-            while audio.frames > origin + w:  # the window's audio and the frame its features look ahead into
-                run(w)
-                windows += 1
-                yield final_until(origin + w - self.fade)  # the rest crossfades into the next window
-                final = origin + w - self.fade
+        def live(stop: int, out: int) -> Iterator[MotionChunk]:  # a window ending at `stop`; frames up to `out` go
+            nonlocal computed
+            while stop - origin > w:
+                shift()
+            run(stop, final - origin, computed - final)  # what is out in-painted, the last window's rest crossfaded
+            computed = stop
+            if out > final:
+                yield hand_out(out)
+
+        def ready() -> Iterator[MotionChunk]:  # what the audio so far completes (and the frame features look into)
+            if every is not None:
+                while audio.frames > computed + every:
+                    yield from live(computed + every, computed)
+                return
+            while audio.frames > origin + w:
+                first = windows > 0
+                run(origin + w, (self.overlap - self.fade) * first, self.fade * first)
+                yield hand_out(origin + w - self.fade)  # the rest crossfades into the next window
                 shift()
 
         for chunk in chunks:
             audio.add(chunk)
-            yield from whole_windows()
+            yield from ready()
         audio.close()
-        yield from whole_windows()  # the silence that completes the last frame may complete a window too
+        yield from ready()  # the silence that completes the last frame may complete a window too
         total = audio.frames
         if total == 0:
             raise AudioError("the stream held no audio")
+        if every is not None:
+            if total > final:
+                yield from live(total, total)
+            return
         if windows == 0 or total > origin + self.overlap:  # where offline generation plans one more window
-            run(total - origin)
+            first = windows > 0
+            run(total, (self.overlap - self.fade) * first, self.fade * first)
         if total > final:
-            yield final_until(total)
+            yield hand_out(total)
 
     def _new_clip(self, samples: int, frames: int, body: bool, given: np.ndarray | None) -> _Clip:
         b = self.bundle
@@ -302,6 +333,8 @@ class Pipeline:
                      gen: torch.Generator, person: torch.Tensor | None = None, origin: int = 0) -> torch.Tensor:
         """Sample this window's guide tokens, continuing the overlap's, and decode them to guide poses."""
         first, count = (origin + win.start) // self.stride, num_guide_poses(win.frames, self.stride)
+        if track.filled >= first + count:  # a low-latency stream's window that reached no new keyframe
+            return track.poses(self.bundle.vq, first, count)
         tokens = self.bundle.guide.sample(self._input(inputs, "guide"), count, num_frames=win.frames, top_p=opts.top_p,
                                           temperature=opts.temperature, generator=gen,
                                           prefix=track.prefix(first, count), guidance_scale=opts.guidance_guide,

@@ -2,7 +2,8 @@
 time, with when each arrived: the latency of every frame that comes back is measured from that.
 
 A frame's latency is the time from the moment its audio had all arrived (the chunk holding the
-frame's last sample was handed over) to the moment the frame itself came out of the stream.
+frame's last sample was handed over; paced at real time, when its last sample was spoken, so a stream
+that falls behind counts the time its audio waited to be read) to the moment the frame came out.
 """
 
 from __future__ import annotations
@@ -86,11 +87,13 @@ class Feed:
     def __iter__(self) -> Iterator[np.ndarray]:
         self.started = time.perf_counter()
         for chunk in self.chunks:
-            n = len(chunk)
-            if self.realtime:  # a live source hands a chunk over once its last sample has been spoken
-                time.sleep(max(0.0, self.started + (self.samples + n) / self.rate - time.perf_counter()))
-            self.samples += n
-            self._arrived.append((self.samples, time.perf_counter()))
+            self.samples += len(chunk)
+            arrived = time.perf_counter()
+            if self.realtime:  # a live source has a chunk once its last sample has been spoken, pulled or not yet
+                spoken = self.started + self.samples / self.rate
+                time.sleep(max(0.0, spoken - arrived))
+                arrived = spoken  # a stream that falls behind is late by the time the chunk waited too
+            self._arrived.append((self.samples, arrived))
             yield chunk
 
     def latencies(self, start: int, stop: int) -> np.ndarray:

@@ -1,0 +1,85 @@
+"""What does streaming cost the motion? Offline generation against streams, on the validation scenes.
+
+    python benchmarks/stream_quality.py BUNDLE PEOPLE_DIR [--chunks-per-person 4] [--steps 20 4]
+                                        [--no-windows] [--every 0.2 0.3] [--live-steps 4]
+
+Rows, each chunk generated as its own person with one take (seed = the chunk's index), against the
+ground truth of every person's validation chunks (never the test scenes): offline generation at each
+of --steps; the stream in live streaming's windows (generation.defaults.STREAM_*), which is what
+`evaluate --streaming` reports; and the low-latency stream (Pipeline.stream's `every`) at each of
+--every seconds and --live-steps. Figures: body FD_g and FD_k, the three lip errors (mm^2), the
+listener/speaker motion ratio and the mouth's correlation with the self's loudness.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+
+from gesticulate.evaluation import metrics
+from gesticulate.evaluation.beat import audio_onsets
+from gesticulate.evaluation.evaluate import MethodMotion, TestChunk, _behaviour, _lip_table
+from gesticulate.generation.defaults import STREAM_HOP, STREAM_WINDOW
+from gesticulate.pipeline import Pipeline
+from gesticulate.timebase import FPS
+from settings_sweep import validation_chunks
+
+Generate = Callable[[TestChunk, np.ndarray, int], tuple[np.ndarray, np.ndarray]]  # -> body (T, D), face (T, D)
+
+
+def offline(pipe: Pipeline, steps: int) -> Generate:
+    def run(chunk: TestChunk, audio: np.ndarray, seed: int) -> tuple[np.ndarray, np.ndarray]:
+        m = pipe(audio, samples=1, seed=seed, person=chunk.person, steps=steps)
+        return m.body[0], m.face[0]
+    return run
+
+
+def streamed(pipe: Pipeline, steps: int, every: int | None) -> Generate:
+    def run(chunk: TestChunk, audio: np.ndarray, seed: int) -> tuple[np.ndarray, np.ndarray]:
+        parts = list(pipe.stream((audio[i : i + 4800] for i in range(0, len(audio), 4800)), seed=seed,
+                                 person=chunk.person, steps=steps, every=every))  # 100 ms chunks
+        return np.concatenate([p.body for p in parts]), np.concatenate([p.face for p in parts])
+    return run
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("bundle", type=Path)
+    parser.add_argument("people", type=Path)
+    parser.add_argument("--chunks-per-person", type=int, default=4)
+    parser.add_argument("--steps", type=int, nargs="*", default=[20, 4], help="offline rows")
+    parser.add_argument("--no-windows", action="store_true", help="leave out the row of live streaming's windows")
+    parser.add_argument("--every", type=float, nargs="*", default=[0.2, 0.3], help="seconds, low-latency rows")
+    parser.add_argument("--live-steps", type=int, default=4)
+    args = parser.parse_args()
+    chunks = validation_chunks(args.people, args.chunks_per_person)
+    audio = [c.audio() for c in chunks]
+    gt = MethodMotion(*(np.stack([c.takes()[0][k] for c in chunks]) for k in (0, 1)))
+    onsets = [audio_onsets(a) for a in audio]
+    whole = Pipeline.from_pretrained(args.bundle)
+    windows = Pipeline.from_pretrained(args.bundle, window=STREAM_WINDOW, overlap=STREAM_WINDOW - STREAM_HOP)
+    rows = {f"offline, {s} steps": offline(whole, s) for s in args.steps}
+    if not args.no_windows:
+        rows[f"stream, windows of {STREAM_WINDOW // FPS} s every {STREAM_HOP // FPS} s, 20 steps"] = \
+            streamed(windows, 20, None)
+    for every in args.every:
+        rows[f"low latency, every {every:g} s, {args.live_steps} steps"] = streamed(windows, args.live_steps,
+                                                                                   round(FPS * every))
+    print(f"{len(chunks)} validation chunks of 20 s, one take each")
+    for name, generate in rows.items():
+        start = time.perf_counter()
+        body, face = (np.stack(x)[None] for x in zip(*(generate(c, a, i) for i, (c, a) in enumerate(zip(chunks, audio)))))
+        lips = _lip_table(gt.face, face)
+        behaviour = _behaviour(audio, onsets, MethodMotion(body, face))
+        print(f"{name:48s} FD_g {metrics.fd_g(gt.body, body):.4f}  FD_k {metrics.fd_k(gt.body, body):.5f}  lips "
+              f"{lips['horizontal']:.2f} / {lips['vertical']:.2f} / {lips['mesh_l2']:.2f}  listener/speaker "
+              f"{behaviour['listener/speaker']:.3f}  mouth~loudness {behaviour['mouth~loudness']:.3f}  "
+              f"({time.perf_counter() - start:.0f} s)", flush=True)
+
+
+if __name__ == "__main__":
+    main()
