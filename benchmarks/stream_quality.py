@@ -72,7 +72,8 @@ def main() -> None:
     print(f"{len(chunks)} validation chunks of 20 s, one take each")
     for name, generate in rows.items():
         start = time.perf_counter()
-        body, face = (np.stack(x)[None] for x in zip(*(generate(c, a, i) for i, (c, a) in enumerate(zip(chunks, audio)))))
+        made = [generate(c, a, i) for i, (c, a) in enumerate(zip(chunks, audio, strict=True))]
+        body, face = (np.stack(x)[None] for x in zip(*made))
         lips = _lip_table(gt.face, face)
         behaviour = _behaviour(audio, onsets, MethodMotion(body, face))
         print(f"{name:48s} FD_g {metrics.fd_g(gt.body, body):.4f}  FD_k {metrics.fd_k(gt.body, body):.5f}  lips "

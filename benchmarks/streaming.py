@@ -67,8 +67,9 @@ def main() -> None:
 
         bundles.append(("paper preset", write_random_bundle(Path(tmp.name) / "paper", size="paper")))
     windows = dict(window=FPS * args.window, overlap=FPS * (args.window - args.hop))
+    live = "" if args.every is None else f", low latency every {args.every:g} s"
     print(f"{args.minutes:g} min of {args.audio.name} at real-time pace in {args.chunk_ms} ms chunks; windows of "
-          f"{args.window} s every {args.hop} s{'' if args.every is None else f', one ending at the newest audio every {args.every:g} s'}; "
+          f"{args.window} s every {args.hop} s{live}; "
           f"{args.steps} diffusion steps; {args.threads} torch thread(s)")
     for name, bundle in bundles:
         pipe = Pipeline.from_pretrained(bundle, **windows)

@@ -147,7 +147,8 @@ def test_the_stream_command_from_a_file_and_from_stdin_with_live_link(bundle_dir
                            input=pcm)  # and low latency: out every 6 frames
     assert result.exit_code == 0, result.output
     assert Motion.load(tmp_path / "o" / "stdin.npz").body.shape == (1, 90, 315)
-    assert "frames 0-5 " in result.output and json.loads((tmp_path / "o" / "stdin.latency.json").read_text())["every_s"] == 0.2
+    assert "frames 0-5 " in result.output
+    assert json.loads((tmp_path / "o" / "stdin.latency.json").read_text())["every_s"] == 0.2
 
 
 @pytest.mark.parametrize("args, message", [

@@ -103,12 +103,13 @@ def stream_motion(
     lag = np.concatenate(latencies)
     motion = Motion(face=np.concatenate(faces)[None], body=np.concatenate(bodies)[None], fps=pipe.fps, rig=pipe.rig,
                     settings={**asdict(settings), "parts": list(settings.parts), "stream": True, "window": window,
-                              "hop": hop, "every": every, "realtime": realtime, "audio": "stdin" if stdin else str(audio)})
+                              "hop": hop, "every": every, "realtime": realtime,
+                              "audio": "stdin" if stdin else str(audio)})
     npz = motion.save(out / f"{name}.npz")
     p50, p95 = np.percentile(lag, [50, 95])
     figures = {"frames": len(lag), "seconds": len(lag) / pipe.fps, "realtime": realtime, "window_s": window,
-               "hop_s": hop, "every_s": every, "chunk_ms": chunk_ms, "latency_p50_s": float(p50), "latency_p95_s": float(p95),
-               "latency_max_s": float(lag.max())}
+               "hop_s": hop, "every_s": every, "chunk_ms": chunk_ms, "latency_p50_s": float(p50),
+               "latency_p95_s": float(p95), "latency_max_s": float(lag.max())}
     from gesticulate.io import atomic_write_text
 
     atomic_write_text(out / f"{name}.latency.json", json.dumps(figures, indent=2) + "\n")

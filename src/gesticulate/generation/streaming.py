@@ -4,7 +4,8 @@
 `Pipeline.stream` runs the same windows as offline generation (generation/windows.py) as soon as
 the audio of each has arrived, plus one motion frame that the window's features look ahead into;
 a window's frames up to the next window's crossfade are final and go out at once. With the same
-settings a stream therefore gives exactly the motion of the whole clip generated offline.
+settings a stream therefore gives exactly the motion of the whole clip generated offline (unless it
+is asked for low latency, `every`: then windows end at the newest audio).
 """
 
 from __future__ import annotations
