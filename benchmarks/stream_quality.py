@@ -25,7 +25,7 @@ from gesticulate.evaluation.beat import audio_onsets
 from gesticulate.evaluation.evaluate import MethodMotion, TestChunk, _behaviour, _lip_table
 from gesticulate.generation.defaults import STREAM_HOP, STREAM_WINDOW
 from gesticulate.pipeline import Pipeline
-from gesticulate.timebase import FPS
+from gesticulate.timebase import FPS, SAMPLE_RATE
 from settings_sweep import validation_chunks
 
 Generate = Callable[[TestChunk, np.ndarray, int], tuple[np.ndarray, np.ndarray]]  # -> body (T, D), face (T, D)
@@ -40,8 +40,9 @@ def offline(pipe: Pipeline, steps: int) -> Generate:
 
 def streamed(pipe: Pipeline, steps: int, every: int | None) -> Generate:
     def run(chunk: TestChunk, audio: np.ndarray, seed: int) -> tuple[np.ndarray, np.ndarray]:
-        parts = list(pipe.stream((audio[i : i + 4800] for i in range(0, len(audio), 4800)), seed=seed,
-                                 person=chunk.person, steps=steps, every=every))  # 100 ms chunks
+        size = SAMPLE_RATE // 10  # 100 ms chunks
+        parts = list(pipe.stream((audio[i : i + size] for i in range(0, len(audio), size)), seed=seed,
+                                 person=chunk.person, steps=steps, every=every))
         return np.concatenate([p.body for p in parts]), np.concatenate([p.face for p in parts])
     return run
 

@@ -200,6 +200,10 @@ class Pipeline:
                              lambda done: None, person, origin)
             windows += 1
 
+        def planned(stop: int) -> None:  # a window as offline generation plans it: the first alone, later ones joined
+            first = windows > 0
+            run(stop, (self.overlap - self.fade) * first, self.fade * first)
+
         def hand_out(stop: int) -> MotionChunk:
             nonlocal final
             a, b = final - origin, stop - origin
@@ -234,8 +238,7 @@ class Pipeline:
                     yield from live(computed + every, computed)
                 return
             while audio.frames > origin + w:
-                first = windows > 0
-                run(origin + w, (self.overlap - self.fade) * first, self.fade * first)
+                planned(origin + w)
                 yield hand_out(origin + w - self.fade)  # the rest crossfades into the next window
                 shift()
 
@@ -252,8 +255,7 @@ class Pipeline:
                 yield from live(total, total)
             return
         if windows == 0 or total > origin + self.overlap:  # where offline generation plans one more window
-            first = windows > 0
-            run(total, (self.overlap - self.fade) * first, self.fade * first)
+            planned(total)
         if total > final:
             yield hand_out(total)
 
