@@ -1,13 +1,17 @@
 """Rendering speed: frames per second at 512x512 for one avatar and for the dyad, with FXAA (the default)
-and 4x MSAA, where the time goes (skinning, face mesh, normals, GL draw + readback, H.264 encoding), and
-how close each edge smoothing comes to a 16-sample supersampled image of the same frame.
+and 4x MSAA, drawn in one process and in one worker process per core (the default), where the time goes
+(skinning, face mesh, normals, GL draw + readback, H.264 encoding), and how close each edge smoothing
+comes to a 16-sample supersampled image of the same frame. With --corpus, also the whole `gesticulate
+render CORPUS --seconds 20` command (single and --dyadic), start-up included.
 
-    python benchmarks/render_speed.py [--frames 90] [--size 512]
+    python benchmarks/render_speed.py [--frames 300] [--size 512] [--corpus DIR]
 """
 
 from __future__ import annotations
 
 import argparse
+import subprocess
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -91,35 +95,71 @@ def edge_errors(body: np.ndarray, face: np.ndarray, size: int) -> dict[str, floa
     return errors
 
 
+def timed_render(frames: int, size: int, dyadic: bool, antialias: str, workers: int | None) -> float:
+    """Seconds of one `render_video` call (audio muxed) in a fresh process, as a user's command gets it:
+    a process that has drawn before cannot fork workers."""
+    args = [sys.executable, __file__, "--frames", str(frames), "--size", str(size), "--one", antialias,
+            str(workers or 0)] + (["--dyadic"] if dyadic else [])
+    return float(subprocess.run(args, check=True, capture_output=True, text=True).stdout)
+
+
+def _one(frames: int, size: int, dyadic: bool, antialias: str, workers: int | None) -> None:
+    body, face, audio = motion(frames)
+    rig_face.face_rig()  # build the head once, outside the timing
+    partner = (body[::-1].copy(), face) if dyadic else None
+    with tempfile.TemporaryDirectory() as tmp:
+        start = time.perf_counter()
+        render_video(Path(tmp) / "clip.mp4", body, face, audio, partner=partner, size=size, antialias=antialias,
+                     workers=workers)
+        print(time.perf_counter() - start)
+
+
+def whole_command(corpus: str, dyadic: bool) -> float:
+    with tempfile.TemporaryDirectory() as tmp:
+        start = time.perf_counter()
+        subprocess.run([str(Path(sys.executable).parent / "gesticulate"), "render", corpus, "--seconds", "20",
+                        "--out", str(Path(tmp) / "x.mp4")] + (["--dyadic"] if dyadic else []),
+                       check=True, capture_output=True)
+        return time.perf_counter() - start
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--frames", type=int, default=90)
+    parser.add_argument("--frames", type=int, default=300)
     parser.add_argument("--size", type=int, default=512)
+    parser.add_argument("--corpus", help="a corpus (or one person's) to time `gesticulate render` on")
+    parser.add_argument("--one", nargs=2, metavar=("ANTIALIAS", "WORKERS"), help=argparse.SUPPRESS)
+    parser.add_argument("--dyadic", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args()
-    body, face, audio = motion(args.frames)
-    rig_face.face_rig()  # build the head once, outside the timings
-    MannequinAvatar()
+    if args.one:
+        return _one(args.frames, args.size, args.dyadic, args.one[0], int(args.one[1]) or None)
 
-    print(f"{args.frames} frames at {args.size}x{args.size}")
-    with tempfile.TemporaryDirectory() as tmp:
-        dyad = (body[::-1].copy(), face)
-        runs = (("single avatar", None, "fxaa"), ("dyadic scene", dyad, "fxaa"), ("single, MSAA", None, "msaa"),
-                ("dyadic, MSAA", dyad, "msaa"), ("single, no AA", None, "none"))
-        for name, partner, antialias in runs:
-            start = time.perf_counter()
-            render_video(Path(tmp) / "clip.mp4", body, face, audio, partner=partner, size=args.size,
-                         antialias=antialias)
-            elapsed = time.perf_counter() - start
-            print(f"  render_video, {name:15s}: {args.frames / elapsed:6.1f} frames/s ({elapsed:.1f} s, with audio)")
+    print(f"{args.frames} frames at {args.size}x{args.size}, each run a fresh process")
+    runs = (("single avatar", False, "fxaa", 1), ("single avatar", False, "fxaa", None),
+            ("dyadic scene", True, "fxaa", 1), ("dyadic scene", True, "fxaa", None),
+            ("single, MSAA", False, "msaa", None), ("dyadic, MSAA", True, "msaa", None),
+            ("single, no AA", False, "none", None))
+    for name, dyadic, antialias, workers in runs:
+        elapsed = timed_render(args.frames, args.size, dyadic, antialias, workers)
+        how = "1 process" if workers == 1 else "workers  "
+        print(f"  render_video, {name:15s} {how}: {args.frames / elapsed:6.1f} frames/s ({elapsed:.1f} s, with audio)")
+    body, face, _ = motion(90)
+    rig_face.face_rig()
+    MannequinAvatar()
     print("  edge pixels' mean absolute error (0-255) against 16 samples per pixel, one dyadic frame:",
           ", ".join(f"{mode} {err:.3f}" for mode, err in edge_errors(body, face, args.size).items()))
 
-    print("  per frame, single avatar:")
+    print("  per frame, single avatar, one process:")
     for stage, ms in stage_times(body, face, args.size).items():
         print(f"    {stage:26s} {ms:6.1f} ms")
     start = time.perf_counter()
     rig_face.lip_keypoints(np.tile(face, (100, 1)))
-    print(f"  lip_keypoints: {100 * args.frames / (time.perf_counter() - start):,.0f} frames/s")
+    print(f"  lip_keypoints: {100 * len(face) / (time.perf_counter() - start):,.0f} frames/s")
+    if args.corpus:
+        for name, dyadic in (("single", False), ("--dyadic (910x512)", True)):
+            elapsed = whole_command(args.corpus, dyadic)
+            print(f"  gesticulate render CORPUS --seconds 20 {name}: {elapsed:.1f} s for 600 frames "
+                  f"({600 / elapsed:.1f} frames/s, start-up included)")
 
 
 if __name__ == "__main__":

@@ -184,3 +184,70 @@ def test_renderers_of_one_process_each_draw_into_their_own_context():
     first = render_frame(body, face(), 128)
     render_frame(body, face(), (160, 96))  # a second size: a second renderer and context
     np.testing.assert_array_equal(render_frame(body, face(), 128), first)
+
+
+_WORKERS_SCRIPT = """
+import json, sys
+from pathlib import Path
+import numpy as np
+from gesticulate.render import frames, render_takes, render_video
+from gesticulate.render.demo_poses import gesture_pose, resting_pose
+
+out = Path(sys.argv[1])
+n = 24
+w = (0.5 - 0.5 * np.cos(np.linspace(0, 2 * np.pi, n)))[:, None]
+body = ((1 - w) * resting_pose() + w * gesture_pose("open")).astype(np.float32)
+faces = np.zeros((n, 52), np.float32)
+audio = 0.1 * np.random.default_rng(0).standard_normal((n * 1600, 2)).astype(np.float32)
+could_fork = frames.can_fork()
+calls = []
+render_video(out / "workers.mp4", body, faces, audio, size=96, workers=2, progress=lambda i, k: calls.append((i, k)))
+render_takes(out / "takes.mp4", [(body, faces), (body[::-1], faces)], audio, size=96, workers=2)
+
+def fails(renderer, t):
+    if t == 20:
+        raise ValueError("no pose for frame 20")
+    return np.zeros((96, 96, 3), np.uint8)
+
+try:
+    frames.write_frames(out / "failed.mp4", (96, 96), (96, 96), n, fails, audio=None, fps=30, sample_rate=16000,
+                        antialias="fxaa", workers=2)
+    failure = None
+except RuntimeError as err:
+    failure = str(err)
+render_video(out / "alone.mp4", body, faces, audio, size=96, workers=1)
+render_video(out / "after.mp4", body, faces, audio, size=96, workers=2)  # a GL context exists now: no fork
+print(json.dumps(dict(could_fork=could_fork, can_fork_after=frames.can_fork(), last_call=calls[-1], failure=failure)))
+"""
+
+
+def test_worker_processes_draw_the_same_video_as_one_process(tmp_path):
+    """Frames drawn in two forked workers and joined: the same frames (up to the encoder) and audio as one
+    process; a worker's error comes back in one line and leaves no file; a process that has made a GL
+    context draws alone rather than fork (its copy would hang)."""
+    import sys
+
+    import imageio_ffmpeg
+
+    run = subprocess.run([sys.executable, "-c", _WORKERS_SCRIPT, str(tmp_path)], capture_output=True, text=True,
+                         timeout=300)
+    assert run.returncode == 0, run.stderr
+    report = json.loads(run.stdout.strip().splitlines()[-1])
+    assert report["could_fork"] and not report["can_fork_after"]
+    assert report["last_call"] == [24, 24]
+    assert report["failure"] == "drawing frames 12-23 failed: ValueError: no pose for frame 20"
+    assert not (tmp_path / "failed.mp4").exists()
+
+    def decoded(name):
+        reader = imageio_ffmpeg.read_frames(str(tmp_path / name))
+        next(reader)
+        return np.stack([np.frombuffer(f, np.uint8) for f in reader]).astype(float)
+
+    alone, workers = decoded("alone.mp4"), decoded("workers.mp4")
+    assert alone.shape == workers.shape and len(alone) == 24
+    assert np.abs(alone - workers).mean() < 1.0
+    for name in ("workers.mp4", "takes.mp4", "after.mp4"):
+        streams = probe(tmp_path / name)
+        assert abs(float(streams["video"]["duration"]) - 24 / FPS) < 1 / FPS
+        assert abs(float(streams["audio"]["duration"]) - 24 / FPS) < 1 / FPS
+    assert probe(tmp_path / "takes.mp4")["video"]["width"] == 2 * 96

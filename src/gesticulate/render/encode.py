@@ -10,12 +10,14 @@ leaves half a video under the final name.
 from __future__ import annotations
 
 import os
+import subprocess
 import tempfile
+from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
 
-from gesticulate.io import put_in_place
+from gesticulate.io import atomic_write, put_in_place
 from gesticulate.timebase import FPS, SAMPLE_RATE
 
 
@@ -31,6 +33,18 @@ def fit_audio(audio: np.ndarray, frames: int, fps: float, sample_rate: int) -> n
     if len(audio) >= target:
         return audio[:target]
     return np.concatenate([audio, np.zeros((target - len(audio), audio.shape[1]), audio.dtype)])
+
+
+def _audio_file(audio: np.ndarray | None, frames: int | None, fps: float, sample_rate: int) -> str | None:
+    """`audio` fitted to the video's duration, as a temporary 16-bit WAV for ffmpeg (None: no audio)."""
+    if audio is None:
+        return None
+    import soundfile
+
+    fd, wav = tempfile.mkstemp(suffix=".wav", prefix="gesticulate-")
+    os.close(fd)
+    soundfile.write(wav, np.clip(fit_audio(audio, frames, fps, sample_rate), -1.0, 1.0), sample_rate, subtype="PCM_16")
+    return wav
 
 
 class VideoWriter:
@@ -55,24 +69,16 @@ class VideoWriter:
         import imageio_ffmpeg
 
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        audio_path = None
-        if self._audio is not None:
-            import soundfile
-
-            if self._frames is None:
-                raise ValueError("give the number of frames to mux audio (it is fitted to the video's length)")
-            fd, self._wav = tempfile.mkstemp(suffix=".wav", prefix="gesticulate-")
-            os.close(fd)
-            audio = fit_audio(self._audio, self._frames, self.fps, self._sample_rate)
-            soundfile.write(self._wav, np.clip(audio, -1.0, 1.0), self._sample_rate, subtype="PCM_16")
-            audio_path = self._wav
+        if self._audio is not None and self._frames is None:
+            raise ValueError("give the number of frames to mux audio (it is fitted to the video's length)")
+        self._wav = _audio_file(self._audio, self._frames, self.fps, self._sample_rate)
         fd, partial = tempfile.mkstemp(prefix=f".{self.path.name}.", suffix=self.path.suffix, dir=self.path.parent)
         os.close(fd)
         self._partial = Path(partial)
         self._writer = imageio_ffmpeg.write_frames(
             str(self._partial), self.size, fps=self.fps, codec="libx264", pix_fmt_out="yuv420p",
-            quality=self._quality, macro_block_size=2, audio_path=audio_path,
-            audio_codec="aac" if audio_path else None,
+            quality=self._quality, macro_block_size=2, audio_path=self._wav,
+            audio_codec="aac" if self._wav else None,
             output_params=["-preset", PRESET, "-movflags", "+faststart"], ffmpeg_log_level="error",
         )
         self._writer.send(None)
@@ -96,3 +102,27 @@ class VideoWriter:
                 Path(self._wav).unlink(missing_ok=True)
             if self._partial is not None:
                 self._partial.unlink(missing_ok=True)
+
+
+def join_segments(path: str | os.PathLike, segments: Sequence[Path], frames: int, fps: float = FPS,
+                  audio: np.ndarray | None = None, sample_rate: int = SAMPLE_RATE) -> Path:
+    """Join H.264 MP4 segments written by `VideoWriter` with the same size and settings into one
+    video of `frames` frames without re-encoding, muxing `audio` (fitted to its duration) as AAC."""
+    import imageio_ffmpeg
+
+    wav = _audio_file(audio, frames, fps, sample_rate)
+    try:
+        with tempfile.NamedTemporaryFile("w", suffix=".txt", prefix="gesticulate-") as listing:
+            listing.write("".join("file '{}'\n".format(str(s).replace("'", "'\\''")) for s in segments))
+            listing.flush()
+            inputs = ["-f", "concat", "-safe", "0", "-i", listing.name] + (["-i", wav] if wav else [])
+            streams = ["-map", "0:v", "-c:v", "copy"] + (["-map", "1:a", "-c:a", "aac"] if wav else [])
+
+            def write(partial: Path) -> None:
+                subprocess.run([imageio_ffmpeg.get_ffmpeg_exe(), "-v", "error", "-y", *inputs, *streams,
+                                "-movflags", "+faststart", "-f", "mp4", str(partial)], check=True, capture_output=True)
+
+            return atomic_write(path, write)
+    finally:
+        if wav is not None:
+            Path(wav).unlink(missing_ok=True)

@@ -78,7 +78,9 @@ void main() { frag_color = vec4(mix(bottom, top, v_height), 1.0); }
 """
 
 # FXAA (after Lottes' FXAA 2): from the luma of the four diagonal neighbours, the direction along the
-# edge; two and four taps along it, the four-tap blend unless its luma leaves the neighbourhood's range.
+# edge, and the mean of two taps along it. FXAA 2's further four-tap blend is left out: on the edge pixels
+# of a dyadic frame it moved the image away from a 16-sample reference (mean error 11.5 against 10.4)
+# and cost three more texture reads a pixel (of nine).
 _FXAA_FRAGMENT = """
 #version 330
 uniform sampler2D image;
@@ -94,18 +96,11 @@ void main() {
     float ne = dot(texture(image, v_uv + vec2(1.0, -1.0) * texel).rgb, LUMA);
     float sw = dot(texture(image, v_uv + vec2(-1.0, 1.0) * texel).rgb, LUMA);
     float se = dot(texture(image, v_uv + vec2(1.0, 1.0) * texel).rgb, LUMA);
-    vec3 centre = texture(image, v_uv).rgb;
-    float m = dot(centre, LUMA);
-    float lo = min(m, min(min(nw, ne), min(sw, se)));
-    float hi = max(m, max(max(nw, ne), max(sw, se)));
     vec2 dir = vec2(-((nw + ne) - (sw + se)), (nw + sw) - (ne + se));
     float reduce = max((nw + ne + sw + se) * 0.25 * REDUCE_MUL, REDUCE_MIN);
     dir = clamp(dir / (min(abs(dir.x), abs(dir.y)) + reduce), -SPAN_MAX, SPAN_MAX) * texel;
-    vec3 two = 0.5 * (texture(image, v_uv + dir * (1.0 / 3.0 - 0.5)).rgb
-                      + texture(image, v_uv + dir * (2.0 / 3.0 - 0.5)).rgb);
-    vec3 four = 0.5 * two + 0.25 * (texture(image, v_uv - 0.5 * dir).rgb + texture(image, v_uv + 0.5 * dir).rgb);
-    float four_luma = dot(four, LUMA);
-    frag_color = vec4((four_luma < lo || four_luma > hi) ? two : four, 1.0);
+    frag_color = vec4(0.5 * (texture(image, v_uv + dir * (1.0 / 3.0 - 0.5)).rgb
+                             + texture(image, v_uv + dir * (2.0 / 3.0 - 0.5)).rgb), 1.0);
 }
 """
 
@@ -124,8 +119,14 @@ BACKGROUND_TOP = (0.80, 0.82, 0.85)
 BACKGROUND_BOTTOM = (0.62, 0.63, 0.66)
 
 
+contexts_made = 0  # in this process: a fork would copy a context whose llvmpipe threads it lacks
+
+
 def _context():
     import moderngl
+
+    global contexts_made
+    contexts_made += 1
 
     try:
         return moderngl.create_standalone_context(backend="egl")

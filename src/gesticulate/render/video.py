@@ -3,20 +3,19 @@
 from __future__ import annotations
 
 import os
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
 
 from gesticulate.render import checks
 from gesticulate.render.avatar import Avatar, MannequinAvatar
-from gesticulate.render.encode import VideoWriter
 from gesticulate.render.frame import default_avatar
-from gesticulate.render.gl import Antialias, GLRenderer
+from gesticulate.render.frames import Progress, write_frames
+from gesticulate.render.gl import Antialias
 from gesticulate.render.scene import DyadicScene, SingleScene, facing_yaw
 from gesticulate.timebase import FPS, SAMPLE_RATE
 
-Progress = Callable[[int, int], None]  # (frames done, frames in all)
 PARTNER_SHIRT = (0.55, 0.30, 0.25)
 
 
@@ -34,6 +33,7 @@ def render_video(
     avatar: Avatar | None = None,
     partner_avatar: Avatar | None = None,
     antialias: Antialias = "fxaa",
+    workers: int | None = None,
 ) -> Path:
     """Write an MP4 of body (T, 315) + face (T, 52) motion with `audio` (N, C) muxed in.
 
@@ -58,14 +58,9 @@ def render_video(
     else:
         single = SingleScene(avatar, facing_yaw(body), width / height)
         frame_at = lambda t: single.frame(body[t], face[t])  # noqa: E731
-
-    with GLRenderer((width, height), antialias) as renderer, VideoWriter(path, (width, height), fps, audio,
-                                                                          sample_rate, frames) as out:
-        for t in range(frames):
-            out.write(renderer.draw(*frame_at(t)))
-            if progress is not None:
-                progress(t + 1, frames)
-    return Path(path)
+    return write_frames(path, (width, height), (width, height), frames, lambda gl, t: gl.draw(*frame_at(t)),
+                        audio=audio, fps=fps, sample_rate=sample_rate, antialias=antialias, progress=progress,
+                        workers=workers)
 
 
 def _label(panel: np.ndarray, text: str) -> np.ndarray:
@@ -90,6 +85,7 @@ def render_takes(
     progress: Progress | None = None,
     avatar: Avatar | None = None,
     antialias: Antialias = "fxaa",
+    workers: int | None = None,
 ) -> Path:
     """Several takes (body (T, 315), face (T, 52)) of the same clip side by side, one panel of
     `size` each, with the clip's audio. `labels` (one per take) are drawn in a corner."""
@@ -107,18 +103,15 @@ def render_takes(
     avatar = avatar or default_avatar()
     scenes = [SingleScene(avatar, facing_yaw(b), width / height) for b in bodies]
 
-    with GLRenderer((width, height), antialias) as renderer, VideoWriter(
-        path, (width * len(takes), height), fps, audio, sample_rate, frames
-    ) as out:
-        for t in range(frames):
-            panels = []
-            for i, scene in enumerate(scenes):
-                panel = renderer.draw(*scene.frame(bodies[i][t], faces[i][t]))
-                panels.append(_label(panel, labels[i]) if labels is not None else panel)
-            out.write(np.concatenate(panels, axis=1))
-            if progress is not None:
-                progress(t + 1, frames)
-    return Path(path)
+    def draw(renderer, t: int) -> np.ndarray:
+        panels = []
+        for i, scene in enumerate(scenes):
+            panel = renderer.draw(*scene.frame(bodies[i][t], faces[i][t]))
+            panels.append(_label(panel, labels[i]) if labels is not None else panel)
+        return np.concatenate(panels, axis=1)
+
+    return write_frames(path, (width * len(takes), height), (width, height), frames, draw, audio=audio, fps=fps,
+                        sample_rate=sample_rate, antialias=antialias, progress=progress, workers=workers)
 
 
 def render_motion(path: str | os.PathLike, motion, audio: np.ndarray, *, size: int = 512,
