@@ -115,7 +115,7 @@ def test_generate_killed_leaves_complete_files(tmp_path):
 
 def test_render_killed_leaves_complete_files(corpus, tmp_path):
     video = tmp_path / "clip.mp4"
-    args = ["render", str(corpus), "--seconds", "3", "--out", str(video)]
+    args = ["render", str(corpus), "--seconds", "6", "--out", str(video)]  # 180 frames: two worker processes
     kills(args, tmp_path, 12.0, seed=2)
     run(args)
     check_file(video)

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import shutil
 import signal
 import tempfile
 from collections.abc import Callable
@@ -75,6 +76,7 @@ def _write_in_workers(path, size, gl_size, frames, draw, workers, audio, fps, sa
                                done[i], errors[i], threads, os.getpid()))
             for i in range(workers)
         ]
+        stopped = set()  # workers this process ended, after another failed
         try:
             for process in processes:
                 process.start()
@@ -83,14 +85,16 @@ def _write_in_workers(path, size, gl_size, frames, draw, workers, audio, fps, sa
                 if progress is not None:
                     progress(sum(d.value for d in done), frames)
         finally:
-            for process in processes:
+            for i, process in enumerate(processes):
                 if process.is_alive():
                     process.kill()
+                    stopped.add(i)
                 process.join()
-        for process, error, frame_range in zip(processes, errors, zip(bounds, bounds[1:])):
-            if process.exitcode != 0:
-                why = error.read_text() if error.exists() else f"its process ended with exit status {process.exitcode}"
-                raise RuntimeError(f"drawing frames {frame_range[0]}-{frame_range[1] - 1} failed: {why}")
+        failed = [i for i, p in enumerate(processes) if p.exitcode and i not in stopped]
+        if failed:
+            i = failed[0]
+            why = errors[i].read_text() if errors[i].exists() else f"its process ended with exit status {processes[i].exitcode}"
+            raise RuntimeError(f"drawing frames {bounds[i]}-{bounds[i + 1] - 1} failed: {why}")
         return join_segments(path, segments, frames, fps, audio, sample_rate)
 
 
@@ -101,7 +105,8 @@ def _draw_segment(draw: Draw, size, gl_size, antialias, fps, frames: range, path
     try:
         with GLRenderer(gl_size, antialias) as renderer, VideoWriter(path, size, fps) as out:
             for t in frames:
-                if os.getppid() != parent:  # the parent is gone (killed): nobody will join this segment
+                if os.getppid() != parent:  # the parent is gone (killed): nobody will join or remove the segments
+                    shutil.rmtree(path.parent, ignore_errors=True)
                     raise SystemExit(1)
                 out.write(draw(renderer, t))
                 done.value += 1
