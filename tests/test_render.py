@@ -190,7 +190,7 @@ _WORKERS_SCRIPT = """
 import json, sys
 from pathlib import Path
 import numpy as np
-from gesticulate.render import frames, render_takes, render_video
+from gesticulate.render import render_takes, render_video, workers
 from gesticulate.render.demo_poses import gesture_pose, resting_pose
 
 out = Path(sys.argv[1])
@@ -199,7 +199,7 @@ w = (0.5 - 0.5 * np.cos(np.linspace(0, 2 * np.pi, n)))[:, None]
 body = ((1 - w) * resting_pose() + w * gesture_pose("open")).astype(np.float32)
 faces = np.zeros((n, 52), np.float32)
 audio = 0.1 * np.random.default_rng(0).standard_normal((n * 1600, 2)).astype(np.float32)
-could_fork = frames.can_fork()
+could_fork = workers.can_fork()
 calls = []
 render_video(out / "workers.mp4", body, faces, audio, size=96, workers=2, progress=lambda i, k: calls.append((i, k)))
 render_takes(out / "takes.mp4", [(body, faces), (body[::-1], faces)], audio, size=96, workers=2)
@@ -210,14 +210,14 @@ def fails(renderer, t):
     return np.zeros((96, 96, 3), np.uint8)
 
 try:
-    frames.write_frames(out / "failed.mp4", (96, 96), (96, 96), n, fails, audio=None, fps=30, sample_rate=16000,
+    workers.write_frames(out / "failed.mp4", (96, 96), (96, 96), n, fails, audio=None, fps=30, sample_rate=16000,
                         antialias="fxaa", workers=2)
     failure = None
 except RuntimeError as err:
     failure = str(err)
 render_video(out / "alone.mp4", body, faces, audio, size=96, workers=1)
 render_video(out / "after.mp4", body, faces, audio, size=96, workers=2)  # a GL context exists now: no fork
-print(json.dumps(dict(could_fork=could_fork, can_fork_after=frames.can_fork(), last_call=calls[-1], failure=failure)))
+print(json.dumps(dict(could_fork=could_fork, can_fork_after=workers.can_fork(), last_call=calls[-1], failure=failure)))
 """
 
 

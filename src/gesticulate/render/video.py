@@ -11,7 +11,7 @@ import numpy as np
 from gesticulate.render import checks
 from gesticulate.render.avatar import Avatar, MannequinAvatar
 from gesticulate.render.frame import default_avatar
-from gesticulate.render.frames import Progress, write_frames
+from gesticulate.render.workers import Progress, write_frames
 from gesticulate.render.gl import Antialias
 from gesticulate.render.scene import DyadicScene, SingleScene, facing_yaw
 from gesticulate.timebase import FPS, SAMPLE_RATE
