@@ -14,6 +14,7 @@ import os
 import shutil
 import signal
 import tempfile
+import threading
 from collections.abc import Callable
 from multiprocessing.connection import wait
 from pathlib import Path
@@ -35,9 +36,11 @@ def free_cores() -> int:
 
 
 def can_fork() -> bool:
-    """Whether worker processes can be forked from here: not without fork, and not once this
-    process has made a GL context (the fork would copy its llvmpipe state but not its threads, and hang)."""
-    return not gl.contexts_made and "fork" in multiprocessing.get_all_start_methods()
+    """Whether worker processes can be forked from here: not without fork, not once this process has
+    made a GL context (the fork would copy its llvmpipe state but not its threads, and hang), and
+    only from the main thread (a server's job thread may share the process with locks held elsewhere)."""
+    return (not gl.contexts_made and "fork" in multiprocessing.get_all_start_methods()
+            and threading.current_thread() is threading.main_thread())
 
 
 def worker_count(frames: int) -> int:
