@@ -8,12 +8,13 @@ from pathlib import Path
 
 import numpy as np
 
+from gesticulate.progress import ProgressFn
 from gesticulate.render import checks
 from gesticulate.render.avatar import Avatar, MannequinAvatar
 from gesticulate.render.frame import default_avatar
-from gesticulate.render.workers import Progress, write_frames
 from gesticulate.render.gl import Antialias
 from gesticulate.render.scene import DyadicScene, SingleScene, facing_yaw
+from gesticulate.render.workers import write_frames
 from gesticulate.timebase import FPS, SAMPLE_RATE
 
 PARTNER_SHIRT = (0.55, 0.30, 0.25)
@@ -29,7 +30,7 @@ def render_video(
     size: int | tuple[int, int] = 512,
     fps: float = FPS,
     sample_rate: int = SAMPLE_RATE,
-    progress: Progress | None = None,
+    progress: ProgressFn | None = None,
     avatar: Avatar | None = None,
     partner_avatar: Avatar | None = None,
     antialias: Antialias = "fxaa",
@@ -82,7 +83,7 @@ def render_takes(
     fps: float = FPS,
     sample_rate: int = SAMPLE_RATE,
     labels: Sequence[str] | None = None,
-    progress: Progress | None = None,
+    progress: ProgressFn | None = None,
     avatar: Avatar | None = None,
     antialias: Antialias = "fxaa",
     workers: int | None = None,
@@ -115,7 +116,7 @@ def render_takes(
 
 
 def render_motion(path: str | os.PathLike, motion, audio: np.ndarray, *, size: int = 512,
-                  progress: Progress | None = None) -> Path:
+                  progress: ProgressFn | None = None) -> Path:
     """A generated `Motion` with its conversation's sound: its takes side by side, labelled, or its one take."""
     if motion.num_samples > 1:
         return render_takes(path, [motion.take(i) for i in range(motion.num_samples)], audio, size=size,

@@ -23,10 +23,10 @@ import numpy as np
 
 from gesticulate.render import gl
 from gesticulate.render.encode import VideoWriter, join_segments
+from gesticulate.progress import ProgressFn
 from gesticulate.render.gl import Antialias, GLRenderer
 
 Draw = Callable[[GLRenderer, int], np.ndarray]  # (renderer, frame index) -> (H, W, 3) uint8 image
-Progress = Callable[[int, int], None]  # (frames done, frames in all)
 MIN_FRAMES_PER_WORKER = 90  # below 3 s a worker's start-up (a fork, a GL context, an encoder) outweighs it
 MAX_WORKERS = 8
 
@@ -50,7 +50,7 @@ def worker_count(frames: int) -> int:
 
 def write_frames(path: str | os.PathLike, size: tuple[int, int], gl_size: tuple[int, int], frames: int,
                  draw: Draw, *, audio: np.ndarray | None, fps: float, sample_rate: int, antialias: Antialias,
-                 progress: Progress | None = None, workers: int | None = None) -> Path:
+                 progress: ProgressFn | None = None, workers: int | None = None) -> Path:
     """Draw frames 0..frames-1 with a `gl_size` renderer into a `size` MP4 at `path` with `audio`.
     `workers`: processes to draw with (None: `worker_count`); this process alone where it cannot fork."""
     workers = worker_count(frames) if workers is None else max(1, min(workers, frames))
