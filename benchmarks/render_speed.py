@@ -24,7 +24,7 @@ from gesticulate.render.encode import VideoWriter
 from gesticulate.render.gl import ANTIALIAS, GLRenderer
 from gesticulate.render.mesh import NormalEstimator
 from gesticulate.render.scene import DyadicScene, SingleScene
-from gesticulate.render.video import PARTNER_SHIRT
+from gesticulate.render.video import BLOCK, PARTNER_SHIRT
 from gesticulate.rig import face as rig_face
 from gesticulate.rig.blendshapes import FACE_DIM, blendshape_index
 
@@ -55,6 +55,9 @@ def stage_times(body: np.ndarray, face: np.ndarray, size: int) -> dict[str, floa
     frames = range(len(body))
     times = {}
     times["skinning (body + normals)"], _ = _per_frame_ms(lambda t: avatar._skin.skin(body[t]), frames)
+    blocks = [slice(t, t + BLOCK) for t in range(0, len(body), BLOCK)]
+    block_ms, _ = _per_frame_ms(lambda s: avatar._skin.skin(body[s]), blocks)
+    times[f"  the same, {BLOCK} at once"] = block_ms * len(blocks) / len(body)
     meshes_ms, scenes = _per_frame_ms(lambda t: scene.frame(body[t], face[t]), frames)
     times["face head mesh"] = meshes_ms - times["skinning (body + normals)"]
     head = scenes[0][0][1]

@@ -251,3 +251,18 @@ def test_worker_processes_draw_the_same_video_as_one_process(tmp_path):
         assert abs(float(streams["video"]["duration"]) - 24 / FPS) < 1 / FPS
         assert abs(float(streams["audio"]["duration"]) - 24 / FPS) < 1 / FPS
     assert probe(tmp_path / "takes.mp4")["video"]["width"] == 2 * 96
+
+
+def test_meshes_of_several_frames_at_once_are_each_frames_meshes():
+    body, faces = clip(5)
+    body[:, :3] += np.linspace(0.0, 0.2, 5)[:, None]  # the root moves
+    body[2] = gesture_pose("fist")
+    avatar, placement = MannequinAvatar(), np.eye(4)
+    placement[:3, 3] = (0.4, 0.0, -0.2)
+    batch = avatar.meshes_batch(body, faces, placement)
+    for t in range(5):
+        for one, many in zip(avatar.meshes(body[t], faces[t], placement), batch[t]):
+            assert one.key == many.key
+            np.testing.assert_allclose(many.vertices, one.vertices, atol=1e-5)
+            if one.normals is not None:
+                np.testing.assert_allclose(many.normals, one.normals, atol=1e-5)

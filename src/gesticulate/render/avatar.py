@@ -77,7 +77,17 @@ class MannequinAvatar:
         return world.astype(np.float32)
 
     def meshes(self, body: np.ndarray, face: np.ndarray, placement: np.ndarray | None = None) -> list[Mesh]:
-        vertices, normals, transforms = self._skin.skin(np.asarray(body))
+        return self._meshes(*self._skin.skin(np.asarray(body)), face, placement)
+
+    def meshes_batch(self, bodies: np.ndarray, faces: np.ndarray,
+                     placement: np.ndarray | None = None) -> list[list[Mesh]]:
+        """`meshes` of frames (N, 315) and (N, 52) at once: skinning N frames together costs about
+        half as much a frame as one at a time (benchmarks/render_speed.py)."""
+        vertices, normals, transforms = self._skin.skin(np.asarray(bodies))
+        return [self._meshes(v, n, m, f, placement) for v, n, m, f in zip(vertices, normals, transforms, faces)]
+
+    def _meshes(self, vertices: np.ndarray, normals: np.ndarray, transforms: np.ndarray, face: np.ndarray,
+                placement: np.ndarray | None) -> list[Mesh]:
         if placement is not None:
             vertices = (vertices @ placement[:3, :3].T + placement[:3, 3]).astype(np.float32)
             normals = (normals @ placement[:3, :3].T).astype(np.float32)
@@ -87,3 +97,12 @@ class MannequinAvatar:
             Mesh(f"{self.key}/body", vertices, self._faces, self._colors, normals),
             Mesh(f"{self.key}/head-{self.head_detail}", self._place_head(local, transforms), head_faces, head_colors),
         ]
+
+
+def meshes_of(avatar: Avatar, bodies: np.ndarray, faces: np.ndarray,
+              placement: np.ndarray | None = None) -> list[list[Mesh]]:
+    """Each frame's meshes: at once where the avatar can (`meshes_batch`), else frame by frame."""
+    batch = getattr(avatar, "meshes_batch", None)
+    if batch is not None:
+        return batch(bodies, faces, placement)
+    return [avatar.meshes(b, f, placement) for b, f in zip(bodies, faces)]

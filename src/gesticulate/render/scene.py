@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from gesticulate.render.avatar import Avatar
+from gesticulate.render.avatar import Avatar, meshes_of
 from gesticulate.render.camera import Camera
 from gesticulate.render.mesh import Mesh
 from gesticulate.rig import pose as rig_pose
@@ -57,7 +57,13 @@ class SingleScene:
     close_up: bool = False
 
     def frame(self, body: np.ndarray, face: np.ndarray) -> tuple[list[Mesh], Camera]:
-        meshes = self.avatar.meshes(body, face)
+        return self._framed(self.avatar.meshes(body, face), body)
+
+    def frames(self, bodies: np.ndarray, faces: np.ndarray) -> list[tuple[list[Mesh], Camera]]:
+        """`frame` of several frames (N, 315), (N, 52), their meshes made at once."""
+        return [self._framed(m, b) for m, b in zip(meshes_of(self.avatar, bodies, faces), bodies)]
+
+    def _framed(self, meshes: list[Mesh], body: np.ndarray) -> tuple[list[Mesh], Camera]:
         if self.close_up:
             return meshes, head_camera(self.avatar.anchor(body, "head"), self.yaw)
         return meshes, front_camera(self.avatar.anchor(body), self.yaw, aspect=self.aspect)
@@ -105,3 +111,10 @@ class DyadicScene:
         meshes = self.self_avatar.meshes(body, face, self._placements[0])
         meshes += self.partner_avatar.meshes(partner_body, partner_face, self._placements[1])
         return meshes, self.camera
+
+    def frames(self, bodies: np.ndarray, faces: np.ndarray, partner_bodies: np.ndarray,
+               partner_faces: np.ndarray) -> list[tuple[list[Mesh], Camera]]:
+        """`frame` of several frames, each person's meshes made at once."""
+        selves = meshes_of(self.self_avatar, bodies, faces, self._placements[0])
+        partners = meshes_of(self.partner_avatar, partner_bodies, partner_faces, self._placements[1])
+        return [(a + b, self.camera) for a, b in zip(selves, partners)]

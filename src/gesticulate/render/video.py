@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import os
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -18,6 +18,7 @@ from gesticulate.render.workers import write_frames
 from gesticulate.timebase import FPS, SAMPLE_RATE
 
 PARTNER_SHIRT = (0.55, 0.30, 0.25)
+BLOCK = 16  # frames whose meshes are made at once
 
 
 def render_video(
@@ -40,7 +41,8 @@ def render_video(
 
     With `partner` = (body, face) of the other person, both are shown facing each other. The
     audio is fitted to T / fps seconds so video and audio end together. `antialias`: "fxaa" (the
-    default), "msaa" (4x, slower on a CPU) or "none" (jagged edges).
+    default), "msaa" (4x, slower on a CPU) or "none" (jagged edges). `workers`: processes to draw
+    with (None: one per core for clips long enough, `workers.worker_count`).
     """
     body = checks.body_clip(body)
     frames = len(body)
@@ -55,13 +57,26 @@ def render_video(
         partner_face = checks.face_clip(partner[1], frames, "partner face")
         dyad = DyadicScene(avatar, partner_avatar or MannequinAvatar(PARTNER_SHIRT, key="partner"),
                            body, partner_body, aspect=width / height)
-        frame_at = lambda t: dyad.frame(body[t], face[t], partner_body[t], partner_face[t])  # noqa: E731
+        frame_at = _Blocks(lambda s: dyad.frames(body[s], face[s], partner_body[s], partner_face[s]), frames)
     else:
         single = SingleScene(avatar, facing_yaw(body), width / height)
-        frame_at = lambda t: single.frame(body[t], face[t])  # noqa: E731
+        frame_at = _Blocks(lambda s: single.frames(body[s], face[s]), frames)
     return write_frames(path, (width, height), (width, height), frames, lambda gl, t: gl.draw(*frame_at(t)),
                         audio=audio, fps=fps, sample_rate=sample_rate, antialias=antialias, progress=progress,
                         workers=workers)
+
+
+class _Blocks:
+    """Frame t's (meshes, camera) from blocks of BLOCK frames made at once by `make(slice)`: skinning
+    frames together costs about half as much a frame. Frames are asked for in order (a worker its own run)."""
+
+    def __init__(self, make: Callable[[slice], list], frames: int) -> None:
+        self._make, self._frames, self._start, self._items = make, frames, 0, []
+
+    def __call__(self, t: int):
+        if not self._start <= t < self._start + len(self._items):
+            self._start, self._items = t, self._make(slice(t, min(t + BLOCK, self._frames)))
+        return self._items[t - self._start]
 
 
 def _label(panel: np.ndarray, text: str) -> np.ndarray:
@@ -103,11 +118,12 @@ def render_takes(
     width, height = checks.image_size(size)
     avatar = avatar or default_avatar()
     scenes = [SingleScene(avatar, facing_yaw(b), width / height) for b in bodies]
+    take_at = [_Blocks(lambda s, i=i: scenes[i].frames(bodies[i][s], faces[i][s]), frames) for i in range(len(takes))]
 
     def draw(renderer, t: int) -> np.ndarray:
         panels = []
-        for i, scene in enumerate(scenes):
-            panel = renderer.draw(*scene.frame(bodies[i][t], faces[i][t]))
+        for i, frame_at in enumerate(take_at):
+            panel = renderer.draw(*frame_at(t))
             panels.append(_label(panel, labels[i]) if labels is not None else panel)
         return np.concatenate(panels, axis=1)
 
