@@ -25,6 +25,14 @@ def available_memory() -> int | None:
     return None
 
 
+def free_cores() -> int:
+    """CPU cores this process may run on (its affinity where the system says, else all of them)."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # not on Linux
+        return max(1, os.cpu_count() or 1)
+
+
 def free_disk(path: str | Path) -> int:
     """Bytes free on the file system that `path` (or its nearest existing parent) is on."""
     path = Path(path).absolute()

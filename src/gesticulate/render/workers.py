@@ -21,18 +21,15 @@ from pathlib import Path
 
 import numpy as np
 
+from gesticulate.io import free_cores
+from gesticulate.progress import ProgressFn
 from gesticulate.render import gl
 from gesticulate.render.encode import VideoWriter, join_segments
-from gesticulate.progress import ProgressFn
 from gesticulate.render.gl import Antialias, GLRenderer
 
 Draw = Callable[[GLRenderer, int], np.ndarray]  # (renderer, frame index) -> (H, W, 3) uint8 image
 MIN_FRAMES_PER_WORKER = 90  # below 3 s a worker's start-up (a fork, a GL context, an encoder) outweighs it
 MAX_WORKERS = 8
-
-
-def free_cores() -> int:
-    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
 
 
 def can_fork() -> bool:

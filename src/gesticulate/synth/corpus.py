@@ -28,7 +28,7 @@ import numpy as np
 
 from gesticulate.data.layout import FPS, N_TEST, N_VAL, split_scenes
 from gesticulate.data.people import is_corpus, person_corpora
-from gesticulate.io import atomic_write_text, available_memory, free_disk
+from gesticulate.io import atomic_write_text, available_memory, free_cores, free_disk
 from gesticulate.rig.metadata import MANNEQUIN
 from gesticulate.synth.people import PEOPLE, Person, person
 from gesticulate.synth.scene import SceneSpec
@@ -129,18 +129,11 @@ def run_scene(spec: SceneSpec, out: Path) -> dict:
     return json.loads(done.stdout.strip().splitlines()[-1])
 
 
-def default_workers() -> int:
-    try:
-        return max(1, len(os.sched_getaffinity(0)))
-    except AttributeError:  # not on Linux
-        return max(1, os.cpu_count() or 1)
-
-
 def _run_all(jobs: list[tuple[SceneSpec, Path]], workers: int | None,
              progress: Callable[[int, int], None] | None) -> dict[tuple[Path, str], dict]:
     """Every scene of every corpus in one pool, so the cores stay busy across corpora."""
     info: dict[tuple[Path, str], dict] = {}
-    workers = min(workers or default_workers(), len(jobs))
+    workers = min(workers or free_cores(), len(jobs))
     if progress:
         progress(0, len(jobs))
     with ThreadPoolExecutor(max_workers=workers) as pool:
@@ -162,7 +155,7 @@ MEMORY_PER_SCENE = 1e8
 
 def check_resources(out: Path, corpora: int, scenes: int, minutes: float, takes: int, workers: int | None) -> None:
     """Refuse, before any work, a corpus that would not fit on the disk or a scene that would not fit in memory."""
-    running = min(workers or default_workers(), corpora * scenes)
+    running = min(workers or free_cores(), corpora * scenes)
     memory, available = running * (minutes * MEMORY_PER_MINUTE + MEMORY_PER_SCENE), available_memory()
     if available is not None and memory > available:
         raise ValueError(f"{running} scene(s) of {minutes:g} minutes at once need about {memory / 1e9:,.1f} GB of memory "
