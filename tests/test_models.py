@@ -459,6 +459,26 @@ def test_presets_and_config_round_trip():
         with_ablation(face_cfg(), "w/o P")
 
 
+def test_the_small_preset_drops_no_attention_weights_and_older_configs_keep_their_dropout():
+    from gesticulate.models.attention import Attention
+
+    def attention_rates(model: torch.nn.Module) -> set[float]:
+        return {m.dropout for m in model.modules() if isinstance(m, Attention)}
+
+    small = preset("small", body_dim=315, face_dim=52, num_lip_keypoints=24)
+    body = BodyDiffusion(small.body)
+    assert attention_rates(body) == {0.0}
+    assert {m.p for m in body.modules() if isinstance(m, torch.nn.Dropout)} == {0.1}  # the rest is as before
+    assert attention_rates(GuideTransformer(small.guide)) == {0.0}
+    assert attention_rates(LipRegressor(small.lip)) == {0.0}
+    # a config saved before the field existed (a bundled model) trains as it was trained: dropout everywhere
+    old = config_to_dict(small.guide)
+    old.pop("attention_dropout")
+    old["audio"].pop("attention_dropout")
+    assert attention_rates(GuideTransformer(config_from_dict(GuideTransformerConfig, old))) == {0.1}
+    assert preset("paper", body_dim=104, face_dim=256, num_lip_keypoints=338).body.denoiser.attention_dropout is None
+
+
 def test_save_load_round_trip(tmp_path):
     t = 37
     audio = feats(2, t)

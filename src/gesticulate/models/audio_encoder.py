@@ -20,7 +20,7 @@ import torch.nn.functional as F
 from einops import rearrange
 from torch import Tensor, nn
 
-from gesticulate.models.config import AudioEncoderConfig
+from gesticulate.models.config import AudioEncoderConfig, attention_rate
 from gesticulate.models.transformer import Encoder
 
 
@@ -62,7 +62,7 @@ class MelAudioEncoder(nn.Module):
             *[ConvBlock(d, config.dropout) for _ in range(config.conv_blocks)],
         )
         self.combine = nn.Linear(config.channels * d, d)
-        self.encoder = Encoder(d, config.depth, config.heads, config.ff_dim, config.dropout)
+        self.encoder = Encoder(d, config.depth, config.heads, config.ff_dim, config.dropout, attention_rate(config))
         self.norm = nn.LayerNorm(d)
 
     @torch.no_grad()
@@ -153,7 +153,8 @@ class PretrainedSpeechEncoder(nn.Module):
             self.speech.eval()
         hidden = self.speech.config.hidden_size
         self.combine = nn.Linear(config.channels * hidden, config.dim)
-        self.encoder = Encoder(config.dim, config.depth, config.heads, config.ff_dim, config.dropout)
+        self.encoder = Encoder(config.dim, config.depth, config.heads, config.ff_dim, config.dropout,
+                               attention_rate(config))
         self.norm = nn.LayerNorm(config.dim)
 
     def train(self, mode: bool = True) -> "PretrainedSpeechEncoder":

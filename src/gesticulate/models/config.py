@@ -32,6 +32,7 @@ class AudioEncoderConfig:
     heads: int = 4
     ff_dim: int = 512
     dropout: float = 0.1
+    attention_dropout: float | None = None  # on the attention weights; None: `dropout` (attention_rate)
     # kind="pretrained": a transformers Wav2Vec2 / HuBERT / WavLM directory, fed 48 kHz waveform
     pretrained_dir: str | None = None
     pretrained_layer: int | None = None  # index into hidden_states; None = last layer
@@ -50,6 +51,7 @@ class LipRegressorConfig:
     heads: int = 4
     ff_dim: int = 512
     dropout: float = 0.1
+    attention_dropout: float | None = None  # on the attention weights; None: `dropout` (attention_rate)
 
 
 @dataclass
@@ -61,7 +63,15 @@ class FiLMTransformerConfig:
     heads: int = 4
     ff_dim: int = 512
     dropout: float = 0.1
+    attention_dropout: float | None = None  # on the attention weights; None: `dropout` (attention_rate)
     cond_encoder_depth: int = 0  # self-attention layers over the conditioning before cross-attention
+
+
+def attention_rate(config: Any) -> float:
+    """Dropout on a model's attention weights. None (the paper's, and every model trained before the field existed)
+    is its `dropout`; the small preset sets 0: on the CPU, attention with dropout cannot use the fused kernel and a
+    body training step takes 1.6x as long (docs/models.md)."""
+    return config.dropout if config.attention_dropout is None else config.attention_dropout
 
 
 SAMPLERS = ("ddim", "dpmsolver++")  # the diffusion solvers (models.diffusion)
@@ -152,6 +162,7 @@ class GuideTransformerConfig:
     heads: int = 8
     ff_dim: int = 1024
     dropout: float = 0.1
+    attention_dropout: float | None = None  # on the attention weights; None: `dropout` (attention_rate)
     guide_stride: int = 30
     cond_drop_prob: float = 0.2
     label_smoothing: float = 0.1
@@ -169,7 +180,7 @@ class ModelPreset:
 
 def _audio(name: str) -> AudioEncoderConfig:
     if name == "small":
-        return AudioEncoderConfig(dim=128, conv_blocks=2, depth=2, heads=4, ff_dim=512)
+        return AudioEncoderConfig(dim=128, conv_blocks=2, depth=2, heads=4, ff_dim=512, attention_dropout=0.0)
     # paper: 512-wide features per channel like wav2vec's conv encoder, two attention layers on top
     return AudioEncoderConfig(dim=512, conv_blocks=3, depth=2, heads=8, ff_dim=2048)
 
@@ -179,14 +190,15 @@ def preset(name: str, *, body_dim: int, face_dim: int, num_lip_keypoints: int) -
     if name not in PRESETS:
         raise ValueError(f"unknown preset {name!r}; choose from {PRESETS}")
     if name == "small":
-        lip = LipRegressorConfig(num_keypoints=num_lip_keypoints, audio=_audio(name), dim=128, depth=3, heads=4, ff_dim=512)
-        face_net = FiLMTransformerConfig(dim=128, depth=4, heads=4, ff_dim=512, cond_encoder_depth=1)
-        body_net = FiLMTransformerConfig(dim=128, depth=4, heads=4, ff_dim=512)
+        lip = LipRegressorConfig(num_keypoints=num_lip_keypoints, audio=_audio(name), dim=128, depth=3, heads=4, ff_dim=512,
+                                 attention_dropout=0.0)
+        face_net = FiLMTransformerConfig(dim=128, depth=4, heads=4, ff_dim=512, cond_encoder_depth=1, attention_dropout=0.0)
+        body_net = FiLMTransformerConfig(dim=128, depth=4, heads=4, ff_dim=512, attention_dropout=0.0)
         # 2 levels x 64 codes: a few hours of 1 fps keyframes cannot teach a guide transformer 4 x 256 (it stayed
         # at chance, and its samples jumped twice as far between keyframes as real motion: docs/models.md)
         rvq = RVQConfig(pose_dim=body_dim, latent_dim=64, hidden_dim=128, num_quantizers=2, codebook_size=64)
         guide = GuideTransformerConfig(codebook_size=64, num_quantizers=2, audio=_audio(name), dim=64, depth=4, heads=4,
-                                       ff_dim=256)
+                                       ff_dim=256, attention_dropout=0.0)
         # and a body trained on sampling-like guide poses, given their interpolated track too, with a heavier
         # velocity loss against frame jitter
         body_guides = dict(guide_jitter=6, guide_vq_prob=0.5, guide_noise=0.05, guide_keyframe_drop=0.1, lambda_vel=8.0,

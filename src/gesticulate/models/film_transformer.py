@@ -18,7 +18,7 @@ from rotary_embedding_torch import RotaryEmbedding
 from torch import Tensor, nn
 
 from gesticulate.models.attention import Attention, LayerCache, rotary_freqs
-from gesticulate.models.config import FiLMTransformerConfig
+from gesticulate.models.config import FiLMTransformerConfig, attention_rate
 from gesticulate.models.losses import masked_mean
 from gesticulate.models.transformer import Encoder, FeedForward
 
@@ -101,15 +101,16 @@ class CrossInput:
 class FiLMDecoderLayer(nn.Module):
     """x += FiLM(SelfAttn(LN x)); x += FiLM(CrossAttn(LN x, memory)); [x += FiLM(CrossAttn(LN x, guide))]; x += FiLM(FF(LN x))."""
 
-    def __init__(self, dim: int, heads: int, ff_dim: int, dropout: float = 0.0, *,
+    def __init__(self, dim: int, heads: int, ff_dim: int, dropout: float = 0.0, *, attention_dropout: float = 0.0,
                  cross_attend: bool = True, guide_attend: bool = False, causal: bool = False):
         super().__init__()
         self.causal = causal
-        self.norm_self, self.self_attn, self.film_self = nn.LayerNorm(dim), Attention(dim, heads, dropout=dropout), FiLM(dim)
-        self.cross_attn = Attention(dim, heads, dropout=dropout) if cross_attend else None
+        attn = dict(dropout=attention_dropout)
+        self.norm_self, self.self_attn, self.film_self = nn.LayerNorm(dim), Attention(dim, heads, **attn), FiLM(dim)
+        self.cross_attn = Attention(dim, heads, **attn) if cross_attend else None
         if cross_attend:
             self.norm_cross, self.film_cross = nn.LayerNorm(dim), FiLM(dim)
-        self.guide_attn = Attention(dim, heads, dropout=dropout) if guide_attend else None
+        self.guide_attn = Attention(dim, heads, **attn) if guide_attend else None
         if guide_attend:
             self.norm_guide, self.film_guide = nn.LayerNorm(dim), FiLM(dim)
         self.norm_ff, self.ff, self.film_ff = nn.LayerNorm(dim), FeedForward(dim, ff_dim, dropout), FiLM(dim)
@@ -185,7 +186,8 @@ class FiLMTransformer(nn.Module):
         self.rotary = RotaryEmbedding(d // heads)
         if cond_dim:
             self.cond_proj = nn.Linear(cond_dim, d)
-            self.cond_encoder = Encoder(d, config.cond_encoder_depth, heads, config.ff_dim, config.dropout)
+            self.cond_encoder = Encoder(d, config.cond_encoder_depth, heads, config.ff_dim, config.dropout,
+                                       attention_rate(config))
             self.cond_norm = nn.LayerNorm(d)
             self.cond_pool = nn.Sequential(nn.LayerNorm(d), nn.Linear(d, d), nn.SiLU(), nn.Linear(d, d))
             self.null_cond = nn.Parameter(torch.randn(d) * 0.02)
@@ -195,7 +197,8 @@ class FiLMTransformer(nn.Module):
             self.guide_norm = nn.LayerNorm(d)
             self.null_guide = nn.Parameter(torch.randn(d) * 0.02)
         self.layers = nn.ModuleList([
-            FiLMDecoderLayer(d, heads, config.ff_dim, config.dropout, cross_attend=bool(cond_dim), guide_attend=bool(guide_dim))
+            FiLMDecoderLayer(d, heads, config.ff_dim, config.dropout, attention_dropout=attention_rate(config),
+                             cross_attend=bool(cond_dim), guide_attend=bool(guide_dim))
             for _ in range(config.depth)
         ])
         self.out_norm = nn.LayerNorm(d)

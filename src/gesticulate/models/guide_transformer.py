@@ -26,7 +26,7 @@ from torch import Tensor, nn
 
 from gesticulate.models.attention import LayerCache, rotary_freqs
 from gesticulate.models.audio_encoder import build_audio_encoder
-from gesticulate.models.config import GuideTransformerConfig
+from gesticulate.models.config import GuideTransformerConfig, attention_rate
 from gesticulate.models.draws import rand
 from gesticulate.models.film_transformer import CrossInput, FiLMDecoderLayer, PersonEmbedding, person_vector
 from gesticulate.models.losses import masked_mean
@@ -89,7 +89,8 @@ class GuideTransformer(nn.Module):
         self.null_pooled = nn.Parameter(torch.zeros(d))
         self.rotary = RotaryEmbedding(d // config.heads)
         self.layers = nn.ModuleList([
-            FiLMDecoderLayer(d, config.heads, config.ff_dim, config.dropout, cross_attend=True, causal=True)
+            FiLMDecoderLayer(d, config.heads, config.ff_dim, config.dropout, attention_dropout=attention_rate(config),
+                             cross_attend=True, causal=True)
             for _ in range(config.depth)
         ])
         self.out_norm = nn.LayerNorm(d)

@@ -18,7 +18,7 @@ from einops import rearrange
 from torch import Tensor, nn
 
 from gesticulate.models.audio_encoder import build_audio_encoder
-from gesticulate.models.config import LipRegressorConfig
+from gesticulate.models.config import LipRegressorConfig, attention_rate
 from gesticulate.models.losses import masked_mse
 from gesticulate.models.transformer import Encoder
 
@@ -35,7 +35,8 @@ class LipRegressor(nn.Module):
         self.config = replace(config, audio=self.audio_encoder.config)
         self.input_kind = self.audio_encoder.input_kind
         self.proj = nn.Linear(self.audio_encoder.dim, config.dim)
-        self.encoder = Encoder(config.dim, config.depth, config.heads, config.ff_dim, config.dropout)
+        self.encoder = Encoder(config.dim, config.depth, config.heads, config.ff_dim, config.dropout,
+                               attention_rate(config))
         self.norm = nn.LayerNorm(config.dim)
         self.head = nn.Linear(config.dim, config.num_keypoints * 3)
 

@@ -16,10 +16,10 @@ class FeedForward(nn.Sequential):
 
 
 class EncoderLayer(nn.Module):
-    def __init__(self, dim: int, heads: int, ff_dim: int, dropout: float = 0.0):
+    def __init__(self, dim: int, heads: int, ff_dim: int, dropout: float = 0.0, attention_dropout: float = 0.0):
         super().__init__()
         self.norm1 = nn.LayerNorm(dim)
-        self.attn = Attention(dim, heads, dropout=dropout)
+        self.attn = Attention(dim, heads, dropout=attention_dropout)
         self.norm2 = nn.LayerNorm(dim)
         self.ff = FeedForward(dim, ff_dim, dropout)
         self.drop = nn.Dropout(dropout)
@@ -32,10 +32,11 @@ class EncoderLayer(nn.Module):
 class Encoder(nn.Module):
     """A stack of EncoderLayers sharing one rotary embedding; positions are frame indices."""
 
-    def __init__(self, dim: int, depth: int, heads: int, ff_dim: int, dropout: float = 0.0):
+    def __init__(self, dim: int, depth: int, heads: int, ff_dim: int, dropout: float = 0.0,
+                 attention_dropout: float = 0.0):
         super().__init__()
         self.rotary = RotaryEmbedding(dim // heads)
-        self.layers = nn.ModuleList([EncoderLayer(dim, heads, ff_dim, dropout) for _ in range(depth)])
+        self.layers = nn.ModuleList([EncoderLayer(dim, heads, ff_dim, dropout, attention_dropout) for _ in range(depth)])
 
     def forward(self, x: Tensor, mask: Tensor | None = None) -> Tensor:
         """x (B, T, D); mask (B, T) True for valid frames (padding is never attended)."""
