@@ -9,9 +9,10 @@ every model: gradient-norm clipping at 1.0 (the official clips only the guide) a
 diffusion models' weights (the official keeps none).
 
 `small` is sized for two CPU cores: batch 4 (the paper's too), a few thousand steps, a larger LR
-with a short warm-up and a cosine decay. Measured on 2 shared cores (1 torch thread): about
-1.3 s/step lip, 2.5 face, 0.01 vq, 0.5 guide, 3.6 body, so `train all` takes some 7 hours;
-`--steps-scale 0.25` gives a rough bundle in under two.
+with a short warm-up and a cosine decay. Measured on 2 shared cores (1 torch thread), before its
+models dropped attention dropout: about 1.3 s/step lip, 2.5 face, 0.01 vq, 0.5 guide, 3.6 body, so
+`train all` took some 7 hours (the body now 1.3 s/step, docs/models.md); `--steps-scale 0.25` gives
+a rough bundle in under two.
 """
 
 from __future__ import annotations
