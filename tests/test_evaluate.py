@@ -42,7 +42,7 @@ def test_evaluate_writes_the_report(tmp_path: Path) -> None:
     out = tmp_path / "report"
     result = CliRunner().invoke(app, ["evaluate", "--model", str(model), "--data", str(corpus), "--out", str(out),
                                       "--samples", "2", "--steps", "2", "--chunks", "2",
-                                      "--ablations", str(ablations), "--streaming"])
+                                      "--ablations", str(ablations), "--streaming", "--workers", "1"])
     assert result.exit_code == 0, result.output
     report = (out / "report.md").read_text()
     for heading in ("Table 1: body", "Table 1: face", "Table 2: lips", "| Ours |", "| KNN |", "| Random |",
@@ -87,3 +87,22 @@ def test_evaluate_a_people_directory_person_by_person(tmp_path: Path) -> None:
     assert result["people"] == {"ada": 2, "bram": 2} and result["test_scenes"] == 4 and result["seconds"] == 80
     assert result["table1"]["body"]["Ours"]["FD_g"]["mean"] >= 0
     assert "Ours (streaming)" not in result["table1"]["body"]  # only when asked for
+
+
+def test_evaluate_in_worker_processes_draws_the_same_figures(tmp_path: Path) -> None:
+    """The chunks spread over two worker processes (each loading the pipelines) give the figures of one process."""
+    from conftest import make_people
+    from gesticulate.evaluation.evaluate import evaluate
+
+    people = make_people(tmp_path / "people", ("ada", "bram"), MANNEQUIN.body_dim, MANNEQUIN.face_dim, frames=700)
+    for person in ("ada", "bram"):
+        MANNEQUIN.save(people / person)
+    model = write_random_bundle(tmp_path / "bundle", people=("ada", "bram"))
+    ablations = write_random_bundle(tmp_path / "ablations", people=("ada", "bram"), ablations=True, seed=1)
+    done: list[int] = []
+    options = dict(samples=2, steps=2, chunks=2, repeats=2, ablations_dir=ablations)
+    two = evaluate(model, people, workers=2, progress=lambda d, n: done.append((d, n)), **options)
+    assert sorted(done) == [(d, 4) for d in range(1, 5)]  # every (repeat, chunk) reported once
+    one = evaluate(model, people, workers=1, **options)
+    assert json.dumps(two, sort_keys=True) == json.dumps(one, sort_keys=True)  # NaN too (no speech, no ratio)
+    assert "Ours w/o A" in two["table1"]["body"] and "Ours w/o L" in two["table1"]["face"]

@@ -215,6 +215,8 @@ def evaluate(
                                    "face-wo-L (default: --model); those present are evaluated too."),
     streaming: bool = typer.Option(False, "--streaming", help="Also the full model in live streaming's short windows "
                                    "(row 'Ours (streaming)'; about three times the full model's generation time)."),
+    workers: int = typer.Option(None, min=1, help="Processes generating test chunks side by side (default: one per "
+                                "free core); the figures do not depend on it."),
 ) -> None:
     """The paper's Table 1 and 2 for the model, its ablations and the Random, KNN and VQ-only baselines."""
     import sys
@@ -227,7 +229,7 @@ def evaluate(
     try:
         with progress_bar("evaluating test chunks") as update:
             result = run_evaluation(model, data, samples=samples, steps=steps, chunks=chunks, repeats=repeats,
-                                    seed=seed, ablations_dir=ablations, streaming=streaming,
+                                    seed=seed, ablations_dir=ablations, streaming=streaming, workers=workers,
                                     progress=update)
     except (CorpusError, BundleError, ValueError) as err:
         fail(str(err))

@@ -39,6 +39,7 @@ from gesticulate.evaluation import metrics
 from gesticulate.evaluation.baselines import SegmentBank
 from gesticulate.evaluation.beat import audio_onsets, beat_consistency, motion_beats
 from gesticulate.evaluation.lip_metrics import lip_errors
+from gesticulate.io import free_cores
 from gesticulate.generation.defaults import STREAM_HOP, STREAM_WINDOW
 from gesticulate.models.kinds import PAPER_ABLATIONS
 from gesticulate.rig import face as face_rig
@@ -155,41 +156,110 @@ def _ablation_pipelines(model_dir: Path, ablations_dir: Path) -> tuple[dict[str,
     return found, missing
 
 
-def _one_repeat(pipe: "Pipeline", streaming: "Pipeline | None", ablated: dict[str, tuple["Pipeline", str]],
-                banks: dict[str | None, SegmentBank],
-                todo: list[TestChunk], audio: list[np.ndarray], gt: MethodMotion, samples: int, bank_seed: int,
-                seed: int, sampling: dict, report: Callable[[int], None] | None) -> dict[str, MethodMotion]:
-    """Every method's motion for every chunk, in the order of ROWS."""
+@dataclass
+class _Models:
+    """The pipelines one evaluation runs: the model, its streaming twin (None: not asked for), its ablations."""
+
+    pipe: "Pipeline"
+    live: "Pipeline | None"
+    ablated: dict[str, tuple["Pipeline", str]]
+    missing: list[str]
+
+
+def _load_models(model_dir: Path, ablations_dir: Path, streaming: bool) -> _Models:
+    from gesticulate.pipeline import Pipeline
+
+    pipe = Pipeline.from_pretrained(model_dir)
+    live = Pipeline.from_pretrained(model_dir, window=STREAM_WINDOW, overlap=STREAM_WINDOW - STREAM_HOP) \
+        if streaming else None
+    return _Models(pipe, live, *_ablation_pipelines(model_dir, ablations_dir))
+
+
+def _chunk_motion(models: _Models, person: str | None, audio: np.ndarray, gt_keyframes: np.ndarray, samples: int,
+                  seed: int, sampling: dict) -> dict[str, dict[str, np.ndarray]]:
+    """Every model's motion for one chunk: row -> part -> (S, T, D)."""
+    pipe = models.pipe
+    # the same seed for every model: "w/o A" gets the guide poses of "Ours"; the chunk's own person moves
+    common = dict(samples=samples, seed=seed, person=person if pipe.people else None, **sampling)
+    motion = pipe(audio, **common)
+    rows = {"Ours": {"body": motion.body, "face": motion.face},
+            "VQ-only": {"body": upsample_guide_poses(motion.guide_poses, CHUNK, pipe.stride)}}
+    if models.live is not None:
+        live = models.live(audio, **common)
+        rows[STREAMING] = {"body": live.body, "face": live.face}
+    rows[ORACLE] = {"body": pipe(audio, parts=("body",), guide_poses=gt_keyframes, **common).body}
+    for name, (ablation, kind) in models.ablated.items():
+        rows[name] = {kind: getattr(ablation(audio, parts=(kind,), **common), kind)}
+    return rows
+
+
+_WORKER: _Models | None = None  # a worker process's pipelines, loaded once by _start_worker
+
+
+def _start_worker(model_dir: Path, ablations_dir: Path, streaming: bool, threads: int) -> None:
+    import torch
+
+    global _WORKER
+    torch.set_num_threads(threads)
+    _WORKER = _load_models(model_dir, ablations_dir, streaming)
+
+
+def _worker_chunk_motion(*args) -> dict[str, dict[str, np.ndarray]]:
+    assert _WORKER is not None
+    return _chunk_motion(_WORKER, *args)
+
+
+def _all_motion(models: _Models | None, load: tuple, todo: list[TestChunk], audio: list[np.ndarray],
+                gt: MethodMotion, stride: int, samples: int, seeds: list[int], sampling: dict, workers: int,
+                report: Callable[[int], None] | None) -> dict[tuple[int, int], dict[str, dict[str, np.ndarray]]]:
+    """(repeat, chunk) -> the models' motion, in this process (workers 1) or spread over worker processes that each
+    load the pipelines once; every chunk has its own seed, so both ways draw the same motion."""
+    jobs = {(r, i): (c.person, audio[i], gt.body[i, ::stride], samples, seed + i, sampling)
+            for r, seed in enumerate(seeds) for i, c in enumerate(todo)}
+    out, done = {}, 0
+    if workers <= 1:
+        for key, args in jobs.items():
+            out[key] = _chunk_motion(models, *args)
+            done += 1
+            if report:
+                report(done)
+        return out
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    import torch
+
+    threads = max(1, torch.get_num_threads() // workers)
+    with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"), initializer=_start_worker,
+                             initargs=(*load, threads)) as pool:
+        running = {pool.submit(_worker_chunk_motion, *args): key for key, args in jobs.items()}
+        for future in as_completed(running):
+            out[running[future]] = future.result()
+            done += 1
+            if report:
+                report(done)
+    return out
+
+
+def _one_repeat(motion: dict[int, dict[str, dict[str, np.ndarray]]], banks: dict[str | None, SegmentBank],
+                todo: list[TestChunk], audio: list[np.ndarray], samples: int, bank_seed: int) -> dict[str, MethodMotion]:
+    """Every method's motion for every chunk, in the order of ROWS; motion: chunk -> the models' motion."""
     rng = np.random.default_rng(bank_seed)
     parts: dict[str, dict[str, list[np.ndarray]]] = defaultdict(lambda: defaultdict(list))  # row -> part -> chunks
     for i, (chunk, a) in enumerate(zip(todo, audio, strict=True)):
-        # the same seed for every model: "w/o A" gets the guide poses of "Ours"; the chunk's own person moves
-        common = dict(samples=samples, seed=seed + i, person=chunk.person if pipe.people else None, **sampling)
-        motion = pipe(a, **common)
-        parts["Ours"]["body"].append(motion.body)
-        parts["Ours"]["face"].append(motion.face)
-        parts["VQ-only"]["body"].append(upsample_guide_poses(motion.guide_poses, CHUNK, pipe.stride))
-        if streaming is not None:
-            live = streaming(a, **common)
-            parts[STREAMING]["body"].append(live.body)
-            parts[STREAMING]["face"].append(live.face)
-        oracle = pipe(a, parts=("body",), guide_poses=gt.body[i, ::pipe.stride], **common)
-        parts[ORACLE]["body"].append(oracle.body)
-        for name, (ablation, kind) in ablated.items():
-            m = ablation(a, parts=(kind,), **common)
-            parts[name][kind].append(getattr(m, kind))
+        for name, row in motion[i].items():
+            for part, m in row.items():
+                parts[name][part].append(m)
         bank = banks[chunk.person]
         for name, (b, f) in (("Random", bank.random(samples, rng)), ("KNN", bank.nearest(a, samples))):
             parts[name]["body"].append(b)
             parts[name]["face"].append(f)
-        if report:
-            report(i + 1)
     return {name: MethodMotion(*(np.stack(parts[name][k], 1) if k in parts[name] else None for k in ("body", "face")))
             for name in ROWS if name in parts}
 
 
 def evaluate(model_dir, data_dir, *, samples: int = 5, steps: int | None = None, chunks: int | None = None,
-             repeats: int = 1, seed: int = 0, ablations_dir=None, streaming: bool = False,
+             repeats: int = 1, seed: int = 0, ablations_dir=None, streaming: bool = False, workers: int | None = None,
              progress: Callable[[int, int], None] | None = None) -> dict:
     """Table 1 (body, face), Table 2 (lips) and behaviour figures for the model, its ablations and the baselines.
 
@@ -197,8 +267,9 @@ def evaluate(model_dir, data_dir, *, samples: int = 5, steps: int | None = None,
     ablations_dir: the bundle whose body-uncond, body-wo-P, body-wo-A and face-wo-L models are
     evaluated in place of the model's own body / face (default: model_dir); absent ones are skipped.
     streaming: also the STREAMING row (its short windows cost about three times the full model's time).
+    workers: processes generating the chunks side by side (default: one per free core); the figures do not depend
+    on it.
     """
-    from gesticulate.pipeline import Pipeline
 
     corpora, todo = test_set(data_dir)
     todo = todo[:chunks]
@@ -208,10 +279,12 @@ def evaluate(model_dir, data_dir, *, samples: int = 5, steps: int | None = None,
             raise ValueError(f"{bank.corpus.directory}: its train scenes hold {len(bank.segments)} segments of "
                              f"{CHUNK / FPS:g} s and Random and KNN draw one per sample; use --samples "
                              f"{len(bank.segments)} or less, or a corpus with more training motion")
-    pipe = Pipeline.from_pretrained(model_dir)
-    live = Pipeline.from_pretrained(model_dir, window=STREAM_WINDOW, overlap=STREAM_WINDOW - STREAM_HOP) \
-        if streaming else None
-    ablated, missing = _ablation_pipelines(Path(model_dir), Path(ablations_dir or model_dir))
+    load = (Path(model_dir), Path(ablations_dir or model_dir), streaming)
+    models = _load_models(*load)  # here too: a bundle that does not load fails before any worker starts
+    missing, stride = models.missing, models.pipe.stride
+    workers = min(workers or free_cores(), len(todo) * repeats)
+    if workers > 1:
+        models = None  # the workers load their own; this process only gathers
     audio = [c.audio() for c in todo]
     takes = [c.takes() for c in todo]
     n_takes = min(len(t) for t in takes)
@@ -219,12 +292,14 @@ def evaluate(model_dir, data_dir, *, samples: int = 5, steps: int | None = None,
                             np.stack([np.stack([t[r][1] for t in takes]) for r in range(n_takes)]))
     gt = MethodMotion(gt_takes.body[0], gt_takes.face[0])
     sampling = {} if steps is None else {"steps": steps}
+    report = None if progress is None else lambda done: progress(done, repeats * len(audio))
+    motion = _all_motion(models, load, todo, audio, gt, stride, samples, [seed + 1000 * r for r in range(repeats)],
+                         sampling, workers, report)
     runs: dict[str, list[MethodMotion]] = defaultdict(list)
     for r in range(repeats):
-        report = None if progress is None else lambda i, r=r: progress(r * len(audio) + i, repeats * len(audio))
-        for name, motion in _one_repeat(pipe, live, ablated, banks, todo, audio, gt, samples, seed + r, seed + 1000 * r,
-                                        sampling, report).items():
-            runs[name].append(motion)
+        for name, m in _one_repeat({i: motion[r, i] for i in range(len(todo))}, banks, todo, audio, samples,
+                                   seed + r).items():
+            runs[name].append(m)
 
     def summary(rows: list[dict[str, float]]) -> dict[str, dict[str, float]]:
         return {k: {"mean": float(np.mean([r[k] for r in rows])), "std": float(np.std([r[k] for r in rows]))}
