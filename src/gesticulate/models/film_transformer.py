@@ -105,12 +105,12 @@ class FiLMDecoderLayer(nn.Module):
                  cross_attend: bool = True, guide_attend: bool = False, causal: bool = False):
         super().__init__()
         self.causal = causal
-        attn = dict(dropout=attention_dropout)
-        self.norm_self, self.self_attn, self.film_self = nn.LayerNorm(dim), Attention(dim, heads, **attn), FiLM(dim)
-        self.cross_attn = Attention(dim, heads, **attn) if cross_attend else None
+        rate = attention_dropout
+        self.norm_self, self.self_attn, self.film_self = nn.LayerNorm(dim), Attention(dim, heads, dropout=rate), FiLM(dim)
+        self.cross_attn = Attention(dim, heads, dropout=rate) if cross_attend else None
         if cross_attend:
             self.norm_cross, self.film_cross = nn.LayerNorm(dim), FiLM(dim)
-        self.guide_attn = Attention(dim, heads, **attn) if guide_attend else None
+        self.guide_attn = Attention(dim, heads, dropout=rate) if guide_attend else None
         if guide_attend:
             self.norm_guide, self.film_guide = nn.LayerNorm(dim), FiLM(dim)
         self.norm_ff, self.ff, self.film_ff = nn.LayerNorm(dim), FeedForward(dim, ff_dim, dropout), FiLM(dim)
