@@ -459,7 +459,7 @@ def test_presets_and_config_round_trip():
         with_ablation(face_cfg(), "w/o P")
 
 
-def test_the_small_preset_drops_no_attention_weights_and_older_configs_keep_their_dropout():
+def test_the_small_preset_drops_attention_weights_in_its_guide_only_and_older_configs_keep_their_dropout():
     from gesticulate.models.attention import Attention
 
     def attention_rates(model: torch.nn.Module) -> set[float]:
@@ -469,13 +469,13 @@ def test_the_small_preset_drops_no_attention_weights_and_older_configs_keep_thei
     body = BodyDiffusion(small.body)
     assert attention_rates(body) == {0.0}
     assert {m.p for m in body.modules() if isinstance(m, torch.nn.Dropout)} == {0.1}  # the rest is as before
-    assert attention_rates(GuideTransformer(small.guide)) == {0.0}
-    assert attention_rates(LipRegressor(small.lip)) == {0.0}
+    assert attention_rates(FaceDiffusion(small.face)) == {0.0}  # its lip regressor too
+    assert attention_rates(GuideTransformer(small.guide)) == {0.1}
     # a config saved before the field existed (a bundled model) trains as it was trained: dropout everywhere
-    old = config_to_dict(small.guide)
-    old.pop("attention_dropout")
+    old = config_to_dict(small.body)
+    old["denoiser"].pop("attention_dropout")
     old["audio"].pop("attention_dropout")
-    assert attention_rates(GuideTransformer(config_from_dict(GuideTransformerConfig, old))) == {0.1}
+    assert attention_rates(BodyDiffusion(config_from_dict(BodyDiffusionConfig, old))) == {0.1}
     assert preset("paper", body_dim=104, face_dim=256, num_lip_keypoints=338).body.denoiser.attention_dropout is None
 
 

@@ -69,8 +69,8 @@ class FiLMTransformerConfig:
 
 def attention_rate(config: Any) -> float:
     """Dropout on a model's attention weights. None (the paper's, and every model trained before the field existed)
-    is its `dropout`; the small preset sets 0: on the CPU, attention with dropout cannot use the fused kernel and a
-    body training step takes 1.6x as long (docs/models.md)."""
+    is its `dropout`; the small preset sets 0 but in its guide transformer: on the CPU, attention with dropout cannot
+    use the fused kernel and a body training step takes 1.6x as long (docs/models.md)."""
     return config.dropout if config.attention_dropout is None else config.attention_dropout
 
 
@@ -178,9 +178,9 @@ class ModelPreset:
     body: BodyDiffusionConfig
 
 
-def _audio(name: str) -> AudioEncoderConfig:
+def _audio(name: str, attention_dropout: float | None = None) -> AudioEncoderConfig:
     if name == "small":
-        return AudioEncoderConfig(dim=128, conv_blocks=2, depth=2, heads=4, ff_dim=512, attention_dropout=0.0)
+        return AudioEncoderConfig(dim=128, conv_blocks=2, depth=2, heads=4, ff_dim=512, attention_dropout=attention_dropout)
     # paper: 512-wide features per channel like wav2vec's conv encoder, two attention layers on top
     return AudioEncoderConfig(dim=512, conv_blocks=3, depth=2, heads=8, ff_dim=2048)
 
@@ -189,16 +189,19 @@ def preset(name: str, *, body_dim: int, face_dim: int, num_lip_keypoints: int) -
     """All five model configs of a preset, for a rig with the given dimensions."""
     if name not in PRESETS:
         raise ValueError(f"unknown preset {name!r}; choose from {PRESETS}")
+    # the small preset's diffusion models and lip regressor drop no attention weights (a body training step is 1.6x as
+    # fast on a CPU); its guide transformer keeps that dropout (it models its tokens better with it: docs/models.md)
+    fast = 0.0 if name == "small" else None
     if name == "small":
-        lip = LipRegressorConfig(num_keypoints=num_lip_keypoints, audio=_audio(name), dim=128, depth=3, heads=4, ff_dim=512,
-                                 attention_dropout=0.0)
-        face_net = FiLMTransformerConfig(dim=128, depth=4, heads=4, ff_dim=512, cond_encoder_depth=1, attention_dropout=0.0)
-        body_net = FiLMTransformerConfig(dim=128, depth=4, heads=4, ff_dim=512, attention_dropout=0.0)
+        lip = LipRegressorConfig(num_keypoints=num_lip_keypoints, audio=_audio(name, fast), dim=128, depth=3, heads=4,
+                                 ff_dim=512, attention_dropout=fast)
+        face_net = FiLMTransformerConfig(dim=128, depth=4, heads=4, ff_dim=512, cond_encoder_depth=1, attention_dropout=fast)
+        body_net = FiLMTransformerConfig(dim=128, depth=4, heads=4, ff_dim=512, attention_dropout=fast)
         # 2 levels x 64 codes: a few hours of 1 fps keyframes cannot teach a guide transformer 4 x 256 (it stayed
         # at chance, and its samples jumped twice as far between keyframes as real motion: docs/models.md)
         rvq = RVQConfig(pose_dim=body_dim, latent_dim=64, hidden_dim=128, num_quantizers=2, codebook_size=64)
         guide = GuideTransformerConfig(codebook_size=64, num_quantizers=2, audio=_audio(name), dim=64, depth=4, heads=4,
-                                       ff_dim=256, attention_dropout=0.0)
+                                       ff_dim=256)
         # and a body trained on sampling-like guide poses, given their interpolated track too, with a heavier
         # velocity loss against frame jitter
         body_guides = dict(guide_jitter=6, guide_vq_prob=0.5, guide_noise=0.05, guide_keyframe_drop=0.1, lambda_vel=8.0,
@@ -210,8 +213,8 @@ def preset(name: str, *, body_dim: int, face_dim: int, num_lip_keypoints: int) -
         rvq = RVQConfig(pose_dim=body_dim, latent_dim=64, hidden_dim=64, codebook_size=1024)
         guide = GuideTransformerConfig(codebook_size=1024, audio=_audio(name), dim=64, depth=6, heads=8, ff_dim=1024)
         body_guides = {}  # the paper's: the exact keyframes
-    face = FaceDiffusionConfig(face_dim=face_dim, audio=_audio(name), lip=lip, denoiser=face_net)
-    body = BodyDiffusionConfig(body_dim=body_dim, audio=_audio(name), denoiser=body_net, **body_guides)
+    face = FaceDiffusionConfig(face_dim=face_dim, audio=_audio(name, fast), lip=lip, denoiser=face_net)
+    body = BodyDiffusionConfig(body_dim=body_dim, audio=_audio(name, fast), denoiser=body_net, **body_guides)
     return ModelPreset(lip=lip, face=face, rvq=rvq, guide=guide, body=body)
 
 
