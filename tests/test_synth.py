@@ -358,6 +358,20 @@ def test_people_directory_lists_persons(people: Path, corpus: Path, tmp_path: Pa
     assert list(opened) == ["ada", "bram"] and opened["ada"].directory == people / "ada"
 
 
+def test_pooled_stats_are_made_again_for_other_train_scenes(people: Path, tmp_path: Path) -> None:
+    from gesticulate.data.people import open_people, people_stats
+
+    copy = tmp_path / "people"
+    shutil.copytree(people, copy)
+    first = people_stats(copy, open_people(copy, validate=False))
+    assert (copy / "data_stats.npz").is_file()
+    for path in (copy / "ada").glob("scene01_*"):  # one scene more: scene02 moves from val to train
+        shutil.copy(path, path.with_name(path.name.replace("scene01", f"scene{PEOPLE_SCENES + 1:02d}")))
+    more = people_stats(copy, open_people(copy, validate=False))
+    assert not np.allclose(more.pose_mean, first.pose_mean)
+    assert np.array_equal(people_stats(copy, open_people(copy, validate=False)).pose_mean, more.pose_mean)
+
+
 def test_person_traits_persist_across_scenes(people: Path) -> None:
     from dataclasses import asdict
 

@@ -4,8 +4,8 @@
 
 The paper trains a model per person; `person_corpora` is how training and evaluation find them.
 One person-conditioned model of them all normalises every person alike: `people_stats` pools the
-motion statistics of all people's train scenes (kept in DIR/data_stats.npz with the names they
-are of).
+motion statistics of all people's train scenes (kept in DIR/data_stats.npz with the people and
+scenes they are of).
 """
 
 from __future__ import annotations
@@ -21,6 +21,8 @@ from gesticulate.data.stats import STATS_FILE, Stats, pooled_stats
 from gesticulate.io import atomic_write, read_npz
 
 PEOPLE_KEY = "people"  # in DIR/data_stats.npz: the names, in order, whose train scenes the stats pool
+# and those train scenes ("person/sceneNN"): a corpus written again with more scenes makes them anew
+SCENES_KEY = "train_scenes"
 
 
 def is_corpus(directory: str | Path) -> bool:
@@ -50,17 +52,18 @@ def open_people(directory: str | Path, *, validate: bool = True) -> dict[str, Co
 def people_stats(directory: str | Path, corpora: Mapping[str, Corpus]) -> Stats:
     """Motion and audio normalisation of all people's train scenes pooled: from DIR/data_stats.npz when it is of
     these people, else computed (scene by scene) and saved there, so it is computed once."""
-    path, names = Path(directory) / STATS_FILE, list(corpora)
+    path = Path(directory) / STATS_FILE
+    key = {PEOPLE_KEY: list(corpora), SCENES_KEY: [f"{p}/{n}" for p, c in corpora.items() for n in c.split["train"]]}
     if path.is_file():
         try:
             raw = read_npz(path)
         except ValueError:
             raw = {}  # a broken cache is made again
-        if PEOPLE_KEY in raw and raw[PEOPLE_KEY].tolist() == names:
+        if all(k in raw and raw[k].tolist() == v for k, v in key.items()):
             return Stats.from_dict(raw, path)
     scenes = ((np.asarray(c.body(n)), np.asarray(c.face(n)), ~c.missing_face(n), c.audio(n))
               for c in corpora.values() for n in c.split["train"])
     stats = Stats.from_dict(pooled_stats(scenes).as_dict(), path)  # float32, as it reads back
-    atomic_write(path, lambda p: np.savez(open(p, "wb"), **stats.as_dict(), **{PEOPLE_KEY: np.asarray(names)}))
+    atomic_write(path, lambda p: np.savez(open(p, "wb"), **stats.as_dict(), **{k: np.asarray(v) for k, v in key.items()}))
     return stats
 

@@ -3,12 +3,15 @@
 from pathlib import Path
 
 # Guidance scales chosen on the validation scenes (benchmarks/settings_sweep.py): the official
-# README's face 10 exaggerates our face (Div_g 1.5x the data's, FD_g 4x that at 3); body 2 as there.
+# README's face 10 exaggerates our face (Div_g 1.5x the data's, FD_g 4x that at 3). The official body 2
+# jerks ours: body FD_g / FD_k 0.448 / 0.00342 at 2, 0.427 / 0.00232 at 1.5, 0.423 / 0.00211 at 1.25,
+# 0.426 / 0.00230 at 1 (no guidance), 0.512 / 0.00709 at 3; 1.5 keeps the most diverse takes of those
 GUIDANCE_FACE = 3.0
-GUIDANCE_BODY = 2.0
+GUIDANCE_BODY = 1.5
 # beyond the paper (the official samples its guide tokens unguided): guidance on the guide transformer's token
 # logits brings the sampled guide poses nearer the data, and since the body follows them closely (a residual on
 # their track) the whole body too: on the validation scenes body FD_g 0.363 at 1, 0.263 at 2, 0.318 at 3
+# (the bundle before); the bundled one's sampled guide poses alone: 0.450 at 1, 0.371 at 2, 0.377 at 3
 GUIDANCE_GUIDE = 2.0
 # generate.py's top-p
 TOP_P = 0.94
