@@ -16,8 +16,10 @@ bash scripts/setup.sh all
 g=.venv/bin/gesticulate
 mkdir -p "$work"
 
-# 32 scenes a person (their first 16 are those of a 16-scene corpus of the same seed, byte for byte)
-[ "$(ls "$corpus"/*/scene32_audio.wav 2>/dev/null | wc -l)" = 4 ] || $g synth --out "$corpus" --people 4 --scenes 32 --minutes 3 --seed 7 --takes 3
+# 32 scenes a person (their first 16 are those of a 16-scene corpus of the same seed, byte for byte); a corpus
+# without its last scene (an earlier, smaller one) is written again
+scenes=32
+[ "$(ls "$corpus"/*/scene${scenes}_audio.wav 2>/dev/null | wc -l)" = 4 ] || $g synth --out "$corpus" --people 4 --scenes $scenes --minutes 3 --seed 7 --takes 3
 $g data check "$corpus"
 
 train() { $g train "$1" --data "$corpus" --out "$bundle" --steps "$2" --threads 1 "${@:3}"; }
