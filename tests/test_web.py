@@ -27,9 +27,14 @@ SECONDS = 3.0
 
 
 @pytest.fixture(scope="module")
-def server(tmp_path_factory):
+def web_bundle(tmp_path_factory) -> Path:
+    return write_random_bundle(tmp_path_factory.mktemp("web") / "bundle", people=("ada", "bram"))
+
+
+@pytest.fixture(scope="module")
+def server(tmp_path_factory, web_bundle: Path):
     """`gesticulate serve` on a tiny random bundle (the page and the API are what is tested, not the motion)."""
-    bundle = write_random_bundle(tmp_path_factory.mktemp("web") / "bundle", people=("ada", "bram"))
+    bundle = web_bundle
     port = free_port()
     env = {**os.environ, "OMP_NUM_THREADS": "1", "GRADIO_ANALYTICS_ENABLED": "False"}
     log = tmp_path_factory.mktemp("log") / "serve.log"
@@ -152,3 +157,108 @@ def test_a_request_past_its_time_limit_stops_and_its_files_are_removed(tmp_path:
     assert not first.exists() and second.exists()
     workspace.close()
     assert not workspace.root.exists()
+
+
+# --- the live page ---------------------------------------------------------------------------------------
+
+def _speech(seconds: float, rate: int) -> np.ndarray:
+    """The start of the demo conversation's self channel at `rate`: real speech."""
+    import soxr
+
+    wave, source_rate = sf.read(str(defaults.DEMO_AUDIO), dtype="float32", frames=int(seconds * 48_000))
+    return soxr.resample(wave[:, 0], source_rate, rate).astype("<f4")
+
+
+def _live(url: str, start: dict | str, audio: np.ndarray | None = None, chunk: int = 1600) -> list[dict]:
+    """One conversation over the live page's WebSocket: the start message, `audio` in chunks, "end"; what came back."""
+    from websockets.sync.client import connect
+
+    with connect(url.replace("http", "ws", 1) + "live/ws", open_timeout=30) as ws:
+        ws.send(start if isinstance(start, str) else json.dumps(start))
+        replies = [json.loads(ws.recv(timeout=60))]
+        if audio is not None and "ready" in replies[0]:
+            for i in range(0, len(audio), chunk):
+                ws.send(audio[i : i + chunk].tobytes())
+            ws.send("end")
+            while not {"end", "error"} & set(replies[-1]):
+                replies.append(json.loads(ws.recv(timeout=120)))
+        return replies
+
+
+def test_the_live_stream_is_the_low_latency_stream_as_the_avatar_takes_it(server, web_bundle: Path) -> None:
+    """Every frame once, in order, and exactly Pipeline.stream's motion (every 0.3 s) in the glb rig's terms."""
+    from gesticulate.pipeline import Pipeline
+    from gesticulate.web.live import ANIMATED, LiveServer, pose_message
+
+    url, _ = server
+    speech = _speech(2.5, 16_000)
+    replies = _live(url, {"rate": 16_000, "every": 0.3, "steps": 2, "person": "bram"}, speech)
+    assert replies[0] == {"ready": {"fps": 30, "every": 0.3, "steps": 2, "person": "bram"}}, replies[0]
+    chunks, end = replies[1:-1], replies[-1]
+    assert end == {"end": 75}, end
+    assert [c["start"] for c in chunks] == list(np.cumsum([0] + [len(c["root"]) for c in chunks[:-1]]))
+    pipe = LiveServer(Pipeline.from_pretrained(web_bundle)).pipe
+    mine = list(pipe.stream([speech], 16_000, steps=2, person="bram", every=9))
+    assert [c.start for c in mine] == [c["start"] for c in chunks]
+    for theirs, ours in zip(chunks, mine):
+        expected = pose_message(ours.start, ours.face, ours.body)
+        for key in ("root", "rotations", "weights"):
+            np.testing.assert_allclose(theirs[key], expected[key], atol=2e-3)
+    rotations = np.concatenate([c["rotations"] for c in chunks])
+    assert rotations.shape == (75, len(ANIMATED), 4)
+    np.testing.assert_allclose(np.linalg.norm(rotations, axis=-1), 1.0, atol=1e-3)
+
+
+@pytest.mark.parametrize("start, message", [
+    ("hello", "must be JSON"),
+    ({"every": 0.3}, "rate None: give the audio's sample rate in Hz, 8000 to"),
+    ({"rate": 16_000, "every": 2}, "every 2: give seconds from 1/30 to 1.5"),
+    ({"rate": 16_000, "steps": 0}, "steps 0: give a whole number"),
+    ({"rate": 16_000, "person": "zed"}, "person 'zed': choose from ada, bram"),
+    ({"rate": 16_000, "volume": 3}, "unknown settings ['volume']"),
+])
+def test_the_live_stream_says_what_is_wrong_with_its_start(server, start, message: str) -> None:
+    url, process = server
+    (reply,) = _live(url, start)
+    assert message in reply["error"], reply
+    assert process.poll() is None
+
+
+def test_bad_live_audio_is_refused_and_a_second_stream_waits_its_turn(server) -> None:
+    from websockets.sync.client import connect
+
+    url, _ = server
+    ws_url = url.replace("http", "ws", 1) + "live/ws"
+    with connect(ws_url, open_timeout=30) as first:
+        first.send(json.dumps({"rate": 16_000}))
+        assert "ready" in json.loads(first.recv(timeout=60))
+        (busy,) = _live(url, {"rate": 16_000})
+        assert busy["error"].startswith("busy: another live stream is running"), busy
+        first.send(b"\x00" * 6)  # not whole float32 samples
+        while "error" not in (reply := json.loads(first.recv(timeout=60))):
+            pass
+        assert "6 bytes is not a multiple of 4" in reply["error"], reply
+    assert "ready" in _live(url, {"rate": 16_000})[0]  # the server is free again
+
+
+@pytest.mark.slow
+def test_the_live_page_in_a_real_browser(server, tmp_path: Path) -> None:
+    """Debian's chromium with real speech as its microphone: Start, 8 s, Stop; the avatar moved with every frame
+    of the audio, the page showed the latency, and it drew the avatar."""
+    chromium = shutil.which("chromium")
+    if chromium is None or not (JS / "node_modules" / "playwright-core").is_dir():
+        if os.environ.get("GESTICULATE_REQUIRE_JS"):
+            pytest.fail("chromium or tests/js/node_modules is missing (.ci/run installs them)")
+        pytest.skip("needs Debian's chromium and `npm ci --prefix tests/js`")
+    url, _ = server
+    speech, screenshot, report = tmp_path / "speech.wav", tmp_path / "live.png", tmp_path / "live.json"
+    sf.write(speech, _speech(20.0, 48_000), 48_000, subtype="PCM_16")  # chromium's fake microphone plays it
+    subprocess.run(["node", str(JS / "live_page.mjs"), url + "live", str(speech), "8", str(screenshot), str(report)],
+                   check=True, timeout=600, env={**os.environ, "CHROMIUM": chromium})
+    page = json.loads(report.read_text())
+    assert not page["errors"] and not page["pageErrors"], page
+    assert page["state"] == "ended" and page["ended"] == page["frames"] >= page["streamed"] >= 6 * 30, page
+    assert len(page["latencies"]) == page["frames"] and 0 < min(page["latencies"]), page
+    assert page["boneTurn"] > 1e-3 and page["weightSpread"] > 1e-2, page  # the avatar moved: body and face
+    assert "s at the 95th percentile" in page["shown"], page
+    assert page["avatarShare"] > 0.02, page  # the avatar at rest is drawn, not only the background

@@ -27,6 +27,10 @@ FADE = 30  # of which the last second crossfades; the first two are in-painted
 # time to generate a window) instead of up to 20 s
 STREAM_WINDOW = 120
 STREAM_HOP = 30
+# the web app's live page: a window ending at the newest audio every 0.3 s, 4 solver steps: the lowest latency that
+# still keeps up with speech on 2 cores (every 0.2 s falls behind; README, benchmarks/streaming.py)
+LIVE_EVERY = 9
+LIVE_STEPS = 4
 
 # shipped with the package: the default model (trained on the synthetic corpus, docs/models.md)
 # and a demo conversation (the start of a held-out test scene of that corpus)

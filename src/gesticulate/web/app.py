@@ -1,4 +1,5 @@
-"""`gesticulate serve`: a local web page (Gradio) that turns a conversation into motion, and its API.
+"""`gesticulate serve`: a local web page (Gradio) that turns a conversation into motion, its API, and the
+live page (`/live`, web.live: the microphone in, a 3D avatar moving as you speak).
 
 The page: the conversation's audio (a file, two files, or the microphone; the bundled demo
 conversation as an example), the settings with the CLI's defaults, and what comes back: the takes
@@ -21,14 +22,11 @@ from gesticulate.generation import defaults
 from gesticulate.generation.settings import SamplingSettings
 from gesticulate.web.jobs import Limits, RequestError, Workspace, read_conversation, run, settings_of
 
-def build(model_dir: str | Path = defaults.DEFAULT_MODEL, limits: Limits = Limits(), device: str = "cpu"):
-    """The Gradio Blocks of the page (queue set up); the pipeline loads once, here."""
+def build(pipe, limits: Limits = Limits()):
+    """The Gradio Blocks of the page (queue set up) for a loaded Pipeline."""
     os.environ.setdefault("GRADIO_ANALYTICS_ENABLED", "False")
     import gradio as gr
 
-    from gesticulate.pipeline import Pipeline
-
-    pipe = Pipeline.from_pretrained(model_dir, device=device)
     workspace = Workspace()
     people = list(pipe.people)
     default_person = pipe.bundle.default_person or (people[0] if people else None)
@@ -54,7 +52,8 @@ def build(model_dir: str | Path = defaults.DEFAULT_MODEL, limits: Limits = Limit
 
     with gr.Blocks(title="gesticulate", analytics_enabled=False, delete_cache=(60, 600)) as page:
         gr.Markdown("# gesticulate\nThe audio of a two-person conversation in, the face, body and hand motion of "
-                    "the first speaker (the self) out: several takes, side by side.")
+                    "the first speaker (the self) out: several takes, side by side. The [live page](live): "
+                    "speak into the microphone and an avatar moves as you speak.")
         with gr.Row():
             with gr.Column():
                 audio = gr.Audio(sources=["upload", "microphone"], type="filepath",
@@ -85,15 +84,38 @@ def build(model_dir: str | Path = defaults.DEFAULT_MODEL, limits: Limits = Limit
     return page
 
 
+def create_app(model_dir: str | Path = defaults.DEFAULT_MODEL, limits: Limits = Limits(), device: str = "cpu"):
+    """The FastAPI app: the live page's routes, then the Gradio page and its API at /; the pipeline loads once, here."""
+    import gradio as gr
+    from fastapi import FastAPI
+
+    from gesticulate.pipeline import Pipeline
+    from gesticulate.web.live import add_routes
+
+    pipe = Pipeline.from_pretrained(model_dir, device=device)
+    page = build(pipe, limits)
+    app = FastAPI(openapi_url=None, docs_url=None, redoc_url=None)
+    add_routes(app, pipe)  # before the page: its mount at / takes every path left
+    app = gr.mount_gradio_app(app, page, path="/", max_file_size=int(limits.max_upload_mb * 1e6), footer_links=["api"],
+                              show_error=True, theme=gr.themes.Default(font=["ui-sans-serif", "system-ui", "sans-serif"],
+                                                                       font_mono=["ui-monospace", "monospace"]))
+    app.state.workspace = page.workspace
+    return app
+
+
 def serve(host: str = "127.0.0.1", port: int = 7860, model_dir: str | Path = defaults.DEFAULT_MODEL,
           limits: Limits = Limits(), device: str = "cpu") -> None:
-    import gradio as gr
+    import uvicorn
 
-    page = build(model_dir, limits, device)
+    app = create_app(model_dir, limits, device)
+
+    class Server(uvicorn.Server):
+        async def startup(self, sockets=None) -> None:
+            await super().startup(sockets)
+            if self.started:  # listening now
+                print(f"Running on http://{host}:{port}/ (the live page: http://{host}:{port}/live)", flush=True)
+
     try:
-        page.launch(server_name=host, server_port=port, share=False, max_file_size=int(limits.max_upload_mb * 1e6),
-                    theme=gr.themes.Default(font=["ui-sans-serif", "system-ui", "sans-serif"],
-                                            font_mono=["ui-monospace", "monospace"]),
-                    footer_links=["api"], show_error=True)
+        Server(uvicorn.Config(app, host=host, port=port, log_level="warning", ws="websockets-sansio")).run()
     finally:
-        page.workspace.close()
+        app.state.workspace.close()
