@@ -78,6 +78,23 @@ def test_a_low_latency_stream_hands_out_each_few_frames_the_same_whatever_the_ch
     np.testing.assert_array_equal(again[0], face)
 
 
+def test_a_stream_that_catches_up_takes_what_waits_in_one_window_and_else_is_the_same(pipe: Pipeline) -> None:
+    rng = np.random.default_rng(5)
+    audio = (0.1 * rng.standard_normal((int(6.2 * 48_000), 2))).astype(np.float32)
+    settings = dict(steps=STEPS, seed=4, every=10)
+    frames = np.split(audio, np.arange(1600, len(audio), 1600))  # a frame at a time: nothing ever waits
+    plain = joined(pipe.stream(frames, **settings))
+    caught = joined(pipe.stream(frames, catch_up=True, **settings))
+    np.testing.assert_array_equal(caught[1], plain[1])
+    np.testing.assert_array_equal(caught[0], plain[0])
+    face, body, starts = joined(pipe.stream([audio], catch_up=True, **settings))  # all of it waits at once
+    steps = np.diff(starts)
+    assert len(body) == len(plain[1]) and np.isfinite(body).all() and np.isfinite(face).all()
+    assert set(steps) <= {10, 20, 30} and steps.max() == 30 and len(starts) < len(plain[2])  # up to half the overlap
+    with pytest.raises(ValueError, match="catch_up is for the low-latency stream"):
+        pipe.stream([audio], catch_up=True)
+
+
 def test_a_paced_feed_counts_the_time_a_late_reader_let_the_audio_wait() -> None:
     feed = Feed([np.zeros(4800, np.float32)] * 3, 48_000, realtime=True)  # 0.1 s chunks
     chunks = iter(feed)

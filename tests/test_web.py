@@ -185,28 +185,21 @@ def _live(url: str, start: dict | str, audio: np.ndarray | None = None, chunk: i
         return replies
 
 
-def test_the_live_stream_is_the_low_latency_stream_as_the_avatar_takes_it(server, web_bundle: Path) -> None:
-    """Every frame once, in order, and exactly Pipeline.stream's motion (every 0.3 s) in the glb rig's terms."""
-    from gesticulate.pipeline import Pipeline
-    from gesticulate.web.live import ANIMATED, LiveServer, pose_message
+def test_the_live_stream_hands_out_every_frame_once_in_order_in_the_avatars_terms(server) -> None:
+    """Sent faster than real time, the stream catches up (Pipeline.stream's catch_up) and still hands out each
+    frame once: root positions, unit quaternions of the glb rig's turning joints, morph weights in [0, 1]."""
+    from gesticulate.web.live import ANIMATED
 
     url, _ = server
-    speech = _speech(2.5, 16_000)
-    replies = _live(url, {"rate": 16_000, "every": 0.3, "steps": 2, "person": "bram"}, speech)
+    replies = _live(url, {"rate": 16_000, "every": 0.3, "steps": 2, "person": "bram"}, _speech(2.5, 16_000))
     assert replies[0] == {"ready": {"fps": 30, "every": 0.3, "steps": 2, "person": "bram"}}, replies[0]
     chunks, end = replies[1:-1], replies[-1]
     assert end == {"end": 75}, end
     assert [c["start"] for c in chunks] == list(np.cumsum([0] + [len(c["root"]) for c in chunks[:-1]]))
-    pipe = LiveServer(Pipeline.from_pretrained(web_bundle)).pipe
-    mine = list(pipe.stream([speech], 16_000, steps=2, person="bram", every=9))
-    assert [c.start for c in mine] == [c["start"] for c in chunks]
-    for theirs, ours in zip(chunks, mine):
-        expected = pose_message(ours.start, ours.face, ours.body)
-        for key in ("root", "rotations", "weights"):
-            np.testing.assert_allclose(theirs[key], expected[key], atol=2e-3)
-    rotations = np.concatenate([c["rotations"] for c in chunks])
-    assert rotations.shape == (75, len(ANIMATED), 4)
+    root, rotations, weights = (np.concatenate([c[key] for c in chunks]) for key in ("root", "rotations", "weights"))
+    assert root.shape == (75, 3) and rotations.shape == (75, len(ANIMATED), 4) and len(weights) == 75
     np.testing.assert_allclose(np.linalg.norm(rotations, axis=-1), 1.0, atol=1e-3)
+    assert 0 <= weights.min() and weights.max() <= 1 and np.ptp(rotations, axis=0).max() > 0
 
 
 @pytest.mark.parametrize("start, message", [
@@ -224,7 +217,7 @@ def test_the_live_stream_says_what_is_wrong_with_its_start(server, start, messag
     assert process.poll() is None
 
 
-def test_bad_live_audio_is_refused_and_a_second_stream_waits_its_turn(server) -> None:
+def test_bad_live_audio_is_refused_a_second_stream_waits_and_a_page_may_leave_mid_stream(server) -> None:
     from websockets.sync.client import connect
 
     url, _ = server
@@ -238,7 +231,17 @@ def test_bad_live_audio_is_refused_and_a_second_stream_waits_its_turn(server) ->
         while "error" not in (reply := json.loads(first.recv(timeout=60))):
             pass
         assert "6 bytes is not a multiple of 4" in reply["error"], reply
-    assert "ready" in _live(url, {"rate": 16_000})[0]  # the server is free again
+    with connect(ws_url, open_timeout=30) as leaving:  # a page that goes away mid-stream
+        leaving.send(json.dumps({"rate": 16_000}))
+        assert "ready" in json.loads(leaving.recv(timeout=60))
+        speech = _speech(3.0, 16_000)
+        for i in range(0, len(speech), 1600):  # 100 ms messages, as the page sends them
+            leaving.send(speech[i : i + 1600].tobytes())
+        assert "start" in json.loads(leaving.recv(timeout=60))
+    deadline = time.monotonic() + 10  # free again once the window it was running has ended
+    while "ready" not in (reply := _live(url, {"rate": 16_000})[0]) and time.monotonic() < deadline:
+        time.sleep(0.2)
+    assert "ready" in reply, reply
 
 
 @pytest.mark.slow

@@ -162,7 +162,8 @@ def serve(
     queue: int = typer.Option(Limits.queue, min=0, help="Requests that may wait; more are told the server is busy."),
     device: str = typer.Option("cpu", help="Torch device."),
 ) -> None:
-    """A local web page (and API) that turns a conversation into motion (offline: no analytics, no share link)."""
+    """A local web page (and API) that turns a conversation into motion, and a live page (/live) where an avatar moves
+    as you speak into the microphone (offline: no analytics, no share link)."""
     from gesticulate.bundle import BundleError
     from gesticulate.generation import defaults
     from gesticulate.web.app import serve as run_server

@@ -154,7 +154,7 @@ class Pipeline:
                       guide_poses=clip.guide, timings=dict(timings))
 
     def stream(self, chunks: Iterable[np.ndarray], sample_rate: int = SAMPLE_RATE,
-               settings: SamplingSettings | None = None, *, every: int | None = None,
+               settings: SamplingSettings | None = None, *, every: int | None = None, catch_up: bool = False,
                **overrides) -> Iterator[MotionChunk]:
         """One take of motion for audio that arrives in chunks, handed out as it becomes final.
 
@@ -170,6 +170,10 @@ class Pipeline:
         from the previous window's newest `every` frames into its own and hands those out, so a frame comes
         out about 2 x `every` frames plus one window's run after its audio, having been seen by two windows;
         the motion is then not the offline one (windows of the pipeline's length at most, no more look-ahead).
+        catch_up (with every): for a live source, where a stream that ran one window per `every` frames would stay
+        behind for good once it had fallen behind: when more than `every` frames of new audio are in, one window
+        takes all of it (up to half the overlap at once, in whole `every`s), so the motion then depends on when
+        the audio came, not only on the audio.
         """
         opts = _settings(settings, overrides)
         if opts.samples != 1:
@@ -177,12 +181,14 @@ class Pipeline:
         if every is not None and not (isinstance(every, int) and 1 <= every <= self.overlap // 2):
             raise ValueError(f"every={every!r}: give a whole number of frames from 1 to half the overlap "
                              f"({self.overlap // 2})")
+        if catch_up and every is None:
+            raise ValueError("catch_up is for the low-latency stream: give `every` too")
         index = self.bundle.person_index(opts.person)  # checked now, not at the first chunk
         person = None if index is None else torch.full((1,), index, dtype=torch.long, device=self.device)
-        return self._stream(iter(chunks), StreamAudio(sample_rate), opts, person, every)
+        return self._stream(iter(chunks), StreamAudio(sample_rate), opts, person, every, catch_up)
 
     def _stream(self, chunks: Iterator[np.ndarray], audio: StreamAudio, opts: SamplingSettings,
-                person: torch.Tensor | None, every: int | None) -> Iterator[MotionChunk]:
+                person: torch.Tensor | None, every: int | None, catch_up: bool = False) -> Iterator[MotionChunk]:
         w, hop, st = self.window, self.window - self.overlap, self.bundle.stats
         clip = self._new_clip(1, w, "body" in opts.parts, None)  # the buffers hold clip frames [origin, origin + w)
         gen = torch.Generator(device=self.device).manual_seed(opts.seed)
@@ -234,8 +240,10 @@ class Pipeline:
 
         def ready() -> Iterator[MotionChunk]:  # what the audio so far completes (and the frame features look into)
             if every is not None:
+                # `every`s one window may move on: half the overlap, as `every` itself, keeps what is out in the window
+                most = self.overlap // 2 // every if catch_up else 1
                 while audio.frames > computed + every:
-                    yield from live(computed + every, computed)
+                    yield from live(computed + every * min(most, (audio.frames - computed - 1) // every), computed)
                 return
             while audio.frames > origin + w:
                 planned(origin + w)

@@ -32,6 +32,7 @@ from fastapi.staticfiles import StaticFiles
 
 from gesticulate.audio.load import MAX_RATE, MIN_RATE, AudioError
 from gesticulate.export import rigged
+from gesticulate.export.skeleton import skeleton_track
 from gesticulate.generation import defaults
 from gesticulate.timebase import FPS
 
@@ -112,7 +113,7 @@ def camera_of(pose: np.ndarray) -> dict:
     from gesticulate.render.scene import facing_yaw, front_camera
 
     camera = front_camera(MannequinAvatar().anchor(pose), facing_yaw(pose))
-    root = rigged.local_transforms(np.zeros((1, 52)), np.asarray(pose)[None])[0][0, 0]
+    root = skeleton_track(np.asarray(pose)[None]).root_positions[0]
     return {"eye_from_root": (np.asarray(camera.eye) - root).tolist(),
             "target_from_root": (np.asarray(camera.target) - root).tolist(), "fov": camera.fov_y}
 
@@ -127,8 +128,16 @@ class _Audio:
         self._chunks.put(chunk)  # None: the end
 
     def __iter__(self) -> Iterator[np.ndarray]:
-        while (chunk := self._chunks.get()) is not None:
-            yield chunk
+        """Everything that has come since the last pull, as one chunk: a stream that fell behind catches up."""
+        ended = False
+        while not ended and (chunk := self._chunks.get()) is not None:
+            waiting = [chunk]
+            while not self._chunks.empty():
+                if (more := self._chunks.get_nowait()) is None:
+                    ended = True
+                    break
+                waiting.append(more)
+            yield np.concatenate(waiting)
 
 
 class LiveServer:
@@ -174,18 +183,18 @@ class LiveServer:
         stop = threading.Event()
 
         def generate() -> None:  # in a thread: the models must not hold up the event loop
-            frames = 0
+            last = {"end": 0}  # always the last message, which ends the sending below
             try:
                 for chunk in self.pipe.stream(audio, settings.rate, steps=settings.steps, person=settings.person,
-                                              every=round(settings.every * FPS)):
+                                              every=round(settings.every * FPS), catch_up=True):
                     if stop.is_set():
-                        return
+                        break
                     loop.call_soon_threadsafe(out.put_nowait, pose_message(chunk.start, chunk.face, chunk.body))
-                    frames = chunk.stop
-                message = {"end": frames}
+                    last = {"end": chunk.stop}
             except (AudioError, ValueError) as err:
-                message = {"error": str(err)}
-            loop.call_soon_threadsafe(out.put_nowait, message)
+                last = {"error": str(err)}
+            finally:
+                loop.call_soon_threadsafe(out.put_nowait, last)
 
         worker = threading.Thread(target=generate, name="live-stream", daemon=True)
         await ws.send_json({"ready": {"fps": FPS, "every": settings.every, "steps": settings.steps,
@@ -196,7 +205,8 @@ class LiveServer:
             try:
                 while True:
                     message = await ws.receive()
-                    if message["type"] == "websocket.disconnect":
+                    if message["type"] == "websocket.disconnect":  # the page left: its motion is not wanted
+                        stop.set()
                         break
                     if message.get("bytes") is not None:
                         audio.put(pcm(message["bytes"]))
@@ -214,7 +224,7 @@ class LiveServer:
                 await ws.send_json(message)
                 if "end" in message or "error" in message:
                     break
-        except WebSocketDisconnect:
+        except (WebSocketDisconnect, RuntimeError):  # the page left (or closed) first
             pass
         finally:
             stop.set()

@@ -34,6 +34,7 @@ function resize() {
   renderer.setSize(w, h, false);
   camera.aspect = w / Math.max(h, 1);
   camera.updateProjectionMatrix();
+  renderer.render(scene, camera);
 }
 window.addEventListener("resize", resize);
 
@@ -80,17 +81,21 @@ function received(message, now) {
     `spoken (median of the last 10 s), ${at(0.95).toFixed(2)} s at the 95th percentile`;
 }
 
+let drawn = null; // the frame on screen: the view is drawn again only when another is due (at most 30 a second)
 function animate(time) {
   requestAnimationFrame(animate);
   if (bones && newest >= 0) {
     playhead += lastTime === null ? 0 : ((time - lastTime) / 1000) * fps;
     playhead = Math.min(Math.max(playhead, newest - 9), newest); // at most 0.3 s behind the newest frame
     const frame = frames.get(Math.floor(playhead));
-    if (frame) apply(frame);
+    if (frame && frame !== drawn) {
+      apply(frame);
+      renderer.render(scene, camera);
+      drawn = frame;
+    }
     for (const f of frames.keys()) if (f < playhead - fps) frames.delete(f);
   }
   lastTime = time;
-  renderer.render(scene, camera);
 }
 
 // --- the microphone to the server -----------------------------------------------------------------------
@@ -98,6 +103,10 @@ let socket = null, audio = null, microphone = null;
 
 async function start() {
   $("start").disabled = true;
+  spoken.length = 0; // a new conversation: its frames count from 0 again
+  frames.clear();
+  newest = -1; playhead = 0; first = null;
+  live.latencies = []; live.frames = 0; live.ended = null;
   try {
     microphone = await navigator.mediaDevices.getUserMedia({ audio: { channelCount: 1, echoCancellation: true } });
   } catch (err) {
@@ -180,6 +189,7 @@ new GLTFLoader().load("live/avatar.glb", (gltf) => {
   gltf.scene.traverse((o) => { if (o.morphTargetInfluences) face = o; });
   if (bones.some((b) => !b) || !face) return fail("the avatar lacks joints or the face's morph targets");
   follow(root.position);
+  renderer.render(scene, camera); // the avatar at rest
   live.state = "ready";
 }, undefined, (err) => fail(`the avatar did not load: ${err.message ?? err}`));
 resize();
