@@ -7,7 +7,7 @@ import { chromium } from "playwright-core";
 const [url, audio, screenshot, out] = process.argv.slice(2);
 const browser = await chromium.launch({
   executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
-  args: ["--no-sandbox", "--autoplay-policy=no-user-gesture-required"],
+  args: ["--no-sandbox", "--autoplay-policy=no-user-gesture-required", "--enable-unsafe-swiftshader", "--use-angle=swiftshader"],
 });
 const page = await browser.newPage({ viewport: { width: 1280, height: 1100 } });
 const errors = [];
@@ -27,6 +27,7 @@ const played = await video.evaluate(async (v) => {
   await new Promise((r) => setTimeout(r, 1500));
   return { duration: v.duration, currentTime: v.currentTime, paused: v.paused };
 });
+await page.waitForTimeout(6000); // the 3D viewer draws take 1's glb (5 MB) in software
 await page.screenshot({ path: screenshot, fullPage: true });
 writeFileSync(out, JSON.stringify({ ...played, errors }));
 await browser.close();
