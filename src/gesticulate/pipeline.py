@@ -188,7 +188,7 @@ class Pipeline:
         return self._stream(iter(chunks), StreamAudio(sample_rate), opts, person, every, catch_up)
 
     def _stream(self, chunks: Iterator[np.ndarray], audio: StreamAudio, opts: SamplingSettings,
-                person: torch.Tensor | None, every: int | None, catch_up: bool = False) -> Iterator[MotionChunk]:
+                person: torch.Tensor | None, every: int | None, catch_up: bool) -> Iterator[MotionChunk]:
         w, hop, st = self.window, self.window - self.overlap, self.bundle.stats
         clip = self._new_clip(1, w, "body" in opts.parts, None)  # the buffers hold clip frames [origin, origin + w)
         gen = torch.Generator(device=self.device).manual_seed(opts.seed)
