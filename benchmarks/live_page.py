@@ -1,7 +1,7 @@
 """The live page's latency as a browser sees it: chromium's microphone plays real speech into /live.
 
     python benchmarks/live_page.py [--model BUNDLE] [--seconds 60] [--audio FILE] [--port 7870] [--screenshot PNG]
-                                   [--no-browser]
+                                   [--no-browser [--every S] [--steps N]]
 
 Starts `gesticulate serve` with the model, drives the page in Debian's chromium (tests/js/live_page.mjs,
 after `npm ci --prefix tests/js`) with AUDIO's self channel (default: the bundled demo conversation's) as
@@ -35,7 +35,7 @@ from gesticulate.timebase import FPS
 JS = Path(__file__).resolve().parents[1] / "tests" / "js"
 
 
-def socket_client(url: str, speech: np.ndarray, rate: int, seconds: float) -> dict:
+def socket_client(url: str, speech: np.ndarray, rate: int, seconds: float, settings: dict) -> dict:
     """The page's protocol from Python at real-time pace: each 100 ms message is sent once its last sample has
     been spoken; each frame's latency counts from the message that held the last of its audio."""
     import threading
@@ -46,8 +46,8 @@ def socket_client(url: str, speech: np.ndarray, rate: int, seconds: float) -> di
     audio = np.resize(speech, total).astype("<f4")
     latencies, streamed = [], 0
     with connect(url.replace("http", "ws", 1) + "/ws", open_timeout=60, max_size=None) as ws:
-        ws.send(json.dumps({"rate": rate}))
-        json.loads(ws.recv(timeout=120))  # ready
+        ws.send(json.dumps({"rate": rate, **settings}))
+        ready = json.loads(ws.recv(timeout=120))["ready"]
         started = time.perf_counter()
         sent_at = lambda end: started + min(end, total) / rate  # noqa: E731 - when the samples up to `end` were out
 
@@ -64,7 +64,8 @@ def socket_client(url: str, speech: np.ndarray, rate: int, seconds: float) -> di
                 last = -(-(f + 1) * rate // FPS)  # one past its last sample
                 latencies.append(now - sent_at(-(-last // size) * size))
             streamed += len(message["root"]) if now < started + seconds else 0
-    return {"latencies": latencies, "streamed": streamed, "errors": [], "pageErrors": []}
+    return {"latencies": latencies, "streamed": streamed, "errors": [], "pageErrors": [],
+            "settings": f"every {ready['every']:g} s, {ready['steps']} steps"}
 
 
 def main() -> None:
@@ -75,6 +76,8 @@ def main() -> None:
     parser.add_argument("--port", type=int, default=7870)
     parser.add_argument("--screenshot", type=Path, default=None)
     parser.add_argument("--no-browser", action="store_true", help="a Python client over the WebSocket instead")
+    parser.add_argument("--every", type=float, default=None, help="--no-browser: seconds (default: the page's)")
+    parser.add_argument("--steps", type=int, default=None, help="--no-browser: solver steps (default: the page's)")
     args = parser.parse_args()
     chromium = shutil.which("chromium")
     if not args.no_browser and (chromium is None or not (JS / "node_modules" / "playwright-core").is_dir()):
@@ -94,7 +97,8 @@ def main() -> None:
                 time.sleep(0.5)
             url = f"http://127.0.0.1:{args.port}/live"
             if args.no_browser:
-                page = socket_client(url, wave[:, 0], rate, args.seconds)
+                asked = {k: v for k, v in (("every", args.every), ("steps", args.steps)) if v is not None}
+                page = socket_client(url, wave[:, 0], rate, args.seconds, asked)
             else:
                 report, screenshot = Path(tmp) / "page.json", args.screenshot or Path(tmp) / "page.png"
                 subprocess.run(["node", str(JS / "live_page.mjs"), url, str(speech), str(args.seconds), str(screenshot),
@@ -107,7 +111,7 @@ def main() -> None:
         sys.exit(f"the page reported errors: {page['errors'] + page['pageErrors']}")
     lag = np.asarray(page["latencies"][: page["streamed"]])  # while the microphone was on (not the end's flush)
     halves = np.array_split(lag, 2)
-    client = "a Python client" if args.no_browser else "chromium"
+    client = f"a Python client ({page['settings']})" if args.no_browser else "chromium (the page's settings)"
     print(f"{args.model.name}, {args.seconds:g} s of {args.audio.name} from {client}: {page['streamed']} frames "
           f"while streaming; latency p50 {np.percentile(lag, 50):.2f} s, p95 {np.percentile(lag, 95):.2f} s, max "
           f"{lag.max():.2f} s; p95 of each half {', '.join(f'{np.percentile(h, 95):.2f}' for h in halves)} s")
