@@ -99,7 +99,7 @@ function animate(time) {
 }
 
 // --- the microphone to the server -----------------------------------------------------------------------
-let socket = null, audio = null, microphone = null;
+let socket = null, audio = null, microphone = null, sendPending = () => {};
 
 async function start() {
   $("start").disabled = true;
@@ -126,19 +126,20 @@ async function start() {
   socket.onopen = () => socket.send(JSON.stringify(settings));
   socket.onclose = () => { if (live.state !== "ended") stop(); };
   let pending = [], pendingLength = 0, sent = 0, ready = false;
+  sendPending = () => {
+    const chunk = new Float32Array(pendingLength);
+    let at = 0;
+    for (const block of pending) { chunk.set(block, at); at += block.length; }
+    if (pendingLength) socket.send(chunk.buffer);
+    pending = []; pendingLength = 0;
+  };
   tap.port.onmessage = ({ data }) => { // one render quantum (128 samples) of the microphone
     if (!ready) return;
     pending.push(data);
     pendingLength += data.length;
     sent += data.length;
     spoken.push([sent, performance.now()]);
-    if (pendingLength >= CHUNK_S * rate) {
-      const chunk = new Float32Array(pendingLength);
-      let at = 0;
-      for (const block of pending) { chunk.set(block, at); at += block.length; }
-      socket.send(chunk.buffer);
-      pending = []; pendingLength = 0;
-    }
+    if (pendingLength >= CHUNK_S * rate) sendPending();
   };
   socket.onmessage = ({ data }) => {
     const now = performance.now();
@@ -170,6 +171,7 @@ function stop() {
   microphone = audio = null;
   if (socket && socket.readyState === WebSocket.OPEN) {
     live.state = "ending";
+    sendPending(); // the last few milliseconds of audio too
     socket.send("end"); // the server hands out the rest of the motion, then {"end": frames}
   }
 }
