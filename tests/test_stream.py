@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import time
 
 import numpy as np
@@ -105,6 +106,24 @@ def test_a_paced_feed_counts_the_time_a_late_reader_let_the_audio_wait() -> None
     assert 0.3 <= lag[:3].min() and 0.2 <= lag[3:].min() < lag[:3].min()
 
 
+def test_a_feed_that_catches_up_hands_over_all_that_was_spoken_meanwhile_at_once() -> None:
+    feed = Feed([np.full(4800, i, np.float32) for i in range(4)], 48_000, realtime=True, catch_up=True)
+    chunks = iter(feed)
+    assert len(next(chunks)) == 4800
+    time.sleep(0.5)  # the reader is busy: the other three chunks are spoken meanwhile
+    np.testing.assert_array_equal(next(chunks), np.repeat(np.arange(1, 4, dtype=np.float32), 4800))
+    lag = feed.latencies(3, 12)  # frames 3-5, 6-8 and 9-11: each late from when its own chunk was spoken
+    assert lag[0] > lag[3] > lag[6] and 0.09 < lag[0] - lag[3] < 0.11
+    assert next(chunks, None) is None
+
+    def torn():
+        yield np.zeros(4800, np.float32)
+        raise AudioError("talk.wav: the audio breaks off part way")
+
+    with pytest.raises(AudioError, match="breaks off"):  # the reading thread's error is the reader's
+        list(Feed(torn(), 48_000, catch_up=True))
+
+
 def test_bad_streams_are_refused_clearly(pipe: Pipeline) -> None:
     with pytest.raises(AudioError, match="no audio"):
         list(pipe.stream([], steps=STEPS))
@@ -164,7 +183,9 @@ def test_the_stream_command_from_a_file_and_from_stdin_with_live_link(bundle_dir
                            input=pcm)  # and low latency: out every 6 frames
     assert result.exit_code == 0, result.output
     assert Motion.load(tmp_path / "o" / "stdin.npz").body.shape == (1, 90, 315)
-    assert "frames 0-5 " in result.output
+    spans = [(int(a), int(b)) for a, b in re.findall(r"frames (\d+)-(\d+) ", result.output)]
+    assert spans[0][0] == 0 and all(b + 1 == c for (_, b), (c, _) in zip(spans, spans[1:])), spans
+    assert all((b + 1 - a) % 6 == 0 for a, b in spans[:-1]), spans  # whole `every`s: the pipe's backlog caught up
     assert json.loads((tmp_path / "o" / "stdin.latency.json").read_text())["every_s"] == 0.2
 
 

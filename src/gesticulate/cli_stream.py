@@ -38,7 +38,8 @@ def stream_motion(
                                                                 "window ending at the newest audio runs and hands out "
                                                                 "the frames two windows have seen (at most half of "
                                                                 "--window minus --hop; the motion is then not the "
-                                                                "offline one)."),
+                                                                "offline one). With --realtime or --stdin a stream "
+                                                                "that fell behind catches up."),
     livelink: Optional[str] = typer.Option(None, "--livelink", help="HOST:PORT: send the face as Live Link Face "
                                                                     "packets (Unreal / MetaHuman)."),
     model: Path = typer.Option(defaults.DEFAULT_MODEL, "--model", show_default="the bundled default model",
@@ -80,13 +81,15 @@ def stream_motion(
     from gesticulate.stream.livelink import LiveLinkSender
 
     overlap = window - hop
-    feed = Feed(chunks, source_rate, realtime)
+    # a live source (paced, or a pipe) does not wait for a slow stream: then its backlog goes into one window
+    catch_up = every is not None and (realtime or stdin)
+    feed = Feed(chunks, source_rate, realtime, catch_up)
     sender = LiveLinkSender(*address) if address else None
     faces, bodies, latencies = [], [], []
     try:
         pipe = Pipeline.from_pretrained(model, device=device, window=30 * window, overlap=30 * overlap,
                                         fade=30)  # the last second of each overlap crossfades, as offline
-        for chunk in pipe.stream(feed, source_rate, settings, every=every_frames):
+        for chunk in pipe.stream(feed, source_rate, settings, every=every_frames, catch_up=catch_up):
             lag = feed.latencies(chunk.start, chunk.stop)
             latencies.append(lag)
             faces.append(chunk.face)

@@ -8,7 +8,9 @@ that falls behind counts the time its audio waited to be read) to the moment the
 
 from __future__ import annotations
 
+import queue
 import sys
+import threading
 import time
 from collections import deque
 from collections.abc import Iterable, Iterator
@@ -21,6 +23,7 @@ from gesticulate.audio.load import MAX_RATE, MIN_RATE, AudioError, audio_info
 from gesticulate.timebase import FPS
 
 SAMPLE_FORMATS = {"s16": np.dtype("<i2"), "f32": np.dtype("<f4")}
+_END = object()
 
 
 def file_chunks(path: str | Path, chunk_seconds: float) -> tuple[Iterator[np.ndarray], int]:
@@ -76,25 +79,37 @@ def stdin_chunks(rate: int, channels: int, sample_format: str, chunk_seconds: fl
 
 
 class Feed:
-    """Iterates `chunks` (at `rate` Hz), pacing them at real time if asked, and remembers when each arrived."""
+    """Iterates `chunks` (at `rate` Hz), pacing them at real time if asked, and remembers when each arrived.
 
-    def __init__(self, chunks: Iterable[np.ndarray], rate: int, realtime: bool = False) -> None:
-        self.chunks, self.rate, self.realtime = chunks, rate, realtime
+    catch_up: the source is read on a thread of its own as fast as it gives (or, with realtime, as it is
+    spoken), and each pull hands over everything that has come since the last one as one chunk, so a reader
+    that fell behind (Pipeline.stream's catch_up) is not handed the backlog a chunk at a time."""
+
+    def __init__(self, chunks: Iterable[np.ndarray], rate: int, realtime: bool = False, catch_up: bool = False) -> None:
+        self.chunks, self.rate, self.realtime, self.catch_up = chunks, rate, realtime, catch_up
         self.samples = 0  # handed over so far
         self._arrived: deque[tuple[int, float]] = deque()  # (samples handed over after a chunk, when)
         self.started: float | None = None
 
-    def __iter__(self) -> Iterator[np.ndarray]:
-        self.started = time.perf_counter()
+    def _paced(self) -> Iterator[tuple[np.ndarray, float]]:
+        """(chunk, when it arrived) from the source."""
+        had = 0
         for chunk in self.chunks:
-            self.samples += len(chunk)
+            had += len(chunk)
             arrived = time.perf_counter()
             if self.realtime:  # a live source has a chunk once its last sample has been spoken, pulled or not yet
-                spoken = self.started + self.samples / self.rate
+                spoken = self.started + had / self.rate
                 time.sleep(max(0.0, spoken - arrived))
                 arrived = spoken  # a stream that falls behind is late by the time the chunk waited too
-            self._arrived.append((self.samples, arrived))
-            yield chunk
+            yield chunk, arrived
+
+    def __iter__(self) -> Iterator[np.ndarray]:
+        self.started = time.perf_counter()
+        for waiting in (_gathered(self._paced()) if self.catch_up else ([c] for c in self._paced())):
+            for chunk, arrived in waiting:
+                self.samples += len(chunk)
+                self._arrived.append((self.samples, arrived))
+            yield waiting[0][0] if len(waiting) == 1 else np.concatenate([c for c, _ in waiting])
 
     def latencies(self, start: int, stop: int) -> np.ndarray:
         """Seconds from each of frames [start, stop) having its audio to now (call as the frames come out)."""
@@ -106,3 +121,37 @@ class Feed:
                 self._arrived.popleft()  # frames come out in order: what is older is never asked again
             out[i] = now - self._arrived[0][1]
         return out
+
+
+def waiting_items(waiting: queue.Queue) -> list:
+    """The next item of `waiting` (blocking for it) and every one already behind it."""
+    batch = [waiting.get()]
+    while not waiting.empty():
+        batch.append(waiting.get_nowait())
+    return batch
+
+
+def _gathered(items: Iterator) -> Iterator[list]:
+    """`items` read on a thread of their own; each step: every item that came since the last (at least one)."""
+    waiting: queue.Queue = queue.Queue()
+
+    def read() -> None:
+        try:
+            for item in items:
+                waiting.put(item)
+            waiting.put(_END)
+        except BaseException as err:  # noqa: BLE001 - the reader's error is the consumer's (a torn file, say)
+            waiting.put(err)
+
+    threading.Thread(target=read, name="feed", daemon=True).start()
+    while True:
+        batch = waiting_items(waiting)
+        *got, last = batch
+        if last is not _END and not isinstance(last, BaseException):
+            got.append(last)
+        if got:
+            yield got
+        if isinstance(last, BaseException):
+            raise last
+        if last is _END:
+            return

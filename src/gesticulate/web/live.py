@@ -34,6 +34,7 @@ from gesticulate.audio.load import MAX_RATE, MIN_RATE, AudioError
 from gesticulate.export import rigged
 from gesticulate.export.skeleton import skeleton_track
 from gesticulate.generation import defaults
+from gesticulate.stream.feed import waiting_items
 from gesticulate.timebase import FPS
 
 STATIC = Path(__file__).parent / "static"
@@ -129,15 +130,13 @@ class _Audio:
 
     def __iter__(self) -> Iterator[np.ndarray]:
         """Everything that has come since the last pull, as one chunk: a stream that fell behind catches up."""
-        ended = False
-        while not ended and (chunk := self._chunks.get()) is not None:
-            waiting = [chunk]
-            while not self._chunks.empty():
-                if (more := self._chunks.get_nowait()) is None:
-                    ended = True
-                    break
-                waiting.append(more)
-            yield np.concatenate(waiting)
+        while True:
+            *got, last = waiting_items(self._chunks)
+            got += [] if last is None else [last]
+            if got:
+                yield np.concatenate(got)
+            if last is None:
+                return
 
 
 class LiveServer:
