@@ -61,6 +61,16 @@ def talk(tmp_path_factory) -> Path:
     return path
 
 
+def _chromium() -> str:
+    """Debian's chromium for playwright-core (skips without it and tests/js/node_modules; CI must have both)."""
+    chromium = shutil.which("chromium")
+    if chromium is None or not (JS / "node_modules" / "playwright-core").is_dir():
+        if os.environ.get("GESTICULATE_REQUIRE_JS"):
+            pytest.fail("chromium or tests/js/node_modules is missing (.ci/run installs them)")
+        pytest.skip("needs Debian's chromium and `npm ci --prefix tests/js`")
+    return chromium
+
+
 def _generate(url: str, audio: Path, **settings):
     client = gradio_client.Client(url, verbose=False)
     args = dict(partner=None, samples=2, guidance_face=10, guidance_body=2, top_p=0.94, steps=2, sampler="ddim", seed=0,
@@ -120,11 +130,7 @@ def test_four_requests_at_once_all_end(server, talk: Path) -> None:
 def test_the_page_in_a_real_browser(server, tmp_path: Path) -> None:
     """Debian's chromium (playwright-core): upload the demo conversation, Generate, the video plays as long as the
     audio. (docs/images/web_app.png is the same script against `gesticulate serve` with the bundled model.)"""
-    chromium = shutil.which("chromium")
-    if chromium is None or not (JS / "node_modules" / "playwright-core").is_dir():
-        if os.environ.get("GESTICULATE_REQUIRE_JS"):
-            pytest.fail("chromium or tests/js/node_modules is missing (.ci/run installs them)")
-        pytest.skip("needs Debian's chromium and `npm ci --prefix tests/js`")
+    chromium = _chromium()
     url, _ = server
     screenshot, report = tmp_path / "web_app.png", tmp_path / "page.json"
     subprocess.run(["node", str(JS / "web_page.mjs"), url, str(defaults.DEMO_AUDIO), str(screenshot), str(report)],
@@ -248,11 +254,7 @@ def test_bad_live_audio_is_refused_a_second_stream_waits_and_a_page_may_leave_mi
 def test_the_live_page_in_a_real_browser(server, tmp_path: Path) -> None:
     """Debian's chromium with real speech as its microphone: Start, 8 s, Stop; the avatar moved with every frame
     of the audio, the page showed the latency, and it drew the avatar."""
-    chromium = shutil.which("chromium")
-    if chromium is None or not (JS / "node_modules" / "playwright-core").is_dir():
-        if os.environ.get("GESTICULATE_REQUIRE_JS"):
-            pytest.fail("chromium or tests/js/node_modules is missing (.ci/run installs them)")
-        pytest.skip("needs Debian's chromium and `npm ci --prefix tests/js`")
+    chromium = _chromium()
     url, _ = server
     speech, screenshot, report = tmp_path / "speech.wav", tmp_path / "live.png", tmp_path / "live.json"
     sf.write(speech, _speech(20.0, 48_000), 48_000, subtype="PCM_16")  # chromium's fake microphone plays it

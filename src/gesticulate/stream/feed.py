@@ -23,7 +23,6 @@ from gesticulate.audio.load import MAX_RATE, MIN_RATE, AudioError, audio_info
 from gesticulate.timebase import FPS
 
 SAMPLE_FORMATS = {"s16": np.dtype("<i2"), "f32": np.dtype("<f4")}
-_END = object()
 
 
 def file_chunks(path: str | Path, chunk_seconds: float) -> tuple[Iterator[np.ndarray], int]:
@@ -109,7 +108,7 @@ class Feed:
             for chunk, arrived in waiting:
                 self.samples += len(chunk)
                 self._arrived.append((self.samples, arrived))
-            yield waiting[0][0] if len(waiting) == 1 else np.concatenate([c for c, _ in waiting])
+            yield np.concatenate([c for c, _ in waiting])
 
     def latencies(self, start: int, stop: int) -> np.ndarray:
         """Seconds from each of frames [start, stop) having its audio to now (call as the frames come out)."""
@@ -123,35 +122,50 @@ class Feed:
         return out
 
 
-def waiting_items(waiting: queue.Queue) -> list:
-    """The next item of `waiting` (blocking for it) and every one already behind it."""
-    batch = [waiting.get()]
-    while not waiting.empty():
-        batch.append(waiting.get_nowait())
-    return batch
+_END = object()
+
+
+class Backlog:
+    """Items put on one thread and taken on another: each take is every item put since the last one (at least
+    one), so a reader that fell behind gets its backlog at once; `end` (with the producer's error, if any)
+    ends the takes once what came before it is taken."""
+
+    def __init__(self) -> None:
+        self._items: queue.Queue = queue.Queue()
+
+    def put(self, item) -> None:
+        self._items.put((item, None))
+
+    def end(self, error: BaseException | None = None) -> None:
+        self._items.put((_END, error))
+
+    def __iter__(self) -> Iterator[list]:
+        while True:
+            batch = [self._items.get()]
+            while not self._items.empty():
+                batch.append(self._items.get_nowait())
+            got = [item for item, _ in batch if item is not _END]
+            if got:
+                yield got
+            ends = [error for item, error in batch if item is _END]
+            if ends:
+                if ends[0] is not None:
+                    raise ends[0]
+                return
 
 
 def _gathered(items: Iterator) -> Iterator[list]:
-    """`items` read on a thread of their own; each step: every item that came since the last (at least one)."""
-    waiting: queue.Queue = queue.Queue()
+    """`items` read on a thread of their own, taken as a Backlog."""
+    backlog = Backlog()
 
     def read() -> None:
         try:
             for item in items:
-                waiting.put(item)
-            waiting.put(_END)
+                backlog.put(item)
         except BaseException as err:  # noqa: BLE001 - the reader's error is the consumer's (a torn file, say)
-            waiting.put(err)
+            backlog.end(err)
+        else:
+            backlog.end()
 
     threading.Thread(target=read, name="feed", daemon=True).start()
-    while True:
-        batch = waiting_items(waiting)
-        *got, last = batch
-        if last is not _END and not isinstance(last, BaseException):
-            got.append(last)
-        if got:
-            yield got
-        if isinstance(last, BaseException):
-            raise last
-        if last is _END:
-            return
+    return iter(backlog)

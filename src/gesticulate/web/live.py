@@ -19,9 +19,7 @@ from __future__ import annotations
 
 import asyncio
 import json
-import queue
 import threading
-from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -34,7 +32,7 @@ from gesticulate.audio.load import MAX_RATE, MIN_RATE, AudioError
 from gesticulate.export import rigged
 from gesticulate.export.skeleton import skeleton_track
 from gesticulate.generation import defaults
-from gesticulate.stream.feed import waiting_items
+from gesticulate.stream.feed import Backlog
 from gesticulate.timebase import FPS
 
 STATIC = Path(__file__).parent / "static"
@@ -119,26 +117,6 @@ def camera_of(pose: np.ndarray) -> dict:
             "target_from_root": (np.asarray(camera.target) - root).tolist(), "fov": camera.fov_y}
 
 
-class _Audio:
-    """The chunks the websocket receives, as the iterable `Pipeline.stream` reads (it blocks for the next one)."""
-
-    def __init__(self) -> None:
-        self._chunks: queue.Queue[np.ndarray | None] = queue.Queue()
-
-    def put(self, chunk: np.ndarray | None) -> None:
-        self._chunks.put(chunk)  # None: the end
-
-    def __iter__(self) -> Iterator[np.ndarray]:
-        """Everything that has come since the last pull, as one chunk: a stream that fell behind catches up."""
-        while True:
-            *got, last = waiting_items(self._chunks)
-            got += [] if last is None else [last]
-            if got:
-                yield np.concatenate(got)
-            if last is None:
-                return
-
-
 class LiveServer:
     """The live streams of one server: one at a time (on a CPU a second would only share its cores)."""
 
@@ -178,13 +156,14 @@ class LiveServer:
             return
         loop = asyncio.get_running_loop()
         out: asyncio.Queue[dict] = asyncio.Queue()
-        audio = _Audio()
+        audio = Backlog()  # the chunks received; each pull takes all that wait, so a stream that fell behind catches up
         stop = threading.Event()
 
         def generate() -> None:  # in a thread: the models must not hold up the event loop
             last = {"end": 0}  # always the last message, which ends the sending below
             try:
-                for chunk in self.pipe.stream(audio, settings.rate, steps=settings.steps, person=settings.person,
+                chunks = (np.concatenate(got) for got in audio)
+                for chunk in self.pipe.stream(chunks, settings.rate, steps=settings.steps, person=settings.person,
                                               every=round(settings.every * FPS), catch_up=True):
                     if stop.is_set():
                         break
@@ -214,7 +193,7 @@ class LiveServer:
             except LiveError as err:
                 await out.put({"error": str(err)})
             finally:
-                audio.put(None)
+                audio.end()
 
         receiving = asyncio.create_task(receive())
         try:
@@ -227,7 +206,7 @@ class LiveServer:
             pass
         finally:
             stop.set()
-            audio.put(None)
+            audio.end()
             receiving.cancel()
             await asyncio.to_thread(worker.join)
         try:
