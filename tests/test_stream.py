@@ -96,6 +96,34 @@ def test_a_stream_that_catches_up_takes_what_waits_in_one_window_and_else_is_the
         pipe.stream([audio], catch_up=True)
 
 
+def test_an_immediate_stream_hands_each_window_out_an_every_sooner(pipe: Pipeline) -> None:
+    rng = np.random.default_rng(6)
+    audio = (0.1 * rng.standard_normal((int(6.2 * 48_000), 2))).astype(np.float32)
+    sent = []  # clip frames of audio handed to the stream so far
+
+    def frames():  # a frame at a time
+        for i in range(0, len(audio), 1600):
+            sent.append(i // 1600 + 1)
+            yield audio[i : i + 1600]
+
+    def heard(stream) -> tuple[tuple[np.ndarray, np.ndarray, list[int]], list[int]]:
+        sent.clear()
+        when = []
+        chunks = [c for c in stream if not when.append(sent[-1])]
+        return joined(chunks), when
+
+    plain, plain_when = heard(pipe.stream(frames(), steps=STEPS, seed=4, every=10))
+    (face, body, starts), when = heard(pipe.stream(frames(), steps=STEPS, seed=4, every=10, immediate=True))
+    assert len(body) == len(plain[1]) and np.isfinite(body).all() and np.isfinite(face).all()
+    # each ten frames are out once their own window has run (their audio and the frame the features read), where
+    # the plain stream waits for the next window's: the same chunks, each one `every` sooner
+    assert starts[: len(plain[2])] == plain[2] and when[:-1] == [start + 11 for start in starts[:-1]]
+    assert [a - b for a, b in zip(plain_when[:-1], when)] == [10] * (len(plain_when) - 1)
+    assert not np.array_equal(body, plain[1])  # nothing crossfades: other motion than the plain stream's
+    with pytest.raises(ValueError, match="immediate is for the low-latency stream"):
+        pipe.stream([audio], immediate=True)
+
+
 def test_a_paced_feed_counts_the_time_a_late_reader_let_the_audio_wait() -> None:
     feed = Feed([np.zeros(4800, np.float32)] * 3, 48_000, realtime=True)  # 0.1 s chunks
     chunks = iter(feed)
@@ -179,14 +207,15 @@ def test_the_stream_command_from_a_file_and_from_stdin_with_live_link(bundle_dir
     assert "latency" in result.output
 
     pcm = (np.clip(audio[:, 0], -1, 1) * 32767).astype("<i2").tobytes()  # 16-bit mono, as a TTS engine writes it
-    result = runner.invoke(app, ["stream", "--stdin", "--rate", "16000", "--channels", "1", *common, "--every", "0.2"],
-                           input=pcm)  # and low latency: out every 6 frames
+    result = runner.invoke(app, ["stream", "--stdin", "--rate", "16000", "--channels", "1", *common, "--every", "0.2",
+                                  "--immediate"], input=pcm)  # and low latency: out every 6 frames
     assert result.exit_code == 0, result.output
     assert Motion.load(tmp_path / "o" / "stdin.npz").body.shape == (1, 90, 315)
     spans = [(int(a), int(b)) for a, b in re.findall(r"frames (\d+)-(\d+) ", result.output)]
     assert spans[0][0] == 0 and all(b + 1 == c for (_, b), (c, _) in zip(spans, spans[1:])), spans
     assert all((b + 1 - a) % 6 == 0 for a, b in spans[:-1]), spans  # whole `every`s: the pipe's backlog caught up
-    assert json.loads((tmp_path / "o" / "stdin.latency.json").read_text())["every_s"] == 0.2
+    assert {k: v for k, v in json.loads((tmp_path / "o" / "stdin.latency.json").read_text()).items()
+            if k in ("every_s", "immediate")} == {"every_s": 0.2, "immediate": True}
 
 
 @pytest.mark.parametrize("args, message", [
@@ -198,6 +227,7 @@ def test_the_stream_command_from_a_file_and_from_stdin_with_live_link(bundle_dir
     (["X.wav", "--window", "2", "--hop", "2"], "shorter than --window"),
     (["X.wav", "--window", "4", "--hop", "1", "--every", "2"],
      "--every 2: give 1/30 s (one frame) to half of --window minus --hop (1.5 s)"),
+    (["X.wav", "--immediate"], "--immediate is for the low-latency stream: give --every too"),
     (["X.wav", "--livelink", "host:99999"], "HOST:PORT"),
     (["X.wav", "--samples", "2"], "one take"),
     (["missing.wav"], "no such audio file"),

@@ -40,6 +40,9 @@ def stream_motion(
                                                                 "--window minus --hop; the motion is then not the "
                                                                 "offline one). With --realtime or --stdin a stream "
                                                                 "that fell behind catches up."),
+    immediate: bool = typer.Option(False, "--immediate", help="With --every: hand each window's frames out as soon as "
+                                                              "it has run, --every sooner (the joins then rest on "
+                                                              "in-painting alone)."),
     livelink: Optional[str] = typer.Option(None, "--livelink", help="HOST:PORT: send the face as Live Link Face "
                                                                     "packets (Unreal / MetaHuman)."),
     model: Path = typer.Option(defaults.DEFAULT_MODEL, "--model", show_default="the bundled default model",
@@ -65,6 +68,8 @@ def stream_motion(
         if every is not None and not 1 <= every_frames <= 15 * (window - hop):
             raise ValueError(f"--every {every:g}: give 1/30 s (one frame) to half of --window minus --hop "
                              f"({(window - hop) / 2:g} s)")
+        if immediate and every is None:
+            raise ValueError("--immediate is for the low-latency stream: give --every too")
         if settings.samples != 1:
             raise ValueError("a stream makes one take: leave --samples at 1")
         address = parse_address(livelink) if livelink else None
@@ -89,7 +94,8 @@ def stream_motion(
     try:
         pipe = Pipeline.from_pretrained(model, device=device, window=30 * window, overlap=30 * overlap,
                                         fade=30)  # the last second of each overlap crossfades, as offline
-        for chunk in pipe.stream(feed, source_rate, settings, every=every_frames, catch_up=catch_up):
+        for chunk in pipe.stream(feed, source_rate, settings, every=every_frames, catch_up=catch_up,
+                                 immediate=immediate):
             lag = feed.latencies(chunk.start, chunk.stop)
             latencies.append(lag)
             faces.append(chunk.face)
@@ -106,12 +112,12 @@ def stream_motion(
     lag = np.concatenate(latencies)
     motion = Motion(face=np.concatenate(faces)[None], body=np.concatenate(bodies)[None], fps=pipe.fps, rig=pipe.rig,
                     settings={**asdict(settings), "parts": list(settings.parts), "stream": True, "window": window,
-                              "hop": hop, "every": every, "realtime": realtime,
+                              "hop": hop, "every": every, "immediate": immediate, "realtime": realtime,
                               "audio": "stdin" if stdin else str(audio)})
     npz = motion.save(out / f"{name}.npz")
     p50, p95 = np.percentile(lag, [50, 95])
     figures = {"frames": len(lag), "seconds": len(lag) / pipe.fps, "realtime": realtime, "window_s": window,
-               "hop_s": hop, "every_s": every, "chunk_ms": chunk_ms, "latency_p50_s": float(p50),
+               "hop_s": hop, "every_s": every, "immediate": immediate, "chunk_ms": chunk_ms, "latency_p50_s": float(p50),
                "latency_p95_s": float(p95), "latency_max_s": float(lag.max())}
     from gesticulate.io import atomic_write_text
 

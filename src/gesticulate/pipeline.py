@@ -155,7 +155,7 @@ class Pipeline:
 
     def stream(self, chunks: Iterable[np.ndarray], sample_rate: int = SAMPLE_RATE,
                settings: SamplingSettings | None = None, *, every: int | None = None, catch_up: bool = False,
-               **overrides) -> Iterator[MotionChunk]:
+               immediate: bool = False, **overrides) -> Iterator[MotionChunk]:
         """One take of motion for audio that arrives in chunks, handed out as it becomes final.
 
         chunks: float32 arrays of any size, (n,) for the self alone or (n, 2) for self and partner, at
@@ -174,6 +174,8 @@ class Pipeline:
         behind for good once it had fallen behind: when more than `every` frames of new audio are in, one window
         takes all of it (up to half the overlap at once, in whole `every`s), so the motion then depends on when
         the audio came, not only on the audio.
+        immediate (with every): each window's new frames go out as soon as it has run, instead of waiting to
+        crossfade into the next window: `every` frames less latency, the joins held by the in-painting alone.
         """
         opts = _settings(settings, overrides)
         if opts.samples != 1:
@@ -183,12 +185,15 @@ class Pipeline:
                              f"({self.overlap // 2})")
         if catch_up and every is None:
             raise ValueError("catch_up is for the low-latency stream: give `every` too")
+        if immediate and every is None:
+            raise ValueError("immediate is for the low-latency stream: give `every` too")
         index = self.bundle.person_index(opts.person)  # checked now, not at the first chunk
         person = None if index is None else torch.full((1,), index, dtype=torch.long, device=self.device)
-        return self._stream(iter(chunks), StreamAudio(sample_rate), opts, person, every, catch_up)
+        return self._stream(iter(chunks), StreamAudio(sample_rate), opts, person, every, catch_up, immediate)
 
     def _stream(self, chunks: Iterator[np.ndarray], audio: StreamAudio, opts: SamplingSettings,
-                person: torch.Tensor | None, every: int | None, catch_up: bool) -> Iterator[MotionChunk]:
+                person: torch.Tensor | None, every: int | None, catch_up: bool,
+                immediate: bool) -> Iterator[MotionChunk]:
         w, hop, st = self.window, self.window - self.overlap, self.bundle.stats
         clip = self._new_clip(1, w, "body" in opts.parts, None)  # the buffers hold clip frames [origin, origin + w)
         gen = torch.Generator(device=self.device).manual_seed(opts.seed)
@@ -243,7 +248,8 @@ class Pipeline:
                 # `every`s one window may move on: half the overlap, as `every` itself, keeps what is out in the window
                 most = self.overlap // 2 // every if catch_up else 1
                 while audio.frames > computed + every:
-                    yield from live(computed + every * min(most, (audio.frames - computed - 1) // every), computed)
+                    stop = computed + every * min(most, (audio.frames - computed - 1) // every)
+                    yield from live(stop, stop if immediate else computed)
                 return
             while audio.frames > origin + w:
                 planned(origin + w)
