@@ -31,7 +31,7 @@ face_chain() {  # about 2 hours
   train body 1300 --ablation uncond
 }
 body_chain() {  # about 2 hours (the body needs the VQ-VAE: half its guide poses pass through it)
-  train vq 3000
+  train vq 15000
   train body 2000
   train guide 2400
   train body 1300 --ablation "w/o P"

@@ -3,15 +3,15 @@
 from pathlib import Path
 
 # Guidance scales chosen on the validation scenes (benchmarks/settings_sweep.py): the official
-# README's face 10 exaggerates our face (Div_g 1.5x the data's, FD_g 4x that at 3). The official body 2
-# jerks ours: body FD_g / FD_k 0.448 / 0.00342 at 2, 0.427 / 0.00232 at 1.5, 0.423 / 0.00211 at 1.25,
-# 0.426 / 0.00230 at 1 (no guidance), 0.512 / 0.00709 at 3; 1.5 keeps the most diverse takes of those
+# README's face 10 exaggerates our face (Div_g 1.5x the data's, FD_g 4x that at 3). The body, a residual on its
+# guide poses' track, is best unguided, and the harder it is guided the more it jerks: body FD_g / FD_k 0.292 /
+# 0.00176 at 1 (no guidance, and half the work), 0.305 / 0.00200 at 1.5, 0.321 / 0.00297 at 2 (the official's)
 GUIDANCE_FACE = 3.0
-GUIDANCE_BODY = 1.5
+GUIDANCE_BODY = 1.0
 # beyond the paper (the official samples its guide tokens unguided): guidance on the guide transformer's token
 # logits brings the sampled guide poses nearer the data, and since the body follows them closely (a residual on
 # their track) the whole body too: on the validation scenes body FD_g 0.363 at 1, 0.263 at 2, 0.318 at 3
-# (the bundle before); the bundled one's sampled guide poses alone: 0.450 at 1, 0.371 at 2, 0.377 at 3
+# (an earlier bundle); the bundled guide's sampled guide poses alone: 0.272 at 1.5, 0.258 at 2, 0.248 at 3
 GUIDANCE_GUIDE = 2.0
 # generate.py's top-p
 TOP_P = 0.94
@@ -27,10 +27,12 @@ FADE = 30  # of which the last second crossfades; the first two are in-painted
 # time to generate a window) instead of up to 20 s
 STREAM_WINDOW = 120
 STREAM_HOP = 30
-# the web app's live page: a window ending at the newest audio every 0.3 s, 4 solver steps: the lowest latency that
-# still keeps up with speech on 2 cores (every 0.2 s falls behind; README, benchmarks/streaming.py)
-LIVE_EVERY = 9
-LIVE_STEPS = 4
+# the web app's live page: a window ending at the newest audio every 0.1 s, 2 solver steps, each window's frames out
+# as soon as it has run: on 2 cores frames come out 0.33 s after their audio at the median, 0.46 s at the 95th
+# percentile (every 0.3 s at 4 steps with crossfades: 0.97 / 1.83 s; README, benchmarks/streaming.py)
+LIVE_EVERY = 3
+LIVE_STEPS = 2
+LIVE_IMMEDIATE = True
 
 # shipped with the package: the default model (trained on the synthetic corpus, docs/models.md)
 # and a demo conversation (the start of a held-out test scene of that corpus)

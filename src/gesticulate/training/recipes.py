@@ -92,7 +92,9 @@ _PAPER = {
 _SMALL = {
     "lip": Recipe(steps=2000, batch_size=4, lr=5e-4, warmup_steps=100, schedule="cosine"),
     "face": Recipe(steps=3000, batch_size=4, lr=3e-4, warmup_steps=100, schedule="cosine", ema_decay=0.999),
-    "vq": Recipe(steps=5000, batch_size=4, lr=1e-3, betas=(0.9, 0.99), warmup_steps=100, schedule="cosine"),
+    # batch 16: at 4 and 3000 steps the VQ-VAE was undertrained (its reconstructions cost the guide poses most of
+    # their FD: docs/models.md), and a step is still only 0.04 s
+    "vq": Recipe(steps=15000, batch_size=16, lr=1e-3, betas=(0.9, 0.99), warmup_steps=100, schedule="cosine"),
     "guide": Recipe(steps=3000, batch_size=4, lr=5e-4, betas=(0.9, 0.99), weight_decay=0.1, warmup_steps=200,
                     schedule="cosine"),
     "body": Recipe(steps=4000, batch_size=4, lr=3e-4, warmup_steps=100, schedule="cosine", ema_decay=0.999),
