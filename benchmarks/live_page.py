@@ -1,7 +1,7 @@
 """The live page's latency as a browser sees it: chromium's microphone plays real speech into /live.
 
     python benchmarks/live_page.py [--model BUNDLE] [--seconds 60] [--audio FILE] [--port 7870] [--screenshot PNG]
-                                   [--no-browser [--every S] [--steps N]]
+                                   [--no-browser [--every S] [--steps N] [--immediate | --no-immediate]]
 
 Starts `gesticulate serve` with the model, drives the page in Debian's chromium (tests/js/live_page.mjs,
 after `npm ci --prefix tests/js`) with AUDIO's self channel (default: the bundled demo conversation's) as
@@ -65,7 +65,8 @@ def socket_client(url: str, speech: np.ndarray, rate: int, seconds: float, setti
                 latencies.append(now - sent_at(-(-last // size) * size))
             streamed += len(message["root"]) if now < started + seconds else 0
     return {"latencies": latencies, "streamed": streamed, "errors": [], "pageErrors": [],
-            "settings": f"every {ready['every']:g} s, {ready['steps']} steps"}
+            "settings": f"every {ready['every']:g} s, {ready['steps']} steps"
+                        f"{', immediate' if ready['immediate'] else ''}"}
 
 
 def main() -> None:
@@ -78,6 +79,8 @@ def main() -> None:
     parser.add_argument("--no-browser", action="store_true", help="a Python client over the WebSocket instead")
     parser.add_argument("--every", type=float, default=None, help="--no-browser: seconds (default: the page's)")
     parser.add_argument("--steps", type=int, default=None, help="--no-browser: solver steps (default: the page's)")
+    parser.add_argument("--immediate", action=argparse.BooleanOptionalAction, default=None,
+                        help="--no-browser: each window's frames out at once, or not (default: the page's)")
     args = parser.parse_args()
     chromium = shutil.which("chromium")
     if not args.no_browser and (chromium is None or not (JS / "node_modules" / "playwright-core").is_dir()):
@@ -97,7 +100,8 @@ def main() -> None:
                 time.sleep(0.5)
             url = f"http://127.0.0.1:{args.port}/live"
             if args.no_browser:
-                asked = {k: v for k, v in (("every", args.every), ("steps", args.steps)) if v is not None}
+                asked = {k: v for k, v in (("every", args.every), ("steps", args.steps), ("immediate", args.immediate))
+                         if v is not None}
                 page = socket_client(url, wave[:, 0], rate, args.seconds, asked)
             else:
                 report, screenshot = Path(tmp) / "page.json", args.screenshot or Path(tmp) / "page.png"

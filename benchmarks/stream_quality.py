@@ -1,13 +1,14 @@
 """What does streaming cost the motion? Offline generation against streams, on the validation scenes.
 
     python benchmarks/stream_quality.py BUNDLE PEOPLE_DIR [--chunks-per-person 4] [--steps 20 4]
-                                        [--no-windows] [--every 0.2 0.3] [--live-steps 4]
+                                        [--no-windows] [--every 0.2 0.3] [--live-steps 4] [--immediate]
 
 Rows, each chunk generated as its own person with one take (seed = the chunk's index), against the
 ground truth of every person's validation chunks (never the test scenes): offline generation at each
 of --steps; the stream in live streaming's windows (generation.defaults.STREAM_*), which is what
 `evaluate --streaming` reports; and the low-latency stream (Pipeline.stream's `every`) at each of
---every seconds and --live-steps. Figures: body FD_g and FD_k, the three lip errors (mm^2), the
+--every seconds and --live-steps (with --immediate, also each of those handing its frames out at once).
+Figures: body FD_g and FD_k, the three lip errors (mm^2), the
 listener/speaker motion ratio and the mouth's correlation with the self's loudness.
 """
 
@@ -38,11 +39,11 @@ def offline(pipe: Pipeline, steps: int) -> Generate:
     return run
 
 
-def streamed(pipe: Pipeline, steps: int, every: int | None) -> Generate:
+def streamed(pipe: Pipeline, steps: int, every: int | None, immediate: bool = False) -> Generate:
     def run(chunk: TestChunk, audio: np.ndarray, seed: int) -> tuple[np.ndarray, np.ndarray]:
         size = SAMPLE_RATE // 10  # 100 ms chunks
         parts = list(pipe.stream((audio[i : i + size] for i in range(0, len(audio), size)), seed=seed,
-                                 person=chunk.person, steps=steps, every=every))
+                                 person=chunk.person, steps=steps, every=every, immediate=immediate))
         return np.concatenate([p.body for p in parts]), np.concatenate([p.face for p in parts])
     return run
 
@@ -56,6 +57,7 @@ def main() -> None:
     parser.add_argument("--no-windows", action="store_true", help="leave out the row of live streaming's windows")
     parser.add_argument("--every", type=float, nargs="*", default=[0.2, 0.3], help="seconds, low-latency rows")
     parser.add_argument("--live-steps", type=int, default=4)
+    parser.add_argument("--immediate", action="store_true", help="also the low-latency rows handing frames out at once")
     args = parser.parse_args()
     chunks = validation_chunks(args.people, args.chunks_per_person)
     audio = [c.audio() for c in chunks]
@@ -68,8 +70,9 @@ def main() -> None:
         rows[f"stream, windows of {STREAM_WINDOW // FPS} s every {STREAM_HOP // FPS} s, 20 steps"] = \
             streamed(windows, 20, None)
     for every in args.every:
-        rows[f"low latency, every {every:g} s, {args.live_steps} steps"] = streamed(windows, args.live_steps,
-                                                                                   round(FPS * every))
+        for immediate in (False, True)[: 1 + args.immediate]:
+            rows[f"low latency, every {every:g} s, {args.live_steps} steps{', immediate' * immediate}"] = \
+                streamed(windows, args.live_steps, round(FPS * every), immediate)
     print(f"{len(chunks)} validation chunks of 20 s, one take each")
     for name, generate in rows.items():
         start = time.perf_counter()

@@ -1,14 +1,15 @@
 """Streaming latency: audio fed at real-time pace in small chunks through Pipeline.stream.
 
     python benchmarks/streaming.py [--audio FILE] [--minutes 5] [--chunk-ms 100] [--window 4] [--hop 1]
-                                   [--every 0.2] [--steps 20] [--threads 2] [--paper]
+                                   [--every 0.2 [--immediate]] [--steps 20] [--threads 2] [--paper]
 
 Prints, for the bundled model (and with --paper a paper-preset bundle of random weights: its speed
 only), each frame's latency (from its audio having arrived to the frame coming out) as p50 / p95 /
 max, the p95 of each minute (a lag that grows shows there), the wall time and the CPU time per second
 of audio (above 1 core-second per second on 1 core, or 2 on 2, the stream falls behind) and the peak
 memory. --every runs the low-latency stream (a window ending at the newest audio every that many
-seconds, Pipeline.stream's `every`). The audio is the bundled demo conversation repeated to
+seconds, Pipeline.stream's `every`), catching up as the CLI and the live page do (one window takes all the
+audio that waits), and --immediate hands each window's frames out at once. The audio is the bundled demo conversation repeated to
 --minutes, or --audio.
 """
 
@@ -30,12 +31,14 @@ from gesticulate.stream.feed import Feed
 from gesticulate.timebase import FPS, SAMPLE_RATE
 
 
-def run(pipe: Pipeline, audio: np.ndarray, chunk_ms: int, steps: int, every: int | None) -> dict[str, object]:
+def run(pipe: Pipeline, audio: np.ndarray, chunk_ms: int, steps: int, every: int | None,
+        immediate: bool) -> dict[str, object]:
     size = SAMPLE_RATE * chunk_ms // 1000
-    feed = Feed((audio[i : i + size] for i in range(0, len(audio), size)), SAMPLE_RATE, realtime=True)
+    live = every is not None
+    feed = Feed((audio[i : i + size] for i in range(0, len(audio), size)), SAMPLE_RATE, realtime=True, catch_up=live)
     lags = []
     pulled = time.perf_counter()
-    for chunk in pipe.stream(feed, SAMPLE_RATE, steps=steps, every=every):
+    for chunk in pipe.stream(feed, SAMPLE_RATE, steps=steps, every=every, catch_up=live, immediate=immediate):
         lags.append(feed.latencies(chunk.start, chunk.stop))
         pulled = time.perf_counter()
     lag = np.concatenate(lags)
@@ -52,6 +55,7 @@ def main() -> None:
     parser.add_argument("--window", type=int, default=STREAM_WINDOW // FPS, help="seconds")
     parser.add_argument("--hop", type=int, default=STREAM_HOP // FPS, help="seconds")
     parser.add_argument("--every", type=float, default=None, help="seconds (low latency)")
+    parser.add_argument("--immediate", action="store_true", help="with --every: each window's frames out at once")
     parser.add_argument("--steps", type=int, default=20)
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--paper", action="store_true", help="also a paper-preset bundle (random weights)")
@@ -67,14 +71,15 @@ def main() -> None:
 
         bundles.append(("paper preset", write_random_bundle(Path(tmp.name) / "paper", size="paper")))
     windows = dict(window=FPS * args.window, overlap=FPS * (args.window - args.hop))
-    live = "" if args.every is None else f", low latency every {args.every:g} s"
+    live = "" if args.every is None else f", low latency every {args.every:g} s{', immediate' * args.immediate}"
     print(f"{args.minutes:g} min of {args.audio.name} at real-time pace in {args.chunk_ms} ms chunks; windows of "
           f"{args.window} s every {args.hop} s{live}; "
           f"{args.steps} diffusion steps; {args.threads} torch thread(s)")
     for name, bundle in bundles:
         pipe = Pipeline.from_pretrained(bundle, **windows)
         start = time.process_time()
-        r = run(pipe, audio, args.chunk_ms, args.steps, None if args.every is None else round(FPS * args.every))
+        r = run(pipe, audio, args.chunk_ms, args.steps, None if args.every is None else round(FPS * args.every),
+                args.immediate)
         cpu = time.process_time() - start
         print(f"  {name}: latency p50 {r['p50']:.2f} s, p95 {r['p95']:.2f} s, max {r['max']:.2f} s over {r['frames']} "
               f"frames; p95 per minute {', '.join(f'{v:.2f}' for v in r['per_minute_p95'])} s; "

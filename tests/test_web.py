@@ -197,8 +197,9 @@ def test_the_live_stream_hands_out_every_frame_once_in_order_in_the_avatars_term
     from gesticulate.web.live import ANIMATED
 
     url, _ = server
-    replies = _live(url, {"rate": 16_000, "every": 0.3, "steps": 2, "person": "bram"}, _speech(2.5, 16_000))
-    assert replies[0] == {"ready": {"fps": 30, "every": 0.3, "steps": 2, "person": "bram"}}, replies[0]
+    start = {"rate": 16_000, "every": 0.3, "steps": 2, "immediate": True, "person": "bram"}
+    replies = _live(url, start, _speech(2.5, 16_000))
+    assert replies[0] == {"ready": {"fps": 30, "every": 0.3, "steps": 2, "immediate": True, "person": "bram"}}, replies[0]
     chunks, end = replies[1:-1], replies[-1]
     assert end == {"end": 75}, end
     assert [c["start"] for c in chunks] == list(np.cumsum([0] + [len(c["root"]) for c in chunks[:-1]]))
@@ -213,6 +214,7 @@ def test_the_live_stream_hands_out_every_frame_once_in_order_in_the_avatars_term
     ({"every": 0.3}, "rate None: give the audio's sample rate in Hz, 8000 to"),
     ({"rate": 16_000, "every": 2}, "every 2: give seconds from 1/30 to 1.5"),
     ({"rate": 16_000, "steps": 0}, "steps 0: give a whole number"),
+    ({"rate": 16_000, "immediate": "yes"}, "immediate 'yes': give true (each window's frames out at once) or false"),
     ({"rate": 16_000, "person": "zed"}, "person 'zed': choose from ada, bram"),
     ({"rate": 16_000, "volume": 3}, "unknown settings ['volume']"),
 ])

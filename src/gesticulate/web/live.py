@@ -4,11 +4,12 @@ newest audio every `every` seconds), and the page's three.js avatar, the glb exp
 with each chunk of frames; the page shows how long after its audio each frame arrived.
 
 The WebSocket `/live/ws`, one conversation per connection:
-  page -> server  first a text message, JSON: {"rate": Hz, "every": s, "steps": n, "person": name} (all but
-                  rate optional); then binary messages of little-endian float32 mono PCM at that rate (the
-                  self's voice; the partner is silent); the text "end" when the audio has ended.
-  server -> page  {"ready": {"fps", "every", "steps", "person"}} once the stream starts, then per chunk of
-                  motion {"start": first frame, "root": (F, 3) metres, "rotations": (F, J, 4) xyzw quaternions of
+  page -> server  first a text message, JSON: {"rate": Hz, "every": s, "steps": n, "immediate": bool,
+                  "person": name} (all but rate optional; immediate: Pipeline.stream's); then binary messages of
+                  little-endian float32 mono PCM at that rate (the self's voice; the partner is silent); the text
+                  "end" when the audio has ended.
+  server -> page  {"ready": {"fps", "every", "steps", "immediate", "person"}} once the stream starts, then per
+                  chunk of motion {"start": first frame, "root": (F, 3) metres, "rotations": (F, J, 4) xyzw quaternions of
                   the joints that /live/settings.json names, each in its parent, "weights": (F, W) the head's
                   morph targets},
                   {"end": frames} when all of the audio has its motion; {"error": "..."} (then it closes)
@@ -50,6 +51,7 @@ class LiveSettings:
     rate: int
     every: float = defaults.LIVE_EVERY / FPS
     steps: int = defaults.LIVE_STEPS
+    immediate: bool = defaults.LIVE_IMMEDIATE
     person: str | None = None
 
 
@@ -58,24 +60,28 @@ def parse_start(text: str, people: tuple[str, ...]) -> LiveSettings:
     try:
         message = json.loads(text)
     except (TypeError, ValueError):
-        raise LiveError('the first message must be JSON: {"rate": Hz, "every": s, "steps": n, "person": name}') from None
+        raise LiveError('the first message must be JSON: {"rate": Hz, "every": s, "steps": n, "immediate": bool, '
+                        '"person": name}') from None
     if not isinstance(message, dict):
         raise LiveError('the first message must be a JSON object: {"rate": Hz, ...}')
-    unknown = set(message) - {"rate", "every", "steps", "person"}
+    unknown = set(message) - {"rate", "every", "steps", "immediate", "person"}
     if unknown:
-        raise LiveError(f"unknown settings {sorted(unknown)}; give rate, every, steps and person")
+        raise LiveError(f"unknown settings {sorted(unknown)}; give rate, every, steps, immediate and person")
     rate, every = message.get("rate"), message.get("every", LiveSettings.every)
     steps, person = message.get("steps", LiveSettings.steps), message.get("person")
+    immediate = message.get("immediate", LiveSettings.immediate)
     if not isinstance(rate, int) or not MIN_RATE <= rate <= MAX_RATE:
         raise LiveError(f"rate {rate!r}: give the audio's sample rate in Hz, {MIN_RATE} to {MAX_RATE}")
     if not isinstance(every, (int, float)) or not 1 <= round(every * FPS) <= MAX_EVERY_S * FPS:
         raise LiveError(f"every {every!r}: give seconds from 1/{FPS} to {MAX_EVERY_S:g}")
     if not isinstance(steps, int) or not 1 <= steps <= 100:
         raise LiveError(f"steps {steps!r}: give a whole number of diffusion steps, 1 to 100")
+    if not isinstance(immediate, bool):
+        raise LiveError(f"immediate {immediate!r}: give true (each window's frames out at once) or false")
     if person is not None and person not in people:
         raise LiveError(f"person {person!r}: " + (f"choose from {', '.join(people)}" if people else
                                                   "this model moves one person; leave it out"))
-    return LiveSettings(rate, float(every), steps, person)
+    return LiveSettings(rate, float(every), steps, immediate, person)
 
 
 def pcm(data: bytes) -> np.ndarray:
@@ -164,7 +170,8 @@ class LiveServer:
             try:
                 chunks = (np.concatenate(got) for got in audio)
                 for chunk in self.pipe.stream(chunks, settings.rate, steps=settings.steps, person=settings.person,
-                                              every=round(settings.every * FPS), catch_up=True):
+                                              every=round(settings.every * FPS), catch_up=True,
+                                              immediate=settings.immediate):
                     if stop.is_set():
                         break
                     loop.call_soon_threadsafe(out.put_nowait, pose_message(chunk.start, chunk.face, chunk.body))
@@ -176,7 +183,7 @@ class LiveServer:
 
         worker = threading.Thread(target=generate, name="live-stream", daemon=True)
         await ws.send_json({"ready": {"fps": FPS, "every": settings.every, "steps": settings.steps,
-                                      "person": settings.person}})
+                                      "immediate": settings.immediate, "person": settings.person}})
         worker.start()
 
         async def receive() -> None:
@@ -227,8 +234,8 @@ def add_routes(app: FastAPI, pipe) -> LiveServer:
     @app.get("/live/settings.json", include_in_schema=False)
     def settings() -> dict:
         return {"joints": list(ANIMATED), "people": list(pipe.people), "default_person": pipe.bundle.default_person,
-                "every": LiveSettings.every, "steps": LiveSettings.steps, "max_every": MAX_EVERY_S,
-                "camera": live.camera}
+                "every": LiveSettings.every, "steps": LiveSettings.steps, "immediate": LiveSettings.immediate,
+                "max_every": MAX_EVERY_S, "camera": live.camera}
 
     @app.get("/live/avatar.glb", include_in_schema=False)
     def avatar() -> Response:

@@ -121,7 +121,8 @@ async function start() {
   source.connect(tap);
   socket = new WebSocket(`${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/live/ws`);
   socket.binaryType = "arraybuffer";
-  const settings = { rate, every: Number($("every").value), steps: Number($("steps").value) };
+  const settings = { rate, every: Number($("every").value), steps: Number($("steps").value),
+                     immediate: $("immediate").checked };
   if ($("person").value) settings.person = $("person").value;
   socket.onopen = () => socket.send(JSON.stringify(settings));
   socket.onclose = () => { if (live.state !== "ended") stop(); };
@@ -182,6 +183,7 @@ const jointNames = info.joints;
 camera.fov = info.camera.fov;
 $("every").value = info.every;
 $("steps").value = info.steps;
+$("immediate").checked = info.immediate;
 $("every").max = info.max_every;
 for (const name of info.people) $("person").add(new Option(name, name, false, name === info.default_person));
 new GLTFLoader().load("live/avatar.glb", (gltf) => {
