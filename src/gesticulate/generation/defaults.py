@@ -27,12 +27,12 @@ FADE = 30  # of which the last second crossfades; the first two are in-painted
 # time to generate a window) instead of up to 20 s
 STREAM_WINDOW = 120
 STREAM_HOP = 30
-# the web app's live page: a window ending at the newest audio every 0.1 s, 2 solver steps, each window's frames out
-# as soon as it has run: on 2 cores frames come out 0.33 s after their audio at the median, 0.46 s at the 95th
-# percentile (every 0.3 s at 4 steps with crossfades: 0.97 / 1.83 s; README, benchmarks/streaming.py)
-LIVE_EVERY = 3
-LIVE_STEPS = 2
-LIVE_IMMEDIATE = True
+# the web app's live page: a window ending at the newest audio every 0.3 s, 4 solver steps, each window's newest frames
+# crossfading into the next's. Every 0.1 s at 2 steps with the frames out at once brings the 95th percentile of the
+# latency to 0.50 s on 2 cores, but the motion jitters (FD_k 51x offline's): README, benchmarks/streaming.py
+LIVE_EVERY = 9
+LIVE_STEPS = 4
+LIVE_IMMEDIATE = False
 
 # shipped with the package: the default model (trained on the synthetic corpus, docs/models.md)
 # and a demo conversation (the start of a held-out test scene of that corpus)
