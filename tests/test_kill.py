@@ -122,7 +122,8 @@ def test_render_killed_leaves_complete_files(corpus, tmp_path):
 
 
 def test_train_killed_resumes_to_the_uninterrupted_weights(corpus, tmp_path):
-    args = lambda out: ["train", "vq", "--data", str(corpus), "--out", str(out), "--steps", "600", "--threads", "1"]  # noqa: E731
+    args = lambda out: ["train", "vq", "--data", str(corpus), "--out", str(out), "--steps", "600",  # noqa: E731
+                        "--batch-size", "4", "--threads", "1"]
     killed, whole = tmp_path / "killed", tmp_path / "whole"
     kills(args(killed), killed.parent, 20.0, seed=3)
     run(args(killed))
