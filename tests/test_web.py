@@ -199,7 +199,8 @@ def test_the_live_stream_hands_out_every_frame_once_in_order_in_the_avatars_term
     url, _ = server
     start = {"rate": 16_000, "every": 0.3, "steps": 2, "immediate": True, "person": "bram"}
     replies = _live(url, start, _speech(2.5, 16_000))
-    assert replies[0] == {"ready": {"fps": 30, "every": 0.3, "steps": 2, "immediate": True, "person": "bram"}}, replies[0]
+    ready = {"fps": 30, "every": 0.3, "steps": 2, "immediate": True, "person": "bram"}
+    assert replies[0] == {"ready": ready}, replies[0]
     chunks, end = replies[1:-1], replies[-1]
     assert end == {"end": 75}, end
     assert [c["start"] for c in chunks] == list(np.cumsum([0] + [len(c["root"]) for c in chunks[:-1]]))

@@ -117,8 +117,8 @@ def stream_motion(
     npz = motion.save(out / f"{name}.npz")
     p50, p95 = np.percentile(lag, [50, 95])
     figures = {"frames": len(lag), "seconds": len(lag) / pipe.fps, "realtime": realtime, "window_s": window,
-               "hop_s": hop, "every_s": every, "immediate": immediate, "chunk_ms": chunk_ms, "latency_p50_s": float(p50),
-               "latency_p95_s": float(p95), "latency_max_s": float(lag.max())}
+               "hop_s": hop, "every_s": every, "immediate": immediate, "chunk_ms": chunk_ms,
+               "latency_p50_s": float(p50), "latency_p95_s": float(p95), "latency_max_s": float(lag.max())}
     from gesticulate.io import atomic_write_text
 
     atomic_write_text(out / f"{name}.latency.json", json.dumps(figures, indent=2) + "\n")

@@ -9,9 +9,9 @@ The WebSocket `/live/ws`, one conversation per connection:
                   little-endian float32 mono PCM at that rate (the self's voice; the partner is silent); the text
                   "end" when the audio has ended.
   server -> page  {"ready": {"fps", "every", "steps", "immediate", "person"}} once the stream starts, then per
-                  chunk of motion {"start": first frame, "root": (F, 3) metres, "rotations": (F, J, 4) xyzw quaternions of
-                  the joints that /live/settings.json names, each in its parent, "weights": (F, W) the head's
-                  morph targets},
+                  chunk of motion {"start": first frame, "root": (F, 3) metres, "rotations": (F, J, 4) xyzw
+                  quaternions of the joints that /live/settings.json names, each in its parent, "weights":
+                  (F, W) the head's morph targets},
                   {"end": frames} when all of the audio has its motion; {"error": "..."} (then it closes)
                   for a bad start message or audio, or when another stream is running.
 """
