@@ -7,9 +7,9 @@ Rows, each chunk generated as its own person with one take (seed = the chunk's i
 ground truth of every person's validation chunks (never the test scenes): offline generation at each
 of --steps; the stream in live streaming's windows (generation.defaults.STREAM_*), which is what
 `evaluate --streaming` reports; and the low-latency stream (Pipeline.stream's `every`) at each of
---every seconds and --live-steps (with --immediate, also each of those handing its frames out at once).
-Figures: body FD_g and FD_k, the three lip errors (mm^2), the
-listener/speaker motion ratio and the mouth's correlation with the self's loudness.
+--every seconds and --live-steps (with --immediate, also each of those handing its frames out at
+once). Figures: body FD_g and FD_k, the three lip errors (mm^2), the listener/speaker motion ratio
+and the mouth's correlation with the self's loudness.
 """
 
 from __future__ import annotations

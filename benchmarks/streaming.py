@@ -8,9 +8,9 @@ only), each frame's latency (from its audio having arrived to the frame coming o
 max, the p95 of each minute (a lag that grows shows there), the wall time and the CPU time per second
 of audio (above 1 core-second per second on 1 core, or 2 on 2, the stream falls behind) and the peak
 memory. --every runs the low-latency stream (a window ending at the newest audio every that many
-seconds, Pipeline.stream's `every`), catching up as the CLI and the live page do (one window takes all the
-audio that waits), and --immediate hands each window's frames out at once. The audio is the bundled demo conversation repeated to
---minutes, or --audio.
+seconds, Pipeline.stream's `every`), catching up as the CLI and the live page do (one window takes
+all the audio that waits), and --immediate hands each window's frames out at once. The audio is the
+bundled demo conversation repeated to --minutes, or --audio.
 """
 
 from __future__ import annotations
@@ -60,6 +60,8 @@ def main() -> None:
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--paper", action="store_true", help="also a paper-preset bundle (random weights)")
     args = parser.parse_args()
+    if args.immediate and args.every is None:
+        parser.error("--immediate is for the low-latency stream: give --every too")
     torch.set_num_threads(args.threads)
     clip = conversation(args.audio)
     audio = np.tile(clip, (int(np.ceil(args.minutes * 60 * SAMPLE_RATE / len(clip))), 1))[: int(args.minutes * 60

@@ -107,9 +107,12 @@ def test_an_immediate_stream_hands_each_window_out_an_every_sooner(pipe: Pipelin
             yield audio[i : i + 1600]
 
     def heard(stream) -> tuple[tuple[np.ndarray, np.ndarray, list[int]], list[int]]:
+        """The stream joined, and how many frames of audio it had been given when each chunk came out."""
         sent.clear()
-        when = []
-        chunks = [c for c in stream if not when.append(sent[-1])]
+        chunks, when = [], []
+        for chunk in stream:
+            chunks.append(chunk)
+            when.append(sent[-1])
         return joined(chunks), when
 
     plain, plain_when = heard(pipe.stream(frames(), steps=STEPS, seed=4, every=10))
