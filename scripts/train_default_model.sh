@@ -29,7 +29,7 @@ side_by_side() {  # two chains (shell functions), each logged to WORKDIR/NAME.lo
   return $status
 }
 
-face_models() {  # about 1 h 30 min
+face_models() {  # about 1 h 45 min
   train lip 700
   train face 3000
 }

@@ -21,7 +21,7 @@ from __future__ import annotations
 import asyncio
 import json
 import threading
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from pathlib import Path
 
 import numpy as np
@@ -64,9 +64,10 @@ def parse_start(text: str, people: tuple[str, ...]) -> LiveSettings:
                         '"person": name}') from None
     if not isinstance(message, dict):
         raise LiveError('the first message must be a JSON object: {"rate": Hz, ...}')
-    unknown = set(message) - {"rate", "every", "steps", "immediate", "person"}
+    names = [f.name for f in fields(LiveSettings)]
+    unknown = set(message) - set(names)
     if unknown:
-        raise LiveError(f"unknown settings {sorted(unknown)}; give rate, every, steps, immediate and person")
+        raise LiveError(f"unknown settings {sorted(unknown)}; give {', '.join(names[:-1])} and {names[-1]}")
     rate, every = message.get("rate"), message.get("every", LiveSettings.every)
     steps, person = message.get("steps", LiveSettings.steps), message.get("person")
     immediate = message.get("immediate", LiveSettings.immediate)
