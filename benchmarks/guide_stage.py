@@ -6,6 +6,8 @@
 Rows, each against the ground truth of every person's validation chunks (never the test scenes):
 - the ground truth's 1 fps keyframes, linearly upsampled: what a perfect guide could give unaided;
 - the same keyframes through the bundle's VQ-VAE (encoded, decoded), upsampled: the tokenisation's cost;
+- the keyframes of Random's and KNN's real motion (the person's training segments, 1 per chunk), upsampled,
+  plain and through the VQ-VAE: what copying real keyframes gives, the bar for a guide transformer;
 - the guide transformer's sampled keyframes, upsampled (the evaluation's VQ-only), once per --sampling;
 - with --body, the body diffusion given the exact and the VQ-reconstructed keyframes.
 Each row prints FD_g, FD_k, Div_sample and the keyframe step (the mean joint travel between
@@ -24,7 +26,9 @@ import numpy as np
 import torch
 
 from gesticulate.analysis import keyframe_step
+from gesticulate.data.people import open_people
 from gesticulate.evaluation import metrics
+from gesticulate.evaluation.baselines import SegmentBank
 from gesticulate.evaluation.evaluate import CHUNK, upsample_guide_poses
 from gesticulate.pipeline import Pipeline
 from settings_sweep import validation_chunks
@@ -79,6 +83,14 @@ def main() -> None:
     print(f"{len(chunks)} validation chunks of {CHUNK // 30} s")
     print(row("GT keyframes, upsampled", gt, upsample_guide_poses(keys, CHUNK, pipe.stride)[None]))
     print(row("VQ(GT keyframes), upsampled", gt, upsample_guide_poses(vq_keys, CHUNK, pipe.stride)[None]), flush=True)
+    up = lambda k: upsample_guide_poses(k, CHUNK, pipe.stride)[None]  # noqa: E731
+    banks = {person: SegmentBank(corpus, CHUNK) for person, corpus in open_people(args.people).items()}
+    rng = np.random.default_rng(0)
+    for name, pick in (("Random", lambda c, a: banks[c.person].random(1, rng)),
+                       ("KNN", lambda c, a: banks[c.person].nearest(a, 1))):
+        real = np.stack([pick(c, a)[0][0, :: pipe.stride] for c, a in zip(chunks, audio, strict=True)])
+        print(row(f"{name} keyframes, upsampled", gt, up(real)))
+        print(row(f"VQ({name} keyframes), upsampled", gt, up(reconstructed(pipe, real))), flush=True)
     for sampling in args.sampling:
         start = time.perf_counter()
         guides = sampled_guides(pipe, chunks, audio, args.samples, sampling)

@@ -165,7 +165,7 @@ class GuideTransformerConfig:
     attention_dropout: float | None = None  # on the attention weights; None: `dropout` (attention_rate)
     guide_stride: int = 30
     cond_drop_prob: float = 0.2
-    label_smoothing: float = 0.1
+    label_smoothing: float = 0.1  # the paper's; the small preset's is 0
     num_people: int = 0  # > 0: conditioned on who moves (a person embedding in its FiLM vector); 0: not
 
 
@@ -200,8 +200,10 @@ def preset(name: str, *, body_dim: int, face_dim: int, num_lip_keypoints: int) -
         # 2 levels x 64 codes: a few hours of 1 fps keyframes cannot teach a guide transformer 4 x 256 (it stayed
         # at chance, and its samples jumped twice as far between keyframes as real motion: docs/models.md)
         rvq = RVQConfig(pose_dim=body_dim, latent_dim=64, hidden_dim=128, num_quantizers=2, codebook_size=64)
+        # no label smoothing: over 64 codes it spreads a tenth of every prediction evenly, which teacher-forced
+        # cross-entropy does not mind but every sampled token does (its samples land further from the data)
         guide = GuideTransformerConfig(codebook_size=64, num_quantizers=2, audio=_audio(name), dim=64, depth=4, heads=4,
-                                       ff_dim=256)
+                                       ff_dim=256, label_smoothing=0.0)
         # and a body trained on sampling-like guide poses, given their interpolated track too, with a heavier
         # velocity loss against frame jitter
         body_guides = dict(guide_jitter=6, guide_vq_prob=0.5, guide_noise=0.05, guide_keyframe_drop=0.1, lambda_vel=8.0,
