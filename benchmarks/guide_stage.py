@@ -81,16 +81,15 @@ def main() -> None:
     keys = gt[:, :: pipe.stride]
     vq_keys = reconstructed(pipe, keys)
     print(f"{len(chunks)} validation chunks of {CHUNK // 30} s")
-    print(row("GT keyframes, upsampled", gt, upsample_guide_poses(keys, CHUNK, pipe.stride)[None]))
-    print(row("VQ(GT keyframes), upsampled", gt, upsample_guide_poses(vq_keys, CHUNK, pipe.stride)[None]), flush=True)
-    up = lambda k: upsample_guide_poses(k, CHUNK, pipe.stride)[None]  # noqa: E731
     banks = {person: SegmentBank(corpus, CHUNK) for person, corpus in open_people(args.people).items()}
     rng = np.random.default_rng(0)
+    real = {"GT": keys}
     for name, pick in (("Random", lambda c, a: banks[c.person].random(1, rng)),
                        ("KNN", lambda c, a: banks[c.person].nearest(a, 1))):
-        real = np.stack([pick(c, a)[0][0, :: pipe.stride] for c, a in zip(chunks, audio, strict=True)])
-        print(row(f"{name} keyframes, upsampled", gt, up(real)))
-        print(row(f"VQ({name} keyframes), upsampled", gt, up(reconstructed(pipe, real))), flush=True)
+        real[name] = np.stack([pick(c, a)[0][0, :: pipe.stride] for c, a in zip(chunks, audio, strict=True)])
+    for name, k in real.items():
+        for label, given in ((f"{name} keyframes", k), (f"VQ({name} keyframes)", reconstructed(pipe, k))):
+            print(row(f"{label}, upsampled", gt, upsample_guide_poses(given, CHUNK, pipe.stride)[None]), flush=True)
     for sampling in args.sampling:
         start = time.perf_counter()
         guides = sampled_guides(pipe, chunks, audio, args.samples, sampling)
