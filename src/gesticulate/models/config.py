@@ -201,7 +201,7 @@ def preset(name: str, *, body_dim: int, face_dim: int, num_lip_keypoints: int) -
         # at chance, and its samples jumped twice as far between keyframes as real motion: docs/models.md)
         rvq = RVQConfig(pose_dim=body_dim, latent_dim=64, hidden_dim=128, num_quantizers=2, codebook_size=64)
         # no label smoothing: over 64 codes it spreads a tenth of every prediction evenly, which teacher-forced
-        # cross-entropy does not mind but every sampled token does (its samples land further from the data)
+        # cross-entropy does not mind but every sampled token does (with it they land further from the data: docs/models.md)
         guide = GuideTransformerConfig(codebook_size=64, num_quantizers=2, audio=_audio(name), dim=64, depth=4, heads=4,
                                        ff_dim=256, label_smoothing=0.0)
         # and a body trained on sampling-like guide poses, given their interpolated track too, with a heavier
