@@ -79,16 +79,16 @@ def main() -> None:
     gt = np.stack([c.takes()[0][0] for c in chunks])
     audio = [c.audio() for c in chunks]
     keys = gt[:, :: pipe.stride]
-    vq_keys = reconstructed(pipe, keys)
     print(f"{len(chunks)} validation chunks of {CHUNK // 30} s")
     banks = {person: SegmentBank(corpus, CHUNK) for person, corpus in open_people(args.people).items()}
     rng = np.random.default_rng(0)
-    real = {"GT": keys}
-    for name, pick in (("Random", lambda c, a: banks[c.person].random(1, rng)),
-                       ("KNN", lambda c, a: banks[c.person].nearest(a, 1))):
-        real[name] = np.stack([pick(c, a)[0][0, :: pipe.stride] for c, a in zip(chunks, audio, strict=True)])
-    for name, k in real.items():
-        for label, given in ((f"{name} keyframes", k), (f"VQ({name} keyframes)", reconstructed(pipe, k))):
+    real = {"GT": keys,
+            "Random": np.stack([banks[c.person].random(1, rng)[0][0] for c in chunks])[:, :: pipe.stride],
+            "KNN": np.stack([banks[c.person].nearest(a, 1)[0][0] for c, a in zip(chunks, audio, strict=True)])
+            [:, :: pipe.stride]}
+    through_vq = {name: reconstructed(pipe, k) for name, k in real.items()}
+    for name in real:
+        for label, given in ((f"{name} keyframes", real[name]), (f"VQ({name} keyframes)", through_vq[name])):
             print(row(f"{label}, upsampled", gt, upsample_guide_poses(given, CHUNK, pipe.stride)[None]), flush=True)
     for sampling in args.sampling:
         start = time.perf_counter()
@@ -96,7 +96,7 @@ def main() -> None:
         up = np.stack([upsample_guide_poses(g, CHUNK, pipe.stride) for g in guides])
         print(row(f"sampled {json.dumps(sampling)}", gt, up) + f"  ({time.perf_counter() - start:.0f} s)", flush=True)
     if args.body:
-        for name, given in (("body | GT keyframes", keys), ("body | VQ(GT keyframes)", vq_keys)):
+        for name, given in (("body | GT keyframes", keys), ("body | VQ(GT keyframes)", through_vq["GT"])):
             body = np.stack([pipe(a, parts=("body",), samples=1, seed=i, person=c.person, guide_poses=g).body
                              for i, (c, a, g) in enumerate(zip(chunks, audio, given, strict=True))], 1)
             print(row(name, gt, body), flush=True)
