@@ -34,6 +34,7 @@ from gesticulate.models import (
     save_model,
     with_ablation,
 )
+from gesticulate.generation.guide_track import receptive_field
 from gesticulate.models.config import config_from_dict, config_to_dict
 from gesticulate.models.guidance import combine
 from gesticulate.models.losses import masked_mse, velocity_loss
@@ -379,6 +380,20 @@ def test_rvq_round_trip_and_training_reduces_reconstruction():
     later = data.clone()
     later[:, 10:] += 5.0
     assert torch.equal(vq.encode(data)[:, :10], vq.encode(later)[:, :10])
+
+
+def test_pointwise_rvq_codes_each_keyframe_alone():
+    vq = GuidePoseVQ(dataclasses.replace(rvq_cfg(), kernel_size=1))
+    data = torch.randn(2, 12, BODY, generator=torch.Generator().manual_seed(0))
+    tokens = vq.encode(data)
+    moved = data.clone()
+    moved[:, 5] += 5.0
+    changed = (vq.encode(moved) != tokens).any(-1).any(0)
+    assert changed[5] and not changed[:5].any() and not changed[6:].any()
+    # and a keyframe decodes from its own tokens: the same pose, alone or in any sequence
+    alone = vq.decode(tokens[:, 7:8])
+    assert torch.allclose(vq.decode(tokens)[:, 7:8], alone, atol=1e-6)
+    assert receptive_field(vq.decoder) == receptive_field(vq.encoder) == 1
 
 
 # --- guide transformer -----------------------------------------------------------------------

@@ -150,6 +150,9 @@ class RVQConfig:
     dead_code_ratio: float = 0.1
     commit_weight: float = 0.02
     rotation_trick: bool = False  # False = the plain straight-through estimator of the paper
+    # of the encoder's and decoder's dilated convs: 2 sees 8 keyframes (a token codes a pose in its context);
+    # 1 makes them pointwise, so every token codes one keyframe's pose alone
+    kernel_size: int = 2
 
 
 @dataclass

@@ -4,7 +4,7 @@ What it quantises (following the notes on the official code): the 1 fps guide po
 one latent per keyframe, with NO further temporal downsampling: K keyframes -> K x 4 tokens.
 Encoder and decoder are causal stacks of kernel-2 dilated 1-D convs with a receptive field of
 8 keyframes each, so token k depends only on keyframes <= k (a prefix stays a prefix, which keeps
-long-audio windows continuous). Codebooks are learned by EMA (vector-quantize-pytorch), k-means
+long-audio windows continuous); with `kernel_size` 1 they are pointwise and a token is one pose. Codebooks are learned by EMA (vector-quantize-pytorch), k-means
 initialised on the first batch, dead codes (rarely used ones) re-seeded from the batch.
 """
 
@@ -27,16 +27,16 @@ class CausalConv1d(nn.Conv1d):
         return super().forward(F.pad(x, (pad, 0)))
 
 
-def _stack(dim_in: int, hidden: int, dim_out: int, *, encoder: bool) -> nn.Sequential:
+def _stack(dim_in: int, hidden: int, dim_out: int, *, encoder: bool, kernel: int) -> nn.Sequential:
     act = lambda: nn.LeakyReLU(0.2)  # noqa: E731
-    convs = [CausalConv1d(hidden, hidden, 2, dilation=d) for d in DILATIONS]
+    convs = [CausalConv1d(hidden, hidden, kernel, dilation=d) for d in DILATIONS]
     if encoder:  # pointwise in, then the dilated stack ending on the latent
-        convs[-1] = CausalConv1d(hidden, dim_out, 2, dilation=DILATIONS[-1])
+        convs[-1] = CausalConv1d(hidden, dim_out, kernel, dilation=DILATIONS[-1])
         layers = [nn.Conv1d(dim_in, hidden, 1), act()]
         for i, c in enumerate(convs):
             layers += [c] + ([act()] if i < len(convs) - 1 else [])
     else:  # the dilated stack from the latent, then pointwise out
-        convs[0] = CausalConv1d(dim_in, hidden, 2, dilation=DILATIONS[0])
+        convs[0] = CausalConv1d(dim_in, hidden, kernel, dilation=DILATIONS[0])
         layers = []
         for c in convs:
             layers += [c, act()]
@@ -50,8 +50,9 @@ class GuidePoseVQ(nn.Module):
     def __init__(self, config: RVQConfig):
         super().__init__()
         self.config = config
-        self.encoder = _stack(config.pose_dim, config.hidden_dim, config.latent_dim, encoder=True)
-        self.decoder = _stack(config.latent_dim, config.hidden_dim, config.pose_dim, encoder=False)
+        k = config.kernel_size
+        self.encoder = _stack(config.pose_dim, config.hidden_dim, config.latent_dim, encoder=True, kernel=k)
+        self.decoder = _stack(config.latent_dim, config.hidden_dim, config.pose_dim, encoder=False, kernel=k)
         self.quantizer = ResidualVQ(
             dim=config.latent_dim, num_quantizers=config.num_quantizers, codebook_size=config.codebook_size,
             decay=config.ema_decay, kmeans_init=config.kmeans_init, kmeans_iters=config.kmeans_iters,
