@@ -8,7 +8,9 @@ Rows, each against the ground truth of every person's validation chunks (never t
 - the same keyframes through the bundle's VQ-VAE (encoded, decoded), upsampled: the tokenisation's cost;
 - the keyframes of Random's and KNN's real motion (the person's training segments, 1 per chunk), upsampled,
   plain and through the VQ-VAE: what copying real keyframes gives, the bar for a guide transformer;
-- the guide transformer's sampled keyframes, upsampled (the evaluation's VQ-only), once per --sampling;
+- the guide transformer's sampled keyframes, upsampled (the evaluation's VQ-only), once per --sampling, and
+  each token sampled one ahead of the ground truth's tokens (teacher forced: every token given the true ones
+  before it): what the guide's errors cost once they compound, it being fed its own samples;
 - with --body, the body diffusion given the exact and the VQ-reconstructed keyframes.
 Each row prints FD_g, FD_k, Div_sample and the keyframe step (the mean joint travel between
 consecutive keyframes, m). The guide-only rows skip the body diffusion, so sampling settings are fast
@@ -24,12 +26,14 @@ from pathlib import Path
 
 import numpy as np
 import torch
+from einops import rearrange
 
 from gesticulate.analysis import keyframe_step
 from gesticulate.data.people import open_people
 from gesticulate.evaluation import metrics
 from gesticulate.evaluation.baselines import SegmentBank
 from gesticulate.evaluation.evaluate import CHUNK, upsample_guide_poses
+from gesticulate.models.guide_transformer import GuideTransformer, nucleus_sample
 from gesticulate.pipeline import Pipeline
 from settings_sweep import validation_chunks
 
@@ -42,25 +46,55 @@ def row(name: str, gt: np.ndarray, motion: np.ndarray) -> str:
             f"  keyframe step {step:.4f}")
 
 
+def encoded(pipe: Pipeline, keyframes: np.ndarray) -> torch.Tensor:
+    """Raw keyframes (N, K, D) -> the bundle's tokens (N, K, Q)."""
+    st, vq = pipe.bundle.stats, pipe.bundle.vq
+    x = torch.from_numpy(((keyframes - st.pose_mean) / st.pose_std).astype(np.float32)).to(pipe.device)
+    return vq.encode(x.to(next(vq.parameters()).dtype))
+
+
 def reconstructed(pipe: Pipeline, keyframes: np.ndarray) -> np.ndarray:
     """Raw keyframes (N, K, D) encoded to the bundle's tokens and decoded back."""
-    st, vq = pipe.bundle.stats, pipe.bundle.vq
+    st = pipe.bundle.stats
     with torch.no_grad():
-        x = torch.from_numpy(((keyframes - st.pose_mean) / st.pose_std).astype(np.float32)).to(pipe.device)
-        decoded = vq.decode(vq.encode(x.to(next(vq.parameters()).dtype))).float().cpu().numpy()
+        decoded = pipe.bundle.vq.decode(encoded(pipe, keyframes)).float().cpu().numpy()
     return decoded * st.pose_std + st.pose_mean
 
 
-def sampled_guides(pipe: Pipeline, chunks, audio, samples: int, sampling: dict) -> np.ndarray:
-    """(S, N, K, D) guide poses the guide transformer samples for each chunk, the body diffusion skipped."""
-    body, real_sample = pipe.bundle.body, pipe.bundle.body.sample
+def one_token_ahead(guide: GuideTransformer, truth: torch.Tensor):
+    """A stand-in for guide.sample that draws every token given the true tokens (K, Q) before it (one pass)."""
+    @torch.no_grad()
+    def sample(audio, num_keyframes, *, num_frames=None, top_p=0.94, temperature=1.0, generator=None,
+               guidance_scale=1.0, person=None, **_):
+        guide.eval()
+        b, q = audio.shape[0], guide.config.num_quantizers
+        flat = rearrange(truth[:num_keyframes], "k q -> (k q)").expand(b, -1)
+        logits = guide(flat[:, :-1], audio, num_frames, person=person)
+        if guidance_scale != 1.0:
+            null = guide(flat[:, :-1], audio, num_frames, cond_drop=torch.ones(b, dtype=torch.bool), person=person)
+            logits = null + guidance_scale * (logits - null)
+        drawn = nucleus_sample(logits.reshape(-1, logits.shape[-1]), top_p, temperature, generator)
+        return rearrange(drawn, "(b k q) -> b k q", b=b, q=q)
+    return sample
+
+
+def sampled_guides(pipe: Pipeline, chunks, audio, samples: int, sampling: dict,
+                   truth: torch.Tensor | None = None) -> np.ndarray:
+    """(S, N, K, D) guide poses the guide transformer samples for each chunk, the body diffusion skipped; with
+    `truth` (N, K, Q), every token one ahead of those tokens."""
+    body, guide = pipe.bundle.body, pipe.bundle.guide
+    real_body, real_guide = body.sample, guide.sample
     dim = pipe.bundle.stats.pose_mean.shape[-1]
     body.sample = lambda inputs, frames, guide, **_: torch.zeros(guide.shape[0], frames, dim)  # guide stage only
     try:
-        return np.stack([pipe(a, parts=("body",), samples=samples, seed=i, person=c.person, **sampling).guide_poses
-                         for i, (c, a) in enumerate(zip(chunks, audio, strict=True))], 1)
+        out = []
+        for i, (c, a) in enumerate(zip(chunks, audio, strict=True)):
+            if truth is not None:
+                guide.sample = one_token_ahead(guide, truth[i])
+            out.append(pipe(a, parts=("body",), samples=samples, seed=i, person=c.person, **sampling).guide_poses)
+        return np.stack(out, 1)
     finally:
-        body.sample = real_sample
+        body.sample, guide.sample = real_body, real_guide
 
 
 def main() -> None:
@@ -90,11 +124,14 @@ def main() -> None:
     for name in real:
         for label, given in ((f"{name} keyframes", real[name]), (f"VQ({name} keyframes)", through_vq[name])):
             print(row(f"{label}, upsampled", gt, upsample_guide_poses(given, CHUNK, pipe.stride)[None]), flush=True)
+    truth = encoded(pipe, keys)
     for sampling in args.sampling:
-        start = time.perf_counter()
-        guides = sampled_guides(pipe, chunks, audio, args.samples, sampling)
-        up = np.stack([upsample_guide_poses(g, CHUNK, pipe.stride) for g in guides])
-        print(row(f"sampled {json.dumps(sampling)}", gt, up) + f"  ({time.perf_counter() - start:.0f} s)", flush=True)
+        for label, given in (("sampled", None), ("one token ahead", truth)):
+            start = time.perf_counter()
+            guides = sampled_guides(pipe, chunks, audio, args.samples, sampling, given)
+            up = np.stack([upsample_guide_poses(g, CHUNK, pipe.stride) for g in guides])
+            print(row(f"{label} {json.dumps(sampling)}", gt, up) + f"  ({time.perf_counter() - start:.0f} s)",
+                  flush=True)
     if args.body:
         for name, given in (("body | GT keyframes", keys), ("body | VQ(GT keyframes)", through_vq["GT"])):
             body = np.stack([pipe(a, parts=("body",), samples=1, seed=i, person=c.person, guide_poses=g).body

@@ -10,7 +10,8 @@ scenes (never the test scenes the evaluation reports on), each chunk generated a
 Face: FD_g and Div_g against the ground truth, the three lip errors (mm^2) and the mouth's
 correlation with the self's loudness, for the model and, with --ablations, its "w/o L". --base holds the
 other settings fixed at other values than their defaults (a JSON object of SamplingSettings fields). Body: FD_g,
-FD_k, Div_sample and the keyframe speed peak (evaluation/evaluate.py says what each is).
+FD_k, Div_sample, the keyframe speed peak, beat consistency and the listener/speaker ratio (evaluation/evaluate.py
+says what each is; the ground truth's beat and ratio are printed first).
 """
 
 from __future__ import annotations
@@ -46,7 +47,9 @@ def figures(part: str, gt: np.ndarray, motion: np.ndarray, audio: list[np.ndarra
         return (f"{row}  Div_g {metrics.div_g(motion):.3f}  lips {lips['horizontal']:.2f} / {lips['vertical']:.2f} / "
                 f"{lips['mesh_l2']:.2f}  mouth~loudness {mouth:.3f}")
     peak = keyframe_speed_peak(list(motion.reshape(-1, *motion.shape[2:])))
-    return f"{row}  FD_k {metrics.fd_k(gt, motion):.5f}  Div_sample {metrics.div_sample(motion):.4f}  keyframe peak {peak:.2f}"
+    behaviour = _behaviour(audio, [audio_onsets(a) for a in audio], MethodMotion(motion, None))
+    return (f"{row}  FD_k {metrics.fd_k(gt, motion):.5f}  Div_sample {metrics.div_sample(motion):.4f}  keyframe peak "
+            f"{peak:.2f}  beat {behaviour['beat']:.3f}  listener/speaker {behaviour['listener/speaker']:.3f}")
 
 
 def main() -> None:
@@ -74,6 +77,9 @@ def main() -> None:
     gt = np.stack([c.takes()[0][0 if args.part == "body" else 1] for c in chunks])
     print(f"{len(chunks)} validation chunks of 20 s, {args.samples} samples each, {args.part}"
           + (f", with {json.dumps(args.base)}" if args.base else ""))
+    if args.part == "body":
+        truth = _behaviour(audio, [audio_onsets(a) for a in audio], MethodMotion(gt[None], None))
+        print(f"GT: beat {truth['beat']:.3f}  listener/speaker {truth['listener/speaker']:.3f}")
     for name, pipe in pipes.items():
         for value in args.values:
             start = time.perf_counter()

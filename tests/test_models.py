@@ -425,6 +425,29 @@ def test_guide_training_loss_and_any_length():
         assert torch.isfinite(out["loss"])
 
 
+def test_guide_trains_on_inputs_replaced_by_its_own_samples_or_random_codes():
+    tokens, audio = torch.randint(0, 32, (2, 4, 4)), feats(2, 120)
+    plain = GuideTransformer(guide_cfg())
+    seen = {}
+    for rates in ({}, {"own_token_rate": 0.5}, {"random_token_rate": 0.5}):
+        guide = GuideTransformer(dataclasses.replace(guide_cfg(), **rates))
+        guide.load_state_dict(plain.state_dict())
+        fed = []
+        run = guide._run
+        guide._run = lambda ids, *a, **k: (fed.append(ids.clone()), run(ids, *a, **k))[1]  # noqa: E731
+        out = guide.training_loss(tokens, audio, generator=torch.Generator().manual_seed(0))
+        out["loss"].backward()
+        seen[tuple(rates)] = fed[-1]
+        assert torch.isfinite(out["loss"])
+        guide.eval()  # sampling and evaluation feed the codes as they are
+        fed.clear()
+        guide.training_loss(tokens, audio)
+        assert torch.equal(fed[-1], seen[()])
+    share = {k: (v != seen[()]).float().mean().item() for k, v in seen.items()}
+    assert share[()] == 0 and 0.1 < share[("random_token_rate",)] < 0.6 and 0.05 < share[("own_token_rate",)] < 0.6
+    assert len(fed) == 1  # in eval no extra pass
+
+
 def test_nucleus_sampling():
     logits = torch.randn(64, 50)
     assert torch.equal(nucleus_sample(logits, top_p=1e-9), logits.argmax(-1))

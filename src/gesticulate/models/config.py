@@ -169,6 +169,10 @@ class GuideTransformerConfig:
     guide_stride: int = 30
     cond_drop_prob: float = 0.2
     label_smoothing: float = 0.1  # the paper's; the small preset's is 0
+    # beyond the paper, against exposure bias: the share of input tokens replaced in training by what the model itself
+    # samples there (scheduled sampling: a no-grad pass first) or by random codes of their level
+    own_token_rate: float = 0.0
+    random_token_rate: float = 0.0
     num_people: int = 0  # > 0: conditioned on who moves (a person embedding in its FiLM vector); 0: not
 
 

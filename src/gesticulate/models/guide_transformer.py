@@ -27,7 +27,7 @@ from torch import Tensor, nn
 from gesticulate.models.attention import LayerCache, rotary_freqs
 from gesticulate.models.audio_encoder import build_audio_encoder
 from gesticulate.models.config import GuideTransformerConfig, attention_rate
-from gesticulate.models.draws import rand
+from gesticulate.models.draws import rand, randint
 from gesticulate.models.film_transformer import CrossInput, FiLMDecoderLayer, PersonEmbedding, person_vector
 from gesticulate.models.losses import masked_mean
 
@@ -143,8 +143,29 @@ class GuideTransformer(nn.Module):
                 cond_drop: Tensor | None = None, person: Tensor | None = None) -> Tensor:
         """Teacher forcing: flat codes (B, S) -> logits (B, S + 1, C); logits[:, s] predicts token s."""
         ctx = self.encode_audio(audio, num_frames, mask, cond_drop, person)
+        return self._run(self._start_and(codes), 0, ctx, None)
+
+    def _start_and(self, codes: Tensor) -> Tensor:
+        """Input rows of the start token followed by flat codes (B, S)."""
         start = torch.full((codes.shape[0], 1), self.start_token, dtype=torch.long, device=codes.device)
-        return self._run(torch.cat([start, self._input_ids(codes, 0)], dim=1), 0, ctx, None)
+        return torch.cat([start, self._input_ids(codes, 0)], dim=1)
+
+    def _exposed(self, codes: Tensor, ctx: AudioContext, generator: torch.Generator | None) -> Tensor:
+        """The flat input codes (B, S) with some replaced, as sampling will feed them: own_token_rate of them by
+        what the model samples there given the true ones before (one pass without gradients), random_token_rate by
+        random codes of their level (own_token_rate and random_token_rate 0: the codes as they are)."""
+        cfg = self.config
+        if not (self.training and (cfg.own_token_rate or cfg.random_token_rate)):
+            return codes
+        u = rand(tuple(codes.shape), generator, codes.device)
+        out = torch.where(u < cfg.random_token_rate, randint(cfg.codebook_size, tuple(codes.shape), generator,
+                                                              codes.device), codes)
+        if cfg.own_token_rate:
+            with torch.no_grad():
+                logits = self._run(self._start_and(codes), 0, ctx, None)[:, :-1]
+                own = nucleus_sample(logits.reshape(-1, logits.shape[-1]), generator=generator).reshape(codes.shape)
+            out = torch.where(u >= 1 - cfg.own_token_rate, own, out)
+        return out
 
     def training_loss(self, tokens: Tensor, audio: Tensor, num_frames: int | None = None, mask: Tensor | None = None,
                       keyframe_mask: Tensor | None = None, generator: torch.Generator | None = None,
@@ -158,7 +179,9 @@ class GuideTransformer(nn.Module):
         b, k, q = tokens.shape
         flat = rearrange(tokens, "b k q -> b (k q)")
         drop = rand((b,), generator, tokens.device) < self.config.cond_drop_prob
-        logits = self(flat[:, :-1], audio, num_frames, mask, drop, person)
+        ctx = self.encode_audio(audio, num_frames, mask, drop, person)
+        inputs = self._start_and(self._exposed(flat[:, :-1], ctx, generator))
+        logits = self._run(inputs, 0, ctx, None)
         ce = F.cross_entropy(rearrange(logits, "b s c -> b c s"), flat.long(), reduction="none",
                              label_smoothing=self.config.label_smoothing)
         if keyframe_mask is None and mask is not None:
