@@ -150,8 +150,8 @@ class RVQConfig:
     dead_code_ratio: float = 0.1
     commit_weight: float = 0.02
     rotation_trick: bool = False  # False = the plain straight-through estimator of the paper
-    # of the encoder's and decoder's dilated convs: 2 sees 8 keyframes (a token codes a pose in its context);
-    # 1 makes them pointwise, so every token codes one keyframe's pose alone
+    # the kernel of the encoder's and decoder's dilated convs: 2 reads 8 keyframes (a token codes a pose in its
+    # context); 1 makes them pointwise, every token one keyframe's pose alone (samples worse: docs/models.md)
     kernel_size: int = 2
 
 
@@ -170,7 +170,8 @@ class GuideTransformerConfig:
     cond_drop_prob: float = 0.2
     label_smoothing: float = 0.1  # the paper's; the small preset's is 0
     # beyond the paper, against exposure bias: the share of input tokens replaced in training by what the model itself
-    # samples there (scheduled sampling: a no-grad pass first) or by random codes of their level
+    # samples there (scheduled sampling: a no-grad pass first) or by random codes of their level (neither helped the
+    # small preset's samples: docs/models.md)
     own_token_rate: float = 0.0
     random_token_rate: float = 0.0
     num_people: int = 0  # > 0: conditioned on who moves (a person embedding in its FiLM vector); 0: not

@@ -4,8 +4,9 @@ What it quantises (following the notes on the official code): the 1 fps guide po
 one latent per keyframe, with NO further temporal downsampling: K keyframes -> K x 4 tokens.
 Encoder and decoder are causal stacks of kernel-2 dilated 1-D convs with a receptive field of
 8 keyframes each, so token k depends only on keyframes <= k (a prefix stays a prefix, which keeps
-long-audio windows continuous); with `kernel_size` 1 they are pointwise and a token is one pose. Codebooks are learned by EMA (vector-quantize-pytorch), k-means
-initialised on the first batch, dead codes (rarely used ones) re-seeded from the batch.
+long-audio windows continuous); with `kernel_size` 1 they are pointwise and a token is one pose.
+Codebooks are learned by EMA (vector-quantize-pytorch), k-means initialised on the first batch, dead
+codes (rarely used ones) re-seeded from the batch.
 """
 
 from __future__ import annotations
