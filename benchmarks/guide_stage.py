@@ -66,12 +66,12 @@ def one_token_ahead(guide: GuideTransformer, truth: torch.Tensor):
     @torch.no_grad()
     def sample(audio, num_keyframes, *, num_frames=None, top_p=0.94, temperature=1.0, generator=None,
                guidance_scale=1.0, person=None, **_):
-        guide.eval()
         b, q = audio.shape[0], guide.config.num_quantizers
         flat = rearrange(truth[:num_keyframes], "k q -> (k q)").expand(b, -1)
         logits = guide(flat[:, :-1], audio, num_frames, person=person)
         if guidance_scale != 1.0:
-            null = guide(flat[:, :-1], audio, num_frames, cond_drop=torch.ones(b, dtype=torch.bool), person=person)
+            dropped = torch.ones(b, dtype=torch.bool, device=audio.device)
+            null = guide(flat[:, :-1], audio, num_frames, cond_drop=dropped, person=person)
             logits = null + guidance_scale * (logits - null)
         drawn = nucleus_sample(logits.reshape(-1, logits.shape[-1]), top_p, temperature, generator)
         return rearrange(drawn, "(b k q) -> b k q", b=b, q=q)
