@@ -1,12 +1,12 @@
 """What does streaming cost the motion? Offline generation against streams, on the validation scenes.
 
     python benchmarks/stream_quality.py BUNDLE PEOPLE_DIR [--chunks-per-person 4] [--steps 20 4]
-                                        [--no-windows] [--every 0.2 0.3] [--live-steps 4] [--immediate]
+                                        [--no-windows] [--window 4] [--every 0.2 0.3] [--live-steps 4] [--immediate]
 
 Rows, each chunk generated as its own person with one take (seed = the chunk's index), against the
 ground truth of every person's validation chunks (never the test scenes): offline generation at each
 of --steps; the stream in live streaming's windows (generation.defaults.STREAM_*), which is what
-`evaluate --streaming` reports; and the low-latency stream (Pipeline.stream's `every`) at each of
+`evaluate --streaming` reports (--window: windows of other lengths, the same hop); and the low-latency stream (Pipeline.stream's `every`) at each of
 --every seconds and --live-steps (with --immediate, also each of those handing its frames out at
 once). Figures: body FD_g and FD_k, the three lip errors (mm^2), the listener/speaker motion ratio
 and the mouth's correlation with the self's loudness.
@@ -55,6 +55,8 @@ def main() -> None:
     parser.add_argument("--chunks-per-person", type=int, default=4)
     parser.add_argument("--steps", type=int, nargs="*", default=[20, 4], help="offline rows")
     parser.add_argument("--no-windows", action="store_true", help="leave out the row of live streaming's windows")
+    parser.add_argument("--window", type=float, default=STREAM_WINDOW / FPS,
+                        help="seconds of the streamed windows (default live streaming's); they still hop by its hop")
     parser.add_argument("--every", type=float, nargs="*", default=[0.2, 0.3], help="seconds, low-latency rows")
     parser.add_argument("--live-steps", type=int, default=4)
     parser.add_argument("--immediate", action="store_true", help="also the low-latency rows handing frames out at once")
@@ -64,11 +66,11 @@ def main() -> None:
     gt = MethodMotion(*(np.stack([c.takes()[0][k] for c in chunks]) for k in (0, 1)))
     onsets = [audio_onsets(a) for a in audio]
     whole = Pipeline.from_pretrained(args.bundle)
-    windows = Pipeline.from_pretrained(args.bundle, window=STREAM_WINDOW, overlap=STREAM_WINDOW - STREAM_HOP)
+    window = round(args.window * FPS)
+    windows = Pipeline.from_pretrained(args.bundle, window=window, overlap=window - STREAM_HOP)
     rows = {f"offline, {s} steps": offline(whole, s) for s in args.steps}
     if not args.no_windows:
-        rows[f"stream, windows of {STREAM_WINDOW // FPS} s every {STREAM_HOP // FPS} s, 20 steps"] = \
-            streamed(windows, 20, None)
+        rows[f"stream, windows of {window / FPS:g} s every {STREAM_HOP // FPS} s, 20 steps"] = streamed(windows, 20, None)
     for every in args.every:
         for immediate in (False, True)[: 1 + args.immediate]:
             rows[f"low latency, every {every:g} s, {args.live_steps} steps{', immediate' * immediate}"] = \
