@@ -33,6 +33,7 @@ from gesticulate.data.people import open_people
 from gesticulate.evaluation import metrics
 from gesticulate.evaluation.baselines import SegmentBank
 from gesticulate.evaluation.evaluate import CHUNK, upsample_guide_poses
+from gesticulate.models.guidance import combine
 from gesticulate.models.guide_transformer import GuideTransformer, nucleus_sample
 from gesticulate.pipeline import Pipeline
 from settings_sweep import validation_chunks
@@ -71,8 +72,8 @@ def one_token_ahead(guide: GuideTransformer, truth: torch.Tensor):
         logits = guide(flat[:, :-1], audio, num_frames, person=person)
         if guidance_scale != 1.0:
             dropped = torch.ones(b, dtype=torch.bool, device=audio.device)
-            null = guide(flat[:, :-1], audio, num_frames, cond_drop=dropped, person=person)
-            logits = null + guidance_scale * (logits - null)
+            logits = combine(logits, guide(flat[:, :-1], audio, num_frames, cond_drop=dropped, person=person),
+                             guidance_scale)
         drawn = nucleus_sample(logits.reshape(-1, logits.shape[-1]), top_p, temperature, generator)
         return rearrange(drawn, "(b k q) -> b k q", b=b, q=q)
     return sample

@@ -38,16 +38,16 @@ def validation_chunks(people_dir: Path, per_person: int) -> list[TestChunk]:
             for scene, start in evaluation_chunks(corpus, "val", CHUNK)[:per_person]]
 
 
-def figures(part: str, gt: np.ndarray, motion: np.ndarray, audio: list[np.ndarray]) -> str:
-    """motion (S, N, T, D) against gt (N, T, D)."""
+def figures(part: str, gt: np.ndarray, motion: np.ndarray, audio: list[np.ndarray], onsets: list[np.ndarray]) -> str:
+    """motion (S, N, T, D) against gt (N, T, D); onsets: the self's audio onsets of each chunk (audio_onsets)."""
     row = f"FD_g {metrics.fd_g(gt, motion):.4f}"
     if part == "face":
         lips = _lip_table(gt, motion)
-        mouth = _behaviour(audio, [audio_onsets(a) for a in audio], MethodMotion(None, motion))["mouth~loudness"]
+        mouth = _behaviour(audio, onsets, MethodMotion(None, motion))["mouth~loudness"]
         return (f"{row}  Div_g {metrics.div_g(motion):.3f}  lips {lips['horizontal']:.2f} / {lips['vertical']:.2f} / "
                 f"{lips['mesh_l2']:.2f}  mouth~loudness {mouth:.3f}")
     peak = keyframe_speed_peak(list(motion.reshape(-1, *motion.shape[2:])))
-    behaviour = _behaviour(audio, [audio_onsets(a) for a in audio], MethodMotion(motion, None))
+    behaviour = _behaviour(audio, onsets, MethodMotion(motion, None))
     return (f"{row}  FD_k {metrics.fd_k(gt, motion):.5f}  Div_sample {metrics.div_sample(motion):.4f}  keyframe peak "
             f"{peak:.2f}  beat {behaviour['beat']:.3f}  listener/speaker {behaviour['listener/speaker']:.3f}")
 
@@ -77,8 +77,9 @@ def main() -> None:
     gt = np.stack([c.takes()[0][0 if args.part == "body" else 1] for c in chunks])
     print(f"{len(chunks)} validation chunks of 20 s, {args.samples} samples each, {args.part}"
           + (f", with {json.dumps(args.base)}" if args.base else ""))
+    onsets = [audio_onsets(a) for a in audio]
     if args.part == "body":
-        truth = _behaviour(audio, [audio_onsets(a) for a in audio], MethodMotion(gt[None], None))
+        truth = _behaviour(audio, onsets, MethodMotion(gt[None], None))
         print(f"GT: beat {truth['beat']:.3f}  listener/speaker {truth['listener/speaker']:.3f}")
     for name, pipe in pipes.items():
         for value in args.values:
@@ -86,7 +87,7 @@ def main() -> None:
             motion = np.stack([getattr(pipe(a, parts=(args.part,), samples=args.samples, seed=i, person=c.person,
                                             **{**args.base, knob: kind(value)}), args.part)
                                for i, (c, a) in enumerate(zip(chunks, audio, strict=True))], 1)
-            print(f"{name:11s} {knob} {value:4g}: {figures(args.part, gt, motion, audio)}  "
+            print(f"{name:11s} {knob} {value:4g}: {figures(args.part, gt, motion, audio, onsets)}  "
                   f"({time.perf_counter() - start:.0f} s)", flush=True)
 
 

@@ -6,10 +6,10 @@
 Rows, each chunk generated as its own person with one take (seed = the chunk's index), against the
 ground truth of every person's validation chunks (never the test scenes): offline generation at each
 of --steps; the stream in live streaming's windows (generation.defaults.STREAM_*), which is what
-`evaluate --streaming` reports (--window: windows of other lengths, the same hop); and the low-latency stream (Pipeline.stream's `every`) at each of
---every seconds and --live-steps (with --immediate, also each of those handing its frames out at
-once). Figures: body FD_g and FD_k, the three lip errors (mm^2), the listener/speaker motion ratio
-and the mouth's correlation with the self's loudness.
+`evaluate --streaming` reports (--window: windows of other lengths, the same hop); and the low-latency
+stream (Pipeline.stream's `every`) at each of --every seconds and --live-steps (with --immediate, also
+each of those handing its frames out at once). Figures: body FD_g and FD_k, the three lip errors
+(mm^2), the listener/speaker motion ratio and the mouth's correlation with the self's loudness.
 """
 
 from __future__ import annotations
@@ -70,7 +70,8 @@ def main() -> None:
     windows = Pipeline.from_pretrained(args.bundle, window=window, overlap=window - STREAM_HOP)
     rows = {f"offline, {s} steps": offline(whole, s) for s in args.steps}
     if not args.no_windows:
-        rows[f"stream, windows of {window / FPS:g} s every {STREAM_HOP // FPS} s, 20 steps"] = streamed(windows, 20, None)
+        rows[f"stream, windows of {window / FPS:g} s every {STREAM_HOP // FPS} s, 20 steps"] = \
+            streamed(windows, 20, None)
     for every in args.every:
         for immediate in (False, True)[: 1 + args.immediate]:
             rows[f"low latency, every {every:g} s, {args.live_steps} steps{', immediate' * immediate}"] = \

@@ -29,6 +29,7 @@ from gesticulate.models.audio_encoder import build_audio_encoder
 from gesticulate.models.config import GuideTransformerConfig, attention_rate
 from gesticulate.models.draws import rand, randint
 from gesticulate.models.film_transformer import CrossInput, FiLMDecoderLayer, PersonEmbedding, person_vector
+from gesticulate.models.guidance import combine
 from gesticulate.models.losses import masked_mean
 
 
@@ -255,8 +256,7 @@ class GuideTransformer(nn.Module):
             for j in range(known.shape[1], total):
                 logits = self.step(state, torch.cat([feed, feed]) if guided else feed)[:, -1]
                 if guided:
-                    cond, uncond = logits.chunk(2)
-                    logits = uncond + guidance_scale * (cond - uncond)
+                    logits = combine(*logits.chunk(2), guidance_scale)
                 feed = nucleus_sample(logits, top_p, temperature, generator)[:, None]
                 tokens.append(feed)
             return rearrange(torch.cat(tokens, dim=1), "b (k q) -> b k q", q=q)
