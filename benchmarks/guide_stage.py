@@ -10,7 +10,7 @@ Rows, each against the ground truth of every person's validation chunks (never t
   plain and through the VQ-VAE: what copying real keyframes gives, the bar for a guide transformer;
 - the guide transformer's sampled keyframes, upsampled (the evaluation's VQ-only), once per --sampling, and
   each token sampled one ahead of the ground truth's tokens (teacher forced: every token given the true ones
-  before it): what the guide's errors cost once they compound, it being fed its own samples;
+  before it; a causal guide's only): what the guide's errors cost once they compound, it being fed its own samples;
 - with --body, the body diffusion given the exact and the VQ-reconstructed keyframes.
 Each row prints FD_g, FD_k, Div_sample and the keyframe step (the mean joint travel between
 consecutive keyframes, m). The guide-only rows skip the body diffusion, so sampling settings are fast
@@ -126,8 +126,9 @@ def main() -> None:
         for label, given in ((f"{name} keyframes", real[name]), (f"VQ({name} keyframes)", through_vq[name])):
             print(row(f"{label}, upsampled", gt, upsample_guide_poses(given, CHUNK, pipe.stride)[None]), flush=True)
     truth = encoded(pipe, keys)
+    ways = [("sampled", None)] + ([] if pipe.bundle.guide.masked else [("one token ahead", truth)])
     for sampling in args.sampling:
-        for label, given in (("sampled", None), ("one token ahead", truth)):
+        for label, given in ways:
             start = time.perf_counter()
             guides = sampled_guides(pipe, chunks, audio, args.samples, sampling, given)
             up = np.stack([upsample_guide_poses(g, CHUNK, pipe.stride) for g in guides])

@@ -479,6 +479,35 @@ def test_guide_sampling_tokens_prefix_and_seed():
     assert guide.sample(audio, 5, top_p=0.9).shape == (2, 5, 4)
 
 
+
+def test_masked_guide_sees_both_ways_trains_on_hidden_tokens_and_fills_in_after_a_prefix():
+    guide = GuideTransformer(dataclasses.replace(guide_cfg(), order="masked", decode_steps=4, confidence_noise=1.0)).eval()
+    audio, codes = feats(2, 120), torch.randint(0, 32, (2, 16))
+    with torch.no_grad():  # a later token changes the first one's logits: no causal mask
+        first = lambda c: guide._run(guide._input_ids(c, 0), 0, guide.encode_audio(audio), None)[:, 0]  # noqa: E731
+        later = codes.clone()
+        later[:, -1] = (later[:, -1] + 1) % 32
+        assert not torch.allclose(first(codes), first(later))
+    fed = []
+    run = guide._run
+    guide._run = lambda ids, *a, **k: (fed.append(ids.clone()), run(ids, *a, **k))[1]  # noqa: E731
+    guide.train()
+    out = guide.training_loss(codes.reshape(2, 4, 4), audio, generator=torch.Generator().manual_seed(0))
+    out["loss"].backward()
+    hidden = fed[-1] == guide.start_token
+    assert torch.isfinite(out["loss"]) and hidden.any(1).all() and fed[-1].shape == codes.shape
+    fed.clear()
+    prefix = codes.reshape(2, 4, 4)[:, :1]
+    g = lambda: torch.Generator().manual_seed(3)  # noqa: E731
+    a = guide.sample(audio, prefix=prefix, top_p=0.9, generator=g(), guidance_scale=2.0)
+    assert a.shape == (2, 4, 4) and torch.equal(a[:, :1], prefix) and a.min() >= 0 and a.max() < 32
+    assert len(fed) == 4  # decode_steps passes (cond and null audio in one batch)
+    assert [int((f[:2] == guide.start_token).sum()) for f in fed] == [24, 22, 16, 8]  # cos schedule, 12 per row
+    assert torch.equal(a, guide.sample(audio, prefix=prefix, top_p=0.9, generator=g(), guidance_scale=2.0))
+    with pytest.raises(ValueError, match="order"):
+        GuideTransformer(dataclasses.replace(guide_cfg(), order="sideways"))
+
+
 # --- configs and checkpoints -----------------------------------------------------------------
 
 def test_presets_and_config_round_trip():

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -284,6 +285,24 @@ def test_finished_models_are_not_retrained_and_features_are_cached_once(bundle, 
     ablated = train_model("body", rig_corpus, out, configs=rig_configs, ablation="w/o P", **tiny())
     assert ablated.directory == out / "body-wo-P" and not load_model(ablated.directory).config.use_guide_poses
     assert {p: p.stat().st_mtime_ns for p in cached} == mtimes  # a second model read the cache, nothing recomputed
+
+
+
+def test_a_run_starts_from_a_trained_model_of_the_same_config_only(bundle, rig_corpus, rig_configs, tmp_path):
+    out, _ = bundle
+    (tmp_path / "out").mkdir()
+    shutil.copytree(out / "vq", tmp_path / "out" / "vq")
+    still = dict(recipe=dataclasses.replace(RECIPE, lr=0.0), window=WINDOW, progress=False)  # lr 0: nothing moves
+    result = train_model("guide", rig_corpus, tmp_path / "out", configs=rig_configs, start_from=out / "guide", **still)
+    start, trained = load_model(out / "guide").state_dict(), load_model(result.directory).state_dict()
+    assert start.keys() == trained.keys() and all(torch.equal(start[k], trained[k]) for k in start)
+    record = json.loads((result.directory / "training.json").read_text())
+    assert record["start_from"] == {"model": "guide", "steps": RECIPE.steps}
+    wider = dataclasses.replace(rig_configs, guide=dataclasses.replace(rig_configs.guide, dim=32))
+    with pytest.raises(TrainingError, match="another config"):
+        train_model("guide", rig_corpus, tmp_path / "b", configs=wider, start_from=out / "guide", **still)
+    with pytest.raises(TrainingError, match="no finished model"):
+        train_model("guide", rig_corpus, tmp_path / "b", configs=rig_configs, start_from=tmp_path, **still)
 
 
 class _StopAt(Callback):

@@ -112,13 +112,16 @@ def _kind_command(kind: str):
         resume: bool = typer.Option(True, "--resume/--no-resume", help="Resume from OUT/<model>/run/checkpoints/"
                                                                        "last.ckpt, or start over."),
         force: bool = FORCE,
+        start_from: Optional[Path] = typer.Option(None, "--start-from", help="A trained model directory of this "
+                                                  "kind and config (a release's too) to start from instead of random "
+                                                  "weights: --steps more steps of its recipe."),
         *,
         training: dict,
     ) -> None:
         from gesticulate.training import train_model
 
         _report([_run(train_model, kind, steps=steps, batch_size=batch_size, ablation=ablation, resume=resume,
-                      force=force, **training)])
+                      force=force, start_from=start_from, **training)])
 
     command.__doc__ = f"Train {KINDS[kind].help}."
     return _training_command(command)

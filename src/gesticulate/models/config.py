@@ -174,6 +174,14 @@ class GuideTransformerConfig:
     # small preset's samples: docs/models.md)
     own_token_rate: float = 0.0
     random_token_rate: float = 0.0
+    # "causal": the paper's, token by token; "masked" (beyond the paper, MaskGIT-style): bidirectional, trained to fill
+    # in a random share of hidden tokens, sampled in decode_steps passes that each keep the most confident draws (it
+    # sampled further from the data than "causal" for the small preset: docs/models.md)
+    order: str = "causal"
+    decode_steps: int = 40
+    # Gumbel noise on the confidences of a masked decode, fading to 0 by its last pass; MaskGIT's 4.5 or less picks
+    # the easy tokens first and its samples collapse, 20 reveals them in near-random order (the best measured)
+    confidence_noise: float = 20.0
     num_people: int = 0  # > 0: conditioned on who moves (a person embedding in its FiLM vector); 0: not
 
 

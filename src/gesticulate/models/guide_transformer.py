@@ -12,11 +12,18 @@ sampling K keyframes cost one audio encoding and one token step per token (the o
 the audio stack and the whole prefix for each of its 80 tokens); sampling can continue a given
 token prefix, and optionally apply classifier-free guidance to the logits; a person-conditioned
 model (num_people > 0) adds who moves to its FiLM vector, in both passes of guidance.
+
+Also beyond the paper, GuideTransformerConfig.order "masked" (MaskGIT, Chang et al. 2022): the same network
+with bidirectional self-attention, trained to fill in a cosine-scheduled share of hidden tokens, and sampled in
+decode_steps passes over the whole window, each keeping its most confident draws. Sampled token by token, the
+causal model's draws feed every later draw, and its errors compound (docs/models.md).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+
+import math
 
 import torch
 import torch.nn.functional as F
@@ -53,6 +60,9 @@ def nucleus_sample(logits: Tensor, top_p: float = 0.94, temperature: float = 1.0
     return order.gather(-1, choice)[..., 0]
 
 
+ORDERS = ("causal", "masked")
+
+
 @dataclass
 class AudioContext:
     memory: Tensor  # (B, T, dim)
@@ -77,10 +87,13 @@ class GuideTransformer(nn.Module):
     def __init__(self, config: GuideTransformerConfig):
         super().__init__()
         q, c, d = config.num_quantizers, config.codebook_size, config.dim
+        if config.order not in ORDERS:
+            raise ValueError(f"unknown guide order {config.order!r}; choose from {ORDERS}")
+        self.masked = config.order == "masked"
         self.audio_encoder = build_audio_encoder(config.audio)
         self.config = replace(config, audio=self.audio_encoder.config)
         self.input_kind = self.audio_encoder.input_kind
-        self.start_token = q * c
+        self.start_token = q * c  # causal: the start token; masked: the hidden token (its level embedding added)
         self.token_embedding = nn.Embedding(q * c + 1, d)  # level l code i -> row l * C + i; last row: start
         self.level_embedding = nn.Embedding(q, d)  # the level of the token being predicted
         self.audio_proj = nn.Linear(self.audio_encoder.dim, d)
@@ -91,7 +104,7 @@ class GuideTransformer(nn.Module):
         self.rotary = RotaryEmbedding(d // config.heads)
         self.layers = nn.ModuleList([
             FiLMDecoderLayer(d, config.heads, config.ff_dim, config.dropout, attention_dropout=attention_rate(config),
-                             cross_attend=True, causal=True)
+                             cross_attend=True, causal=not self.masked)
             for _ in range(config.depth)
         ])
         self.out_norm = nn.LayerNorm(d)
@@ -168,6 +181,15 @@ class GuideTransformer(nn.Module):
             out = torch.where(u >= 1 - cfg.own_token_rate, own, out)
         return out
 
+    @staticmethod
+    def _hidden(shape: tuple[int, int], generator: torch.Generator | None, device: torch.device) -> Tensor:
+        """(B, S) which tokens a masked model's training hides: a share cos(pi/2 u), u uniform, of each row (at
+        least one token), at random places (MaskGIT's schedule)."""
+        b, s = shape
+        count = torch.ceil(torch.cos(math.pi / 2 * rand((b, 1), generator, device)) * s).clamp_min(1)
+        rank = rand((b, s), generator, device).argsort(-1).argsort(-1)
+        return rank < count
+
     def training_loss(self, tokens: Tensor, audio: Tensor, num_frames: int | None = None, mask: Tensor | None = None,
                       keyframe_mask: Tensor | None = None, generator: torch.Generator | None = None,
                       person: Tensor | None = None) -> dict[str, Tensor]:
@@ -181,13 +203,19 @@ class GuideTransformer(nn.Module):
         flat = rearrange(tokens, "b k q -> b (k q)")
         drop = rand((b,), generator, tokens.device) < self.config.cond_drop_prob
         ctx = self.encode_audio(audio, num_frames, mask, drop, person)
-        inputs = self._start_and(self._exposed(flat[:, :-1], ctx, generator))
+        hidden = self._hidden(flat.shape, generator, flat.device) if self.masked else None
+        if hidden is not None:  # logits[:, s] predict token s from the tokens left visible
+            inputs = torch.where(hidden, self.start_token, self._input_ids(flat, 0))
+        else:
+            inputs = self._start_and(self._exposed(flat[:, :-1], ctx, generator))
         logits = self._run(inputs, 0, ctx, None)
         ce = F.cross_entropy(rearrange(logits, "b s c -> b c s"), flat.long(), reduction="none",
                              label_smoothing=self.config.label_smoothing)
         if keyframe_mask is None and mask is not None:
             keyframe_mask = mask[:, :: self.config.guide_stride][:, :k]
         w = torch.ones_like(ce) if keyframe_mask is None else repeat(keyframe_mask.to(ce.dtype), "b k -> b (k q)", q=q)
+        if hidden is not None:
+            w = w * hidden  # a masked model is scored on the tokens it did not see
         mean = lambda x: (x * w).sum() / w.sum().clamp_min(1.0)  # noqa: E731 - over valid tokens
         with torch.no_grad():  # the figures to hold against chance (ln C): plain cross-entropy, per residual level too
             plain = F.cross_entropy(rearrange(logits, "b s c -> b c s"), flat.long(), reduction="none")
@@ -246,12 +274,15 @@ class GuideTransformer(nn.Module):
             k = num_keyframes if num_keyframes is not None else -(-h.shape[1] // self.config.guide_stride)
             if guided:
                 ctx = ctx.cat(self._context(h, mask, torch.ones(b, dtype=torch.bool, device=h.device), person))
-            state = GuideState(ctx, [LayerCache() for _ in self.layers])
             known = torch.zeros(b, 0, dtype=torch.long, device=audio.device)
             if prefix is not None:
                 known = rearrange(prefix.to(audio.device).long(), "b p q -> b (p q)")[:, : k * q]
-            tokens = [known]
             total = k * q
+            if self.masked:
+                sample = self._fill_in(ctx, known, total, guidance_scale, top_p, temperature, generator)
+                return rearrange(sample, "b (k q) -> b k q", q=q)
+            state = GuideState(ctx, [LayerCache() for _ in self.layers])
+            tokens = [known]
             feed = known
             for j in range(known.shape[1], total):
                 logits = self.step(state, torch.cat([feed, feed]) if guided else feed)[:, -1]
@@ -262,3 +293,29 @@ class GuideTransformer(nn.Module):
             return rearrange(torch.cat(tokens, dim=1), "b (k q) -> b k q", q=q)
         finally:
             self.train(was_training)
+
+    def _fill_in(self, ctx: AudioContext, known: Tensor, total: int, guidance_scale: float, top_p: float,
+                 temperature: float, generator: torch.Generator | None) -> Tensor:
+        """A masked model's flat tokens (B, total) after the known ones (B, P): decode_steps passes, each drawing every
+        hidden token and keeping the most confident draws, so that a share cos(pi/2 t / steps) stays hidden after
+        pass t (MaskGIT's decoding; the confidence of a draw is its log-probability plus fading Gumbel noise)."""
+        cfg = self.config
+        b, given = known.shape
+        codes = torch.cat([known, known.new_zeros(b, total - given)], dim=1)
+        hidden = (torch.arange(total, device=codes.device) >= given).expand(b, -1)
+        guided = guidance_scale != 1.0
+        for t in range(1, cfg.decode_steps + 1):
+            inputs = torch.where(hidden, self.start_token, self._input_ids(codes, 0))
+            logits = self._run(torch.cat([inputs, inputs]) if guided else inputs, 0, ctx, None)
+            if guided:
+                logits = combine(*logits.chunk(2), guidance_scale)
+            drawn = nucleus_sample(logits.reshape(b * total, -1), top_p, temperature, generator).reshape(b, total)
+            confidence = logits.float().log_softmax(-1).gather(-1, drawn[..., None])[..., 0]
+            u = rand((b, total), generator, codes.device).clamp(1e-9, 1 - 1e-9)
+            confidence = confidence - cfg.confidence_noise * (1 - t / cfg.decode_steps) * torch.log(-torch.log(u))
+            stay_hidden = math.floor((total - given) * math.cos(math.pi / 2 * t / cfg.decode_steps))
+            rank = torch.where(hidden, -confidence, -math.inf).argsort(-1).argsort(-1)  # the known ones rank first
+            reveal = hidden & (rank < total - stay_hidden)
+            codes = torch.where(reveal, drawn, codes)
+            hidden = hidden & ~reveal
+        return codes

@@ -30,7 +30,7 @@ from torch import nn
 
 from gesticulate.audio.features import LogMelConfig
 from gesticulate.bundle import BundleError, finished_steps, model_dir, train_command, write_bundle_files
-from gesticulate.bundle.layout import LIP_STATS_FILE, RUN_DIR, TRAINING_FILE, fingerprint
+from gesticulate.bundle.layout import LIP_STATS_FILE, RUN_DIR, TRAINING_FILE, WEIGHTS_FILE, fingerprint
 from gesticulate.bundle.write import write_feature_stats, write_training_record
 from gesticulate.data.corpus import Corpus
 from gesticulate.data.feature_cache import cache_corpus, scenes_feature_stats
@@ -264,6 +264,7 @@ def train_model(
     progress: bool = True,
     callbacks: list[Callback] | None = None,
     window: WindowConfig = WindowConfig(),
+    start_from: str | Path | None = None,
 ) -> TrainResult:
     """Train `kind` (a name of models.KINDS: "lip", "face", "vq", "guide", "body") on the corpus in `data_dir` into `out_dir`.
 
@@ -273,7 +274,9 @@ def train_model(
     force=True retrains a finished model from scratch. devices > 1 trains with DDP; precision is
     Lightning's ("bf16-mixed" speeds up recent GPUs). `window` sets
     the training window lengths (the paper's: 400-600 frames, keyframes every 30). `data_dir` may be a people
-    directory: one person-conditioned model of all its people (num_people set from it).
+    directory: one person-conditioned model of all its people (num_people set from it). `start_from`: a finished
+    model directory of this kind and config (a release's too) whose weights a new run starts from instead of
+    random ones (its steps come on top; a resumed run's checkpoint wins).
     """
     try:
         default = default_recipe(kind, preset)  # checks both names
@@ -291,6 +294,7 @@ def train_model(
     if data.people:
         config = with_people(config, len(data.people))
     r = _recipe(recipe or default, steps, steps_scale, batch_size)
+    start = _start_weights(Path(start_from), what, config) if start_from is not None else None
     directory = model_dir(out_dir, kind, requested)  # a forced "w/o L" face is still this bundle's face
     run_dir = directory / RUN_DIR
     if rank_zero_only.rank == 0:
@@ -314,6 +318,8 @@ def train_model(
 
     torch.manual_seed(seed)  # the initial weights too are the seed's, whatever ran before in this process
     model, frozen = _build(what, config, out_dir, data_dir, corpus)
+    if start is not None:
+        model.load_state_dict(start[0])
     needs_features = audio_input(model) == "features"
     if needs_features:
         for c in data.corpora.values():
@@ -349,13 +355,31 @@ def train_model(
             "kind": kind, "ablation": ablation, "preset": preset, "steps": result.global_step,
             "batch_size": r.batch_size, "devices": result.trainer.world_size, "corpus": str(data_dir.resolve()),
             **({"people": list(data.people)} if data.people else {}),
-            "depends_on": depends_on, "recipe": r.__dict__, "window": window.__dict__, "precision": precision,
+            "depends_on": depends_on, **({"start_from": start[1]} if start is not None else {}), "recipe": r.__dict__, "window": window.__dict__, "precision": precision,
             "seconds_per_step": result.seconds_per_step, "metrics": metrics,
         })
     result.trainer.strategy.barrier("exported")
     log.info("%s model written to %s", kind, directory)
     return TrainResult(kind, ablation, directory, result.global_step, r.batch_size, False, result.seconds_per_step,
                        metrics)
+
+
+def _start_weights(directory: Path, kind: ModelKind, config: Any) -> tuple[dict, dict]:
+    """The weights of a finished model to start a run from, and what the training record says of them; refused
+    unless it is a model of this kind with this very config."""
+    from safetensors.torch import load_file
+
+    from gesticulate.models.checkpoint import load_config
+
+    steps = finished_steps(directory)
+    if steps is None:
+        raise TrainingError(f"--start-from {directory}: no finished model there (config.json, {WEIGHTS_FILE} and "
+                            f"{TRAINING_FILE})")
+    name, trained = load_config(directory)
+    if name != kind.network_name or config_to_dict(trained) != config_to_dict(config):
+        raise TrainingError(f"--start-from {directory}: a {name} of another config than the {kind.name} model to "
+                            "train (it needs the same preset, ablation and people)")
+    return load_file(str(directory / WEIGHTS_FILE)), {"model": directory.name, "steps": steps}
 
 
 def _export(directory: Path, model: nn.Module, lip: LipKeypointStats | None, record: dict) -> None:
