@@ -481,7 +481,8 @@ def test_guide_sampling_tokens_prefix_and_seed():
 
 
 def test_masked_guide_sees_both_ways_trains_on_hidden_tokens_and_fills_in_after_a_prefix():
-    guide = GuideTransformer(dataclasses.replace(guide_cfg(), order="masked", decode_steps=4, confidence_noise=1.0)).eval()
+    config = dataclasses.replace(guide_cfg(), order="masked", decode_steps=4, confidence_noise=1.0)
+    guide = GuideTransformer(config).eval()
     audio, codes = feats(2, 120), torch.randint(0, 32, (2, 16))
     with torch.no_grad():  # a later token changes the first one's logits: no causal mask
         first = lambda c: guide._run(guide._input_ids(c, 0), 0, guide.encode_audio(audio), None)[:, 0]  # noqa: E731
@@ -504,6 +505,8 @@ def test_masked_guide_sees_both_ways_trains_on_hidden_tokens_and_fills_in_after_
     assert len(fed) == 4  # decode_steps passes (cond and null audio in one batch)
     assert [int((f[:2] == guide.start_token).sum()) for f in fed] == [24, 22, 16, 8]  # cos schedule, 12 per row
     assert torch.equal(a, guide.sample(audio, prefix=prefix, top_p=0.9, generator=g(), guidance_scale=2.0))
+    with pytest.raises(ValueError, match="teacher forcing"):
+        guide(codes[:, :-1], audio)
     with pytest.raises(ValueError, match="order"):
         GuideTransformer(dataclasses.replace(guide_cfg(), order="sideways"))
 

@@ -15,15 +15,15 @@ model (num_people > 0) adds who moves to its FiLM vector, in both passes of guid
 
 Also beyond the paper, GuideTransformerConfig.order "masked" (MaskGIT, Chang et al. 2022): the same network
 with bidirectional self-attention, trained to fill in a cosine-scheduled share of hidden tokens, and sampled in
-decode_steps passes over the whole window, each keeping its most confident draws. Sampled token by token, the
-causal model's draws feed every later draw, and its errors compound (docs/models.md).
+decode_steps passes over the whole window, each keeping its most confident draws: no draw feeds a long chain
+of later ones, as the causal model's do (whose errors compound). For the small preset it samples further from
+the data all the same (docs/models.md).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
-
 import math
+from dataclasses import dataclass, replace
 
 import torch
 import torch.nn.functional as F
@@ -155,7 +155,10 @@ class GuideTransformer(nn.Module):
 
     def forward(self, codes: Tensor, audio: Tensor, num_frames: int | None = None, mask: Tensor | None = None,
                 cond_drop: Tensor | None = None, person: Tensor | None = None) -> Tensor:
-        """Teacher forcing: flat codes (B, S) -> logits (B, S + 1, C); logits[:, s] predicts token s."""
+        """Teacher forcing (a causal model): flat codes (B, S) -> logits (B, S + 1, C); logits[:, s] predicts token
+        s."""
+        if self.masked:
+            raise ValueError("a masked guide transformer has no teacher forcing: it sees the tokens both ways")
         ctx = self.encode_audio(audio, num_frames, mask, cond_drop, person)
         return self._run(self._start_and(codes), 0, ctx, None)
 

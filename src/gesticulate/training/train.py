@@ -355,7 +355,8 @@ def train_model(
             "kind": kind, "ablation": ablation, "preset": preset, "steps": result.global_step,
             "batch_size": r.batch_size, "devices": result.trainer.world_size, "corpus": str(data_dir.resolve()),
             **({"people": list(data.people)} if data.people else {}),
-            "depends_on": depends_on, **({"start_from": start[1]} if start is not None else {}), "recipe": r.__dict__, "window": window.__dict__, "precision": precision,
+            "depends_on": depends_on, **({"start_from": start[1]} if start is not None else {}),
+            "recipe": r.__dict__, "window": window.__dict__, "precision": precision,
             "seconds_per_step": result.seconds_per_step, "metrics": metrics,
         })
     result.trainer.strategy.barrier("exported")
