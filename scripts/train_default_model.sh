@@ -3,19 +3,18 @@
 # the paper's ablations and the half-precision releases into src/gesticulate/assets/default-model
 # and models/default-ablations.
 #
-#   bash scripts/train_default_model.sh [WORKDIR] [all|model|ablations|faces]   (default: out/default-model all)
+#   bash scripts/train_default_model.sh [WORKDIR] [all|model|ablations]   (default: out/default-model all)
 #
-# Three stages, each under 2.5 hours on 2 cores: "model" (the corpus, the five models, the bundle's release),
-# "ablations" (the paper's four ablations and their release) and "faces" (the face and its w/o L ablation
-# trained on from there, released over the first two); "all" runs the three in order. Each stage runs two chains
+# Two stages, each under 2.5 hours on 2 cores: "model" (the corpus, the five models, the bundle's release)
+# and "ablations" (the paper's four ablations and their release); "all" runs both. Each stage runs two chains
 # side by side with one torch thread each (faster than one run on two threads on a 2-core machine). Every
 # step resumes from its last checkpoint and a finished model is skipped, so the same command continues an
 # interrupted run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 work=${1:-out/default-model} stage=${2:-all}
-case $stage in all|model|ablations|faces) ;; *) echo "unknown stage '$stage': choose all, model, ablations or faces" >&2; exit 2;; esac
-corpus=$work/people bundle=$work/bundle faces=$work/faces
+case $stage in all|model|ablations) ;; *) echo "unknown stage '$stage': choose all, model or ablations" >&2; exit 2;; esac
+corpus=$work/people bundle=$work/bundle
 bash scripts/setup.sh all
 g=.venv/bin/gesticulate
 mkdir -p "$work"
@@ -47,13 +46,8 @@ body_ablations() {  # about 1 h 15 min
   train body 1300 --ablation "w/o A"
   train body 1300 --ablation uncond
 }
-# 1500 more steps of each face (a new warm-up and decay), in their own bundle beside the lip regressor
-face_on() { $g train face --data "$corpus" --out "$faces" --steps 1500 --threads 1 --start-from "$bundle/face"; }
-face_ablation_on() {
-  $g train face --data "$corpus" --out "$faces" --steps 1500 --threads 1 --ablation "w/o L" --start-from "$bundle/face-wo-L"
-}
 
-if [ "$stage" = all ] || [ "$stage" = model ]; then
+if [ "$stage" != ablations ]; then
   # 32 scenes a person (their first 16 are those of a 16-scene corpus of the same seed, byte for byte); a corpus
   # without its last scene (an earlier, smaller one) is written again
   scenes=32
@@ -63,15 +57,8 @@ if [ "$stage" = all ] || [ "$stage" = model ]; then
   # the demo conversation's self speaks with bram's voice (piper/joe), so bram is whom generate moves by default
   $g train release --out "$bundle" --to src/gesticulate/assets/default-model --person bram
 fi
-if [ "$stage" = all ] || [ "$stage" = ablations ]; then
+if [ "$stage" != model ]; then
   side_by_side face_ablation body_ablations
   # beside the bundle, for `gesticulate evaluate --ablations models/default-ablations`
   $g train release --out "$bundle" --to models/default-ablations --ablations
-fi
-if [ "$stage" = all ] || [ "$stage" = faces ]; then  # about 50 min
-  mkdir -p "$faces/lip" && cp "$bundle"/lip/*.* "$faces/lip/"  # the face's frozen lip regressor, not its run
-  side_by_side face_on face_ablation_on
-  # over the two releases: only their faces (and the lip regressor, the same) change
-  $g train release --out "$faces" --to src/gesticulate/assets/default-model --person bram
-  $g train release --out "$faces" --to models/default-ablations --ablations
 fi
