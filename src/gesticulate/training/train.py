@@ -377,7 +377,9 @@ def _start_weights(directory: Path, kind: ModelKind, config: Any) -> tuple[dict,
         raise TrainingError(f"--start-from {directory}: no finished model there (config.json, {WEIGHTS_FILE} and "
                             f"{TRAINING_FILE})")
     name, trained = load_config(directory)
-    if name != kind.network_name or config_to_dict(trained) != config_to_dict(config):
+    if name != kind.network_name:
+        raise TrainingError(f"--start-from {directory}: a {name}, not a {kind.network_name} ({kind.name} model)")
+    if config_to_dict(trained) != config_to_dict(config):
         raise TrainingError(f"--start-from {directory}: a {name} of another config than the {kind.name} model to "
                             "train (it needs the same preset, ablation and people)")
     return load_file(str(directory / WEIGHTS_FILE)), {"model": directory.name, "steps": steps}
