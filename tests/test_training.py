@@ -301,6 +301,8 @@ def test_a_run_starts_from_a_trained_model_of_the_same_config_only(bundle, rig_c
     wider = dataclasses.replace(rig_configs, guide=dataclasses.replace(rig_configs.guide, dim=32))
     with pytest.raises(TrainingError, match="another config"):
         train_model("guide", rig_corpus, tmp_path / "b", configs=wider, start_from=out / "guide", **still)
+    with pytest.raises(TrainingError, match="not a GuideTransformer"):
+        train_model("guide", rig_corpus, tmp_path / "b", configs=rig_configs, start_from=out / "vq", **still)
     with pytest.raises(TrainingError, match="no finished model"):
         train_model("guide", rig_corpus, tmp_path / "b", configs=rig_configs, start_from=tmp_path, **still)
 
