@@ -479,7 +479,6 @@ def test_guide_sampling_tokens_prefix_and_seed():
     assert guide.sample(audio, 5, top_p=0.9).shape == (2, 5, 4)
 
 
-
 def test_masked_guide_sees_both_ways_trains_on_hidden_tokens_and_fills_in_after_a_prefix():
     config = dataclasses.replace(guide_cfg(), order="masked", decode_steps=4, confidence_noise=1.0)
     guide = GuideTransformer(config).eval()

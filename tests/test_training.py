@@ -287,7 +287,6 @@ def test_finished_models_are_not_retrained_and_features_are_cached_once(bundle, 
     assert {p: p.stat().st_mtime_ns for p in cached} == mtimes  # a second model read the cache, nothing recomputed
 
 
-
 def test_a_run_starts_from_a_trained_model_of_the_same_config_only(bundle, rig_corpus, rig_configs, tmp_path):
     out, _ = bundle
     (tmp_path / "out").mkdir()

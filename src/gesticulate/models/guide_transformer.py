@@ -184,6 +184,10 @@ class GuideTransformer(nn.Module):
             out = torch.where(u >= 1 - cfg.own_token_rate, own, out)
         return out
 
+    def _hide(self, codes: Tensor, hidden: Tensor) -> Tensor:
+        """A masked model's input rows of flat codes (B, S), the hidden token where `hidden` (B, S)."""
+        return torch.where(hidden, self.start_token, self._input_ids(codes, 0))
+
     @staticmethod
     def _hidden(shape: tuple[int, int], generator: torch.Generator | None, device: torch.device) -> Tensor:
         """(B, S) which tokens a masked model's training hides: a share cos(pi/2 u), u uniform, of each row (at
@@ -208,7 +212,7 @@ class GuideTransformer(nn.Module):
         ctx = self.encode_audio(audio, num_frames, mask, drop, person)
         hidden = self._hidden(flat.shape, generator, flat.device) if self.masked else None
         if hidden is not None:  # logits[:, s] predict token s from the tokens left visible
-            inputs = torch.where(hidden, self.start_token, self._input_ids(flat, 0))
+            inputs = self._hide(flat, hidden)
         else:
             inputs = self._start_and(self._exposed(flat[:, :-1], ctx, generator))
         logits = self._run(inputs, 0, ctx, None)
@@ -308,7 +312,7 @@ class GuideTransformer(nn.Module):
         hidden = (torch.arange(total, device=codes.device) >= given).expand(b, -1)
         guided = guidance_scale != 1.0
         for t in range(1, cfg.decode_steps + 1):
-            inputs = torch.where(hidden, self.start_token, self._input_ids(codes, 0))
+            inputs = self._hide(codes, hidden)
             logits = self._run(torch.cat([inputs, inputs]) if guided else inputs, 0, ctx, None)
             if guided:
                 logits = combine(*logits.chunk(2), guidance_scale)

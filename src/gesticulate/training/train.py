@@ -376,7 +376,10 @@ def _start_weights(directory: Path, kind: ModelKind, config: Any) -> tuple[dict,
     if steps is None:
         raise TrainingError(f"--start-from {directory}: no finished model there (config.json, {WEIGHTS_FILE} and "
                             f"{TRAINING_FILE})")
-    name, trained = load_config(directory)
+    try:
+        name, trained = load_config(directory)
+    except ValueError as err:
+        raise TrainingError(f"--start-from: {err}") from None
     if name != kind.network_name:
         raise TrainingError(f"--start-from {directory}: a {name}, not a {kind.network_name} ({kind.name} model)")
     if config_to_dict(trained) != config_to_dict(config):
