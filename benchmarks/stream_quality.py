@@ -1,14 +1,15 @@
 """What does streaming cost the motion? Offline generation against streams, on the validation scenes.
 
     python benchmarks/stream_quality.py BUNDLE PEOPLE_DIR [--chunks-per-person 4] [--steps 20 4]
-                                        [--no-windows] [--window 4] [--every 0.2 0.3] [--live-steps 4] [--immediate]
+                                        [--no-windows] [--window 10] [--stream-steps 8]
+                                        [--every 0.2 0.3] [--live-steps 4] [--immediate]
 
 Rows, each chunk generated as its own person with one take (seed = the chunk's index), against the
 ground truth of every person's validation chunks (never the test scenes): offline generation at each
-of --steps; the stream in live streaming's windows (generation.defaults.STREAM_*), which is what
-`evaluate --streaming` reports (--window: windows of other lengths, the same hop); and the low-latency
-stream (Pipeline.stream's `every`) at each of --every seconds and --live-steps (with --immediate, also
-each of those handing its frames out at once). Figures: body FD_g and FD_k, the three lip errors
+of --steps; the stream in live streaming's windows and steps (generation.defaults.STREAM_*), which is what
+`evaluate --streaming` reports (--window / --stream-steps: other windows, the same hop); and the low-latency
+stream in the live page's windows (Pipeline.stream's `every`) at each of --every seconds and --live-steps (with
+--immediate, also each of those handing its frames out at once). Figures: body FD_g and FD_k, the three lip errors
 (mm^2), the listener/speaker motion ratio and the mouth's correlation with the self's loudness.
 """
 
@@ -24,7 +25,7 @@ import numpy as np
 from gesticulate.evaluation import metrics
 from gesticulate.evaluation.beat import audio_onsets
 from gesticulate.evaluation.evaluate import MethodMotion, TestChunk, _behaviour, _lip_table
-from gesticulate.generation.defaults import STREAM_HOP, STREAM_WINDOW
+from gesticulate.generation.defaults import LIVE_WINDOW, STREAM_HOP, STREAM_STEPS, STREAM_WINDOW
 from gesticulate.pipeline import Pipeline
 from gesticulate.timebase import FPS, SAMPLE_RATE
 from settings_sweep import validation_chunks
@@ -57,6 +58,7 @@ def main() -> None:
     parser.add_argument("--no-windows", action="store_true", help="leave out the row of live streaming's windows")
     parser.add_argument("--window", type=float, default=STREAM_WINDOW / FPS,
                         help="seconds of the streamed windows (default live streaming's); they still hop by its hop")
+    parser.add_argument("--stream-steps", type=int, default=STREAM_STEPS, help="solver steps of the streamed windows")
     parser.add_argument("--every", type=float, nargs="*", default=[0.2, 0.3], help="seconds, low-latency rows")
     parser.add_argument("--live-steps", type=int, default=4)
     parser.add_argument("--immediate", action="store_true", help="also the low-latency rows handing frames out at once")
@@ -68,14 +70,15 @@ def main() -> None:
     whole = Pipeline.from_pretrained(args.bundle)
     window = round(args.window * FPS)
     windows = Pipeline.from_pretrained(args.bundle, window=window, overlap=window - STREAM_HOP)
+    live = Pipeline.from_pretrained(args.bundle, window=LIVE_WINDOW, overlap=LIVE_WINDOW - STREAM_HOP)
     rows = {f"offline, {s} steps": offline(whole, s) for s in args.steps}
     if not args.no_windows:
-        rows[f"stream, windows of {window / FPS:g} s every {STREAM_HOP // FPS} s, 20 steps"] = \
-            streamed(windows, 20, None)
+        rows[f"stream, windows of {window / FPS:g} s every {STREAM_HOP // FPS} s, {args.stream_steps} steps"] = \
+            streamed(windows, args.stream_steps, None)
     for every in args.every:
         for immediate in (False, True)[: 1 + args.immediate]:
             rows[f"low latency, every {every:g} s, {args.live_steps} steps{', immediate' * immediate}"] = \
-                streamed(windows, args.live_steps, round(FPS * every), immediate)
+                streamed(live, args.live_steps, round(FPS * every), immediate)
     print(f"{len(chunks)} validation chunks of 20 s, one take each")
     for name, generate in rows.items():
         start = time.perf_counter()

@@ -1,7 +1,7 @@
 """Streaming latency: audio fed at real-time pace in small chunks through Pipeline.stream.
 
-    python benchmarks/streaming.py [--audio FILE] [--minutes 5] [--chunk-ms 100] [--window 4] [--hop 1]
-                                   [--every 0.2 [--immediate]] [--steps 20] [--threads 2] [--paper]
+    python benchmarks/streaming.py [--audio FILE] [--minutes 5] [--chunk-ms 100] [--window 10] [--hop 1]
+                                   [--every 0.2 [--immediate]] [--steps 8] [--threads 2] [--paper]
 
 Prints, for the bundled model (and with --paper a paper-preset bundle of random weights: its speed
 only), each frame's latency (from its audio having arrived to the frame coming out) as p50 / p95 /
@@ -25,7 +25,8 @@ import numpy as np
 import torch
 
 from gesticulate.generation.audio_input import conversation
-from gesticulate.generation.defaults import DEFAULT_MODEL, DEMO_AUDIO, STREAM_HOP, STREAM_WINDOW
+from gesticulate.generation.defaults import DEFAULT_MODEL, DEMO_AUDIO, LIVE_WINDOW, STREAM_HOP, STREAM_STEPS, \
+    STREAM_WINDOW
 from gesticulate.pipeline import Pipeline
 from gesticulate.stream.feed import Feed
 from gesticulate.timebase import FPS, SAMPLE_RATE
@@ -52,16 +53,18 @@ def main() -> None:
     parser.add_argument("--audio", type=Path, default=DEMO_AUDIO)
     parser.add_argument("--minutes", type=float, default=5.0)
     parser.add_argument("--chunk-ms", type=int, default=100)
-    parser.add_argument("--window", type=int, default=STREAM_WINDOW // FPS, help="seconds")
+    parser.add_argument("--window", type=int, default=None, help="seconds (default 10, with --every the live page's 4)")
     parser.add_argument("--hop", type=int, default=STREAM_HOP // FPS, help="seconds")
     parser.add_argument("--every", type=float, default=None, help="seconds (low latency)")
     parser.add_argument("--immediate", action="store_true", help="with --every: each window's frames out at once")
-    parser.add_argument("--steps", type=int, default=20)
+    parser.add_argument("--steps", type=int, default=STREAM_STEPS)  # the live page's: --steps 4
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--paper", action="store_true", help="also a paper-preset bundle (random weights)")
     args = parser.parse_args()
     if args.immediate and args.every is None:
         parser.error("--immediate is for the low-latency stream: give --every too")
+    if args.window is None:
+        args.window = (STREAM_WINDOW if args.every is None else LIVE_WINDOW) // FPS
     torch.set_num_threads(args.threads)
     clip = conversation(args.audio)
     audio = np.tile(clip, (int(np.ceil(args.minutes * 60 * SAMPLE_RATE / len(clip))), 1))[: int(args.minutes * 60

@@ -418,6 +418,14 @@ def test_cli(rig_corpus, official_corpus, tmp_path):
     assert isinstance(load_model(out / "vq"), GuidePoseVQ)
     again = runner.invoke(train_app, ["vq", "--data", str(rig_corpus), "--out", str(out), "--steps", "2"])
     assert again.exit_code == 0 and "finished already" in again.output
+    tuned = ["vq", "--data", str(rig_corpus), "--out", str(tmp_path / "tuned"), "--steps", "4", "--batch-size", "2",
+             "--lr", "2e-3", "--min-window", "2.5", "--warmup-steps"]
+    ok = runner.invoke(train_app, [*tuned, "1"])
+    assert ok.exit_code == 0, ok.output
+    record = json.loads((tmp_path / "tuned" / "vq" / "training.json").read_text())
+    assert (record["recipe"]["lr"], record["recipe"]["warmup_steps"], record["window"]["min_frames"]) == (2e-3, 1, 75)
+    too_long = runner.invoke(train_app, [*tuned, "4", "--force"])
+    assert too_long.exit_code == 2 and "fewer than the 4 steps" in too_long.output
     face = runner.invoke(train_app, ["face", "--data", str(rig_corpus), "--out", str(out)])
     assert face.exit_code == 2 and "gesticulate train lip" in face.output
     lip = runner.invoke(train_app, ["lip", "--data", str(official_corpus), "--out", str(tmp_path / "o")])

@@ -108,6 +108,13 @@ def _kind_command(kind: str):
         steps: int = typer.Option(None, "--steps", min=1, help="Optimizer steps (default: the preset's recipe)."),
         batch_size: int = typer.Option(None, "--batch-size", min=1, help="Batch size per device (default: the "
                                                                          "recipe's)."),
+        lr: float = typer.Option(None, "--lr", help="Peak learning rate (default: the recipe's)."),
+        warmup_steps: int = typer.Option(None, "--warmup-steps", min=0, help="Steps of linear warm-up to the peak "
+                                                                              "(default: the recipe's)."),
+        min_window: float = typer.Option(None, "--min-window", min=0.1, max=19.9, help="Shortest training window in "
+                                         "seconds (default 13.3; windows are 20 s at most; the VQ-VAE and the guide "
+                                         "always take whole ones): shorter ones train a model for short generation "
+                                         "windows too, such as streaming's."),
         ablation: str = typer.Option("full", "--ablation", help=KINDS[kind].ablation_help),
         resume: bool = typer.Option(True, "--resume/--no-resume", help="Resume from OUT/<model>/run/checkpoints/"
                                                                        "last.ckpt, or start over."),
@@ -118,10 +125,14 @@ def _kind_command(kind: str):
         *,
         training: dict,
     ) -> None:
+        from gesticulate.data.windows import WindowConfig
+        from gesticulate.timebase import FPS
         from gesticulate.training import train_model
 
-        _report([_run(train_model, kind, steps=steps, batch_size=batch_size, ablation=ablation, resume=resume,
-                      force=force, start_from=start_from, **training)])
+        window = WindowConfig() if min_window is None else WindowConfig(min_frames=round(min_window * FPS))
+        _report([_run(train_model, kind, steps=steps, batch_size=batch_size, lr=lr, warmup_steps=warmup_steps,
+                      window=window, ablation=ablation, resume=resume, force=force, start_from=start_from,
+                      **training)])
 
     command.__doc__ = f"Train {KINDS[kind].help}."
     return _training_command(command)

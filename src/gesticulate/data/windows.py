@@ -27,6 +27,11 @@ class WindowConfig:
     padding: bool = True  # False: always max_frames (VQ and guide training)
     with_audio: bool = True
 
+    def __post_init__(self) -> None:
+        if not 1 <= self.min_frames < self.max_frames:
+            raise ValueError(f"training windows need 1 <= min_frames ({self.min_frames}) < max_frames "
+                             f"({self.max_frames})")
+
     @property
     def keyframes(self) -> int:
         return -(-self.max_frames // self.keyframe_step)

@@ -40,7 +40,7 @@ from gesticulate.evaluation.baselines import SegmentBank
 from gesticulate.evaluation.beat import audio_onsets, beat_consistency, motion_beats
 from gesticulate.evaluation.lip_metrics import lip_errors
 from gesticulate.io import free_cores
-from gesticulate.generation.defaults import STREAM_HOP, STREAM_WINDOW
+from gesticulate.generation.defaults import STREAM_HOP, STREAM_STEPS, STREAM_WINDOW
 from gesticulate.models.kinds import PAPER_ABLATIONS
 from gesticulate.rig import face as face_rig
 from gesticulate.timebase import FPS
@@ -185,7 +185,7 @@ def _chunk_motion(models: _Models, person: str | None, audio: np.ndarray, gt_key
     rows = {"Ours": {"body": motion.body, "face": motion.face},
             "VQ-only": {"body": upsample_guide_poses(motion.guide_poses, CHUNK, pipe.stride)}}
     if models.live is not None:
-        live = models.live(audio, **common)
+        live = models.live(audio, **{**common, "steps": STREAM_STEPS})
         rows[STREAMING] = {"body": live.body, "face": live.face}
     rows[ORACLE] = {"body": pipe(audio, parts=("body",), guide_poses=gt_keyframes, **common).body}
     for name, (ablation, kind) in models.ablated.items():

@@ -23,13 +23,16 @@ SAMPLER = "dpmsolver++"
 WINDOW = 600  # 20 s: the training window
 OVERLAP = 90  # 3 guide keyframes shared by consecutive windows
 FADE = 30  # of which the last second crossfades; the first two are in-painted
-# live streaming's windows: 4 s every second, so a frame's motion comes out 1 to 2 s after its audio (plus the
-# time to generate a window) instead of up to 20 s
-STREAM_WINDOW = 120
+# live streaming's windows: 10 s every second at 8 solver steps, so a frame's motion comes out 1 to 2 s after its
+# audio (plus the time to generate a window) instead of up to 20 s. The same work per second of audio as 4 s windows
+# at 20 steps, and far better motion: short windows, not few steps, cost the lips (docs/models.md, "Streaming windows")
+STREAM_WINDOW = 300
 STREAM_HOP = 30
+STREAM_STEPS = 8
 # the web app's live page: a window ending at the newest audio every 0.3 s, 4 solver steps, each window's newest frames
 # crossfading into the next's. Every 0.1 s at 2 steps with the frames out at once brings the 95th percentile of the
 # latency to 0.50 s on 2 cores, but the motion jitters (FD_k 51x offline's): README, benchmarks/streaming.py
+LIVE_WINDOW = 120  # 4 s: a window runs every `every`, so its length is the page's cost
 LIVE_EVERY = 9
 LIVE_STEPS = 4
 LIVE_IMMEDIATE = False

@@ -116,7 +116,8 @@ def _resolve_ablation(kind: ModelKind, ablation: str, corpus: Corpus, configs: M
     return without
 
 
-def _recipe(r: Recipe, steps: int | None, steps_scale: float, batch_size: int | None) -> Recipe:
+def _recipe(r: Recipe, steps: int | None, steps_scale: float, batch_size: int | None, lr: float | None = None,
+            warmup_steps: int | None = None) -> Recipe:
     if steps_scale != 1.0:
         r = r.scaled(steps_scale)
     if steps is not None:
@@ -125,6 +126,14 @@ def _recipe(r: Recipe, steps: int | None, steps_scale: float, batch_size: int | 
         if batch_size < 1:
             raise TrainingError(f"batch size must be >= 1, got {batch_size}")
         r = replace(r, batch_size=batch_size)
+    if lr is not None:
+        if not lr > 0:
+            raise TrainingError(f"the learning rate must be > 0, got {lr}")
+        r = replace(r, lr=lr)
+    if warmup_steps is not None:
+        if not 0 <= warmup_steps < r.steps:
+            raise TrainingError(f"warm-up steps must be >= 0 and fewer than the {r.steps} steps, got {warmup_steps}")
+        r = replace(r, warmup_steps=warmup_steps)
     return r
 
 
@@ -250,6 +259,8 @@ def train_model(
     steps: int | None = None,
     steps_scale: float = 1.0,
     batch_size: int | None = None,
+    lr: float | None = None,
+    warmup_steps: int | None = None,
     ablation: str = "full",
     resume: bool = True,
     force: bool = False,
@@ -270,8 +281,8 @@ def train_model(
 
     preset picks the model sizes and the recipe (`small` for CPUs, `paper` for the paper's);
     `configs` replaces the preset's model configs (same data dims), `recipe` its hyper-parameters.
-    steps / steps_scale / batch_size adjust the recipe. resume=False starts the run over;
-    force=True retrains a finished model from scratch. devices > 1 trains with DDP; precision is
+    steps / steps_scale / batch_size / lr (the peak) / warmup_steps adjust the recipe. resume=False starts the run
+    over; force=True retrains a finished model from scratch. devices > 1 trains with DDP; precision is
     Lightning's ("bf16-mixed" speeds up recent GPUs). `window` sets
     the training window lengths (the paper's: 400-600 frames, keyframes every 30). `data_dir` may be a people
     directory: one person-conditioned model of all its people (num_people set from it). `start_from`: a finished
@@ -293,7 +304,7 @@ def train_model(
     config = what.preset_config(configs, ablation)
     if data.people:
         config = with_people(config, len(data.people))
-    r = _recipe(recipe or default, steps, steps_scale, batch_size)
+    r = _recipe(recipe or default, steps, steps_scale, batch_size, lr, warmup_steps)
     start = _start_weights(Path(start_from), what, config) if start_from is not None else None
     directory = model_dir(out_dir, kind, requested)  # a forced "w/o L" face is still this bundle's face
     run_dir = directory / RUN_DIR

@@ -39,7 +39,7 @@ from gesticulate.timebase import FPS
 STATIC = Path(__file__).parent / "static"
 ANIMATED = tuple(j for j in rigged.JOINTS if j not in rigged.STATIC_JOINTS)
 _ANIMATED_INDEX = np.array([rigged.JOINTS.index(j) for j in ANIMATED])
-MAX_EVERY_S = (defaults.STREAM_WINDOW - defaults.STREAM_HOP) / FPS / 2  # Pipeline.stream's: half the overlap
+MAX_EVERY_S = (defaults.LIVE_WINDOW - defaults.STREAM_HOP) / FPS / 2  # Pipeline.stream's: half the overlap
 
 
 class LiveError(ValueError):
@@ -131,8 +131,8 @@ class LiveServer:
         from gesticulate.pipeline import Pipeline
 
         # the low-latency windows of `gesticulate stream --every`: 4 s, the last second of each overlap crossfading
-        self.pipe = Pipeline(pipe.bundle, pipe.device, window=defaults.STREAM_WINDOW,
-                             overlap=defaults.STREAM_WINDOW - defaults.STREAM_HOP, fade=FPS)
+        self.pipe = Pipeline(pipe.bundle, pipe.device, window=defaults.LIVE_WINDOW,
+                             overlap=defaults.LIVE_WINDOW - defaults.STREAM_HOP, fade=FPS)
         pose = pipe.bundle.stats.pose_mean  # the avatar stands as the data does on average
         self.avatar = avatar_glb(pose)
         self.camera = camera_of(pose)
