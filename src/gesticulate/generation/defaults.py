@@ -24,8 +24,9 @@ WINDOW = 600  # 20 s: the training window
 OVERLAP = 90  # 3 guide keyframes shared by consecutive windows
 FADE = 30  # of which the last second crossfades; the first two are in-painted
 # live streaming's windows: 10 s every second at 8 solver steps, so a frame's motion comes out 1 to 2 s after its
-# audio (plus the time to generate a window) instead of up to 20 s. The same work per second of audio as 4 s windows
-# at 20 steps, and far better motion: short windows, not few steps, cost the lips (docs/models.md, "Streaming windows")
+# audio (plus the time to generate a window; the first window's once its 10 s are in) instead of up to 20 s. About
+# the CPU of 4 s windows at 20 steps, and lips far nearer offline: short windows, not few steps, cost the lips; the
+# body loses a little (docs/models.md, "Streaming windows")
 STREAM_WINDOW = 300
 STREAM_HOP = 30
 STREAM_STEPS = 8
