@@ -130,7 +130,8 @@ class LiveServer:
     def __init__(self, pipe) -> None:
         from gesticulate.pipeline import Pipeline
 
-        # the low-latency windows of `gesticulate stream --every`: 4 s, the last second of each overlap crossfading
+        # the low-latency windows of `gesticulate stream --window 4 --hop 1 --every`: the last second of each overlap
+        # crossfading
         self.pipe = Pipeline(pipe.bundle, pipe.device, window=defaults.LIVE_WINDOW,
                              overlap=defaults.LIVE_WINDOW - defaults.STREAM_HOP, fade=FPS)
         pose = pipe.bundle.stats.pose_mean  # the avatar stands as the data does on average
