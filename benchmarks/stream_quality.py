@@ -69,8 +69,9 @@ def main() -> None:
     onsets = [audio_onsets(a) for a in audio]
     whole = Pipeline.from_pretrained(args.bundle)
     window = round(args.window * FPS)
-    windows = Pipeline.from_pretrained(args.bundle, window=window, overlap=window - STREAM_HOP)
-    live = Pipeline.from_pretrained(args.bundle, window=LIVE_WINDOW, overlap=LIVE_WINDOW - STREAM_HOP)
+    # one bundle loaded, three window plans over it
+    windows = Pipeline(whole.bundle, whole.device, window=window, overlap=window - STREAM_HOP)
+    live = Pipeline(whole.bundle, whole.device, window=LIVE_WINDOW, overlap=LIVE_WINDOW - STREAM_HOP)
     rows = {f"offline, {s} steps": offline(whole, s) for s in args.steps}
     if not args.no_windows:
         rows[f"stream, windows of {window / FPS:g} s every {STREAM_HOP // FPS} s, {args.stream_steps} steps"] = \
