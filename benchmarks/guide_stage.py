@@ -12,9 +12,9 @@ Rows, each against the ground truth of every person's validation chunks (never t
   each token sampled one ahead of the ground truth's tokens (teacher forced: every token given the true ones
   before it; a causal guide's only): what the guide's errors cost once they compound, it being fed its own samples;
 - with --body, the body diffusion given the exact and the VQ-reconstructed keyframes.
-Each row prints FD_g, FD_k, Div_sample and the keyframe step (the mean joint travel between
-consecutive keyframes, m). The guide-only rows skip the body diffusion, so sampling settings are fast
-to compare.
+Each row prints FD_g, FD_k, the mean and range of single samples' FD_g, Div_sample and the keyframe step (the
+mean joint travel between consecutive keyframes, m). The guide-only rows skip the body diffusion, so sampling
+settings are fast to compare.
 """
 
 from __future__ import annotations
@@ -40,9 +40,14 @@ from settings_sweep import validation_chunks
 
 
 def row(name: str, gt: np.ndarray, motion: np.ndarray) -> str:
-    """motion (S, N, T, D) against gt (N, T, D)."""
+    """motion (S, N, T, D) against gt (N, T, D). With several samples, also the mean (min-max) of each sample's own
+    FD_g, whose spread shows how far one draw of samples is from the next (FD_g over all S moves by a fifth)."""
     step = keyframe_step(list(motion.reshape(-1, *motion.shape[2:])))
-    spread = f"  Div_sample {metrics.div_sample(motion):.4f}" if len(motion) > 1 else ""
+    spread = ""
+    if len(motion) > 1:
+        each = [metrics.fd_g(gt, m[None]) for m in motion]
+        spread = (f"  (single samples {np.mean(each):.4f}, {min(each):.4f}-{max(each):.4f})"
+                  f"  Div_sample {metrics.div_sample(motion):.4f}")
     return (f"{name:34s} FD_g {metrics.fd_g(gt, motion):.4f}  FD_k {metrics.fd_k(gt, motion):.5f}{spread}"
             f"  keyframe step {step:.4f}")
 
