@@ -15,6 +15,7 @@ cd "$(dirname "$0")/.."
 work=${1:-out/default-model} stage=${2:-all}
 case $stage in all|model|ablations) ;; *) echo "unknown stage '$stage': choose all, model or ablations" >&2; exit 2;; esac
 corpus=$work/people bundle=$work/bundle
+continued=$work/continued  # the faces trained on gently; released over the bundle's 3000-step ones
 bash scripts/setup.sh all
 g=.venv/bin/gesticulate
 mkdir -p "$work"
@@ -29,17 +30,28 @@ side_by_side() {  # two chains (shell functions), each logged to WORKDIR/NAME.lo
   return $status
 }
 
-face_models() {  # about 1 h 45 min
+# 600 more steps from the bundle's 3000-step face $1 (face or face-wo-L), from a lower peak lr: the eyes'
+# events (blinks, gaze) come nearer the data's (docs/models.md, "Where the face's FD_g comes from: its eyes")
+continue_face() {
+  mkdir -p "$continued/lip"  # the face with the lip regressor trains on the bundle's, frozen
+  find "$bundle/lip" -maxdepth 1 -type f -exec cp {} "$continued/lip/" \;
+  $g train face --data "$corpus" --out "$continued" --steps 600 --lr 1e-4 --warmup-steps 50 --threads 1 \
+    --start-from "$bundle/$1" "${@:2}"
+}
+
+face_models() {  # about 2 h 10 min
   train lip 700
   train face 3000
+  continue_face face
 }
 body_models() {  # about 1 h 30 min (the body needs the VQ-VAE: half its guide poses pass through it)
   train vq 15000
   train body 2000
   train guide 2400
 }
-face_ablation() {  # about 1 h 15 min
+face_ablation() {  # about 1 h 40 min
   train face 3000 --ablation "w/o L"
+  continue_face face-wo-L --ablation "w/o L"
 }
 body_ablations() {  # about 1 h 15 min
   train body 1300 --ablation "w/o P"
@@ -56,9 +68,11 @@ if [ "$stage" != ablations ]; then
   side_by_side face_models body_models
   # the demo conversation's self speaks with bram's voice (piper/joe), so bram is whom generate moves by default
   $g train release --out "$bundle" --to src/gesticulate/assets/default-model --person bram
+  $g train release --out "$continued" --to src/gesticulate/assets/default-model --person bram  # the continued face
 fi
 if [ "$stage" != model ]; then
   side_by_side face_ablation body_ablations
   # beside the bundle, for `gesticulate evaluate --ablations models/default-ablations`
   $g train release --out "$bundle" --to models/default-ablations --ablations
+  $g train release --out "$continued" --to models/default-ablations --ablations  # the continued face w/o L
 fi

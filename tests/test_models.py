@@ -38,6 +38,7 @@ from gesticulate.generation.guide_track import receptive_field
 from gesticulate.models.config import config_from_dict, config_to_dict
 from gesticulate.models.guidance import combine
 from gesticulate.models.losses import masked_mse, velocity_loss
+from gesticulate.models.diffusion import make_scheduler, solver_timesteps
 
 N_MELS, R, FACE, BODY, KP = 16, 4, 7, 11, 5
 LENGTHS = (37, 90)
@@ -215,6 +216,24 @@ def test_sampling_is_finite_shaped_and_seeded(sampler):
     d = run(0, known=known, known_mask=known_mask)
     torch.testing.assert_close(d[:, :10], known[:, :10])
     assert torch.isfinite(d).all()
+
+
+def test_ddim_is_dpm_solver_of_order_one_and_solves_end_at_zero():
+    from diffusers import DDIMScheduler
+
+    assert solver_timesteps(20)[0] == 999 and solver_timesteps(20)[-1] == 0 and len(set(solver_timesteps(20))) == 20
+    assert solver_timesteps(1) == [999]
+    x0_of = lambda x, t: 0.5 * torch.tanh(x)  # noqa: E731  a denoiser whose x0 depends on its input
+    ddim = DDIMScheduler(beta_schedule="squaredcos_cap_v2", prediction_type="sample", timestep_spacing="trailing",
+                         clip_sample=False, set_alpha_to_one=True)
+    ours = make_scheduler("ddim")
+    ddim.set_timesteps(5)  # 999, 799, ..., 199, then alpha 1: the stride divides 1000, so it ends where ours does
+    ours.set_timesteps(timesteps=ddim.timesteps.tolist())
+    a = b = torch.randn(2, 5, 3, generator=torch.Generator().manual_seed(0))
+    for t in ddim.timesteps:
+        a = ddim.step(x0_of(a, t), t, a).prev_sample
+        b = ours.step(x0_of(b, t), t, b).prev_sample
+    torch.testing.assert_close(a, b)
 
 
 def test_sample_function_with_a_plain_denoiser():

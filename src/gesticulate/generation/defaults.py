@@ -3,10 +3,12 @@
 from pathlib import Path
 
 # Guidance scales chosen on the validation scenes (benchmarks/settings_sweep.py): the official
-# README's face 10 exaggerates our face (Div_g 1.5x the data's, FD_g 4x that at 3). The body, a residual on its
+# README's face 10 exaggerates our face (Div_g 1.5x the data's, FD_g 4x that at 3); the bundled face, trained on
+# to draw the eyes' events, spreads wider and is best guided a little less: FD_g 0.0134 / 0.0094 / 0.0100 at
+# 2 / 2.5 / 3, lip errors 3.83 / 2.74 / 3.09, 4.02 / 3.37 / 3.47 and 4.21 / 4.18 / 3.95 mm^2. The body, a residual on its
 # guide poses' track, is best unguided, and the harder it is guided the more it jerks: body FD_g / FD_k 0.292 /
 # 0.00176 at 1 (no guidance, and half the work), 0.305 / 0.00200 at 1.5, 0.321 / 0.00297 at 2 (the official's)
-GUIDANCE_FACE = 3.0
+GUIDANCE_FACE = 2.5
 GUIDANCE_BODY = 1.0
 # beyond the paper (the official samples its guide tokens unguided): guidance on the guide transformer's token
 # logits brings the sampled guide poses nearer the data, and since the body follows them closely (a residual on

@@ -1,7 +1,8 @@
 """The diffusion process, apart from any network: cosine schedule, x0 prediction, 1000 steps.
 
-Training noises x0 with the DDPM forward process; sampling runs a diffusers DDIM or DPM-Solver++
-scheduler with the network's x0 prediction (prediction_type "sample"), in as few steps as asked.
+Training noises x0 with the DDPM forward process; sampling runs diffusers' DPM-Solver++ scheduler with
+the network's x0 prediction (prediction_type "sample"), of order 2 or of order 1 (which is DDIM), in as few
+steps as asked.
 Samplers are plain functions over a `Denoiser` (x_t, t) -> x0, k-diffusion style: guidance and
 the conditioning live in the denoiser closure (see guidance.py), not here.
 """
@@ -11,7 +12,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 import torch
-from diffusers import DDIMScheduler, DDPMScheduler, DPMSolverMultistepScheduler
+from diffusers import DDPMScheduler, DPMSolverMultistepScheduler
 from torch import Tensor
 
 from gesticulate.models.config import SAMPLERS, DiffusionConfig
@@ -40,16 +41,27 @@ class NoiseSchedule:
         return abar.sqrt() * x0 + (1 - abar).sqrt() * noise
 
 
-def make_scheduler(sampler: str, config: DiffusionConfig = DiffusionConfig()) -> DDIMScheduler | DPMSolverMultistepScheduler:
-    """A fresh (stateful) diffusers scheduler; "trailing" spacing starts at t = 999 even with 5 steps."""
-    common = dict(num_train_timesteps=config.num_train_timesteps, beta_schedule=config.beta_schedule,
-                  prediction_type=config.prediction_type, timestep_spacing="trailing")
-    if sampler == "ddim":
-        return DDIMScheduler(**common, clip_sample=False, set_alpha_to_one=True)
-    if sampler == "dpmsolver++":
-        return DPMSolverMultistepScheduler(**common, algorithm_type="dpmsolver++", solver_order=2,
-                                           final_sigmas_type="zero", lower_order_final=True)
-    raise ValueError(f"unknown sampler {sampler!r}; choose from {SAMPLERS}")
+def make_scheduler(sampler: str, config: DiffusionConfig = DiffusionConfig()) -> DPMSolverMultistepScheduler:
+    """A fresh (stateful) diffusers scheduler. DPM-Solver++ of order 1 is DDIM (eta 0) step for step (Lu et al.
+    2022, "DPM-Solver++"), so both samplers take the same timesteps (solver_timesteps)."""
+    if sampler not in SAMPLERS:
+        raise ValueError(f"unknown sampler {sampler!r}; choose from {SAMPLERS}")
+    return DPMSolverMultistepScheduler(num_train_timesteps=config.num_train_timesteps,
+                                       beta_schedule=config.beta_schedule, prediction_type=config.prediction_type,
+                                       algorithm_type="dpmsolver++", solver_order=1 if sampler == "ddim" else 2,
+                                       final_sigmas_type="zero", lower_order_final=True)
+
+
+def solver_timesteps(steps: int, config: DiffusionConfig = DiffusionConfig()) -> list[int]:
+    """The timesteps a `steps`-step solve evaluates the network at: evenly spaced from the last training timestep
+    down to 0. Ending at 0 is what matters: diffusers' spacings end at T / steps - 1 (49 in 20 steps) and the solve
+    returns the x0 predicted there, and the noise a denoiser leaves in it shows as frame-to-frame jitter (the body's
+    speed minima fell at random: beat consistency 0.456 against 0.536 with the same 20 steps ending at 0, the
+    data's 0.565; docs/models.md, "Solver timesteps")."""
+    if steps < 1:
+        raise ValueError(f"steps must be >= 1, got {steps}")
+    last = config.num_train_timesteps - 1
+    return torch.linspace(last, 0, min(steps, last + 1)).round().long().tolist()
 
 
 @torch.no_grad()
@@ -76,7 +88,7 @@ def sample(
     if device is None:
         device = known.device if known is not None else "cpu"
     scheduler = make_scheduler(sampler, config)
-    scheduler.set_timesteps(steps, device=device)
+    scheduler.set_timesteps(timesteps=solver_timesteps(steps, config), device=device)
     timesteps = scheduler.timesteps
     schedule = NoiseSchedule(config)
     x = randn(shape, generator, device, dtype) * scheduler.init_noise_sigma
