@@ -39,7 +39,7 @@ continue_face() {
     --start-from "$bundle/$1" "${@:2}"
 }
 
-face_models() {  # about 2 h 10 min
+face_models() {  # about 2 h 15 min
   train lip 700
   train face 3000
   continue_face face
@@ -49,7 +49,7 @@ body_models() {  # about 1 h 30 min (the body needs the VQ-VAE: half its guide p
   train body 2000
   train guide 2400
 }
-face_ablation() {  # about 1 h 40 min
+face_ablation() {  # about 1 h 35 min
   train face 3000 --ablation "w/o L"
   continue_face face-wo-L --ablation "w/o L"
 }
