@@ -36,9 +36,9 @@ from gesticulate.models import (
 )
 from gesticulate.generation.guide_track import receptive_field
 from gesticulate.models.config import config_from_dict, config_to_dict
+from gesticulate.models.diffusion import make_scheduler, solver_timesteps
 from gesticulate.models.guidance import combine
 from gesticulate.models.losses import masked_mse, velocity_loss
-from gesticulate.models.diffusion import make_scheduler, solver_timesteps
 
 N_MELS, R, FACE, BODY, KP = 16, 4, 7, 11, 5
 LENGTHS = (37, 90)
