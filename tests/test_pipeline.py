@@ -28,6 +28,7 @@ from gesticulate.generation.windows import Window, blend, fade_in, known_frames
 from gesticulate.models import PAPER_ABLATIONS, BodyDiffusion, save_model
 from gesticulate.motion import Motion
 from gesticulate.pipeline import Pipeline
+from gesticulate.rig.blendshapes import FACE_DIM, GAZE, MOUTH
 from gesticulate.rig.metadata import MANNEQUIN, RigMetadata
 
 STEPS = 4  # the mechanism, not the quality: keep the tests fast
@@ -153,6 +154,18 @@ def test_one_part_only(pipe: Pipeline, speech: Path) -> None:
     assert np.abs(face.face - stats.code_mean).mean() > 1e-3
     with pytest.raises(ValueError, match="parts must be"):
         pipe(speech, steps=STEPS, parts=("hands",))
+
+
+def test_the_mouth_and_the_gaze_take_their_own_guidance_scales(pipe: Pipeline, speech: Path) -> None:
+    """One solver step returns the guided x0 itself, so a part's own scale moves that part's channels alone."""
+    base = dict(steps=1, seed=4, parts=("face",), guidance_face=2.0, guidance_mouth=2.0, guidance_gaze=2.0)
+    same = pipe(speech, **base)
+    assert len(MOUTH) == 27 and len(GAZE) == 8
+    for part, scale in ((MOUTH, {"guidance_mouth": 1.0}), (GAZE, {"guidance_gaze": 5.0})):
+        own = pipe(speech, **(base | scale))
+        others = [i for i in range(FACE_DIM) if i not in part]
+        assert (np.abs(own.face - same.face).max(axis=(0, 1))[list(part)] > 1e-4).all()
+        np.testing.assert_allclose(own.face[..., others], same.face[..., others], rtol=0, atol=1e-6)
 
 
 def test_one_second_of_audio(pipe: Pipeline) -> None:

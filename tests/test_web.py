@@ -73,8 +73,8 @@ def _chromium() -> str:
 
 def _generate(url: str, audio: Path, **settings):
     client = gradio_client.Client(url, verbose=False)
-    args = dict(partner=None, samples=2, guidance_face=10, guidance_body=2, top_p=0.94, steps=2, sampler="ddim", seed=0,
-                person="bram") | settings
+    args = dict(partner=None, samples=2, guidance_face=10, guidance_mouth=10, guidance_gaze=10, guidance_body=2,
+                top_p=0.94, steps=2, sampler="ddim", seed=0, person="bram") | settings
     return client.predict(gradio_client.handle_file(str(audio)), *args.values(), api_name="/generate")
 
 

@@ -39,6 +39,7 @@ from gesticulate.generation.windows import Window, blend, known_frames, plan_win
 from gesticulate.models import num_guide_poses
 from gesticulate.motion import Motion
 from gesticulate.progress import ProgressFn
+from gesticulate.rig.blendshapes import GAZE, MOUTH
 from gesticulate.rig.metadata import RigMetadata
 
 __all__ = ["PARTS", "MotionChunk", "Pipeline", "SamplingSettings"]
@@ -336,10 +337,19 @@ class Pipeline:
             report(done)
         if "face" in opts.parts:
             with clock("face"):
-                face = b.face.sample(self._input(inputs, "face"), win.frames, guidance_scale=opts.guidance_face,
+                face = b.face.sample(self._input(inputs, "face"), win.frames, guidance_scale=self._face_guidance(opts),
                                      **diffusion, **_known(clip.face, win, self.device), person=person)
                 blend(clip.face, face.float().cpu().numpy(), win)
             report(done + 1)
+
+    def _face_guidance(self, opts: SamplingSettings) -> float | torch.Tensor:
+        """The face's guidance scale: guidance_face, the mouth's and the gaze's channels their own (one per channel)."""
+        if opts.guidance_mouth == opts.guidance_gaze == opts.guidance_face:
+            return opts.guidance_face
+        scale = torch.full((1, 1, self.bundle.face_dim), opts.guidance_face, device=self.device)
+        scale[..., list(MOUTH)] = opts.guidance_mouth
+        scale[..., list(GAZE)] = opts.guidance_gaze
+        return scale
 
     def _input(self, inputs: WindowInputs, model: str) -> torch.Tensor | None:
         spec = self.specs[model]

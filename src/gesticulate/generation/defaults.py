@@ -10,6 +10,13 @@ from pathlib import Path
 # 0.00176 at 1 (no guidance, and half the work), 0.305 / 0.00200 at 1.5, 0.321 / 0.00297 at 2 (the official's)
 GUIDANCE_FACE = 2.5
 GUIDANCE_BODY = 1.0
+# beyond the paper: the mouth (jaw* and mouth*) and the eye gaze (eyeLook*) each on a scale of their own, the rest
+# of the face on GUIDANCE_FACE (36 validation chunks, 2 samples; docs/models.md "The mouth and the gaze on scales of
+# their own"). Guidance widens the gaze, which 2.5 leaves too tame (variance 0.057 against the data's 0.077), and
+# the lips come nearer with less of it: face FD_g 0.0094 and lips 4.02 / 3.37 / 3.47 mm^2 at 2.5 for all, 0.0070
+# and 3.64 / 2.44 / 2.87 with the mouth at 1.5 and the gaze at 3 (gaze variance 0.078)
+GUIDANCE_MOUTH = 1.5
+GUIDANCE_GAZE = 3.0
 # beyond the paper (the official samples its guide tokens unguided): guidance on the guide transformer's token
 # logits brings the sampled guide poses nearer the data, and since the body follows them closely (a residual on
 # their track) the whole body too: on the validation scenes body FD_g 0.363 at 1, 0.263 at 2, 0.318 at 3

@@ -10,7 +10,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field, fields
 from typing import Any
 
-from gesticulate.generation.defaults import GUIDANCE_BODY, GUIDANCE_FACE, GUIDANCE_GUIDE, SAMPLER, STEPS, TOP_P
+from gesticulate.generation.defaults import (GUIDANCE_BODY, GUIDANCE_FACE, GUIDANCE_GAZE, GUIDANCE_GUIDE, GUIDANCE_MOUTH,
+                                             SAMPLER, STEPS, TOP_P)
 from gesticulate.models.config import SAMPLERS
 
 PARTS = ("body", "face")
@@ -24,7 +25,12 @@ def knob(default: Any, help: str, **limits: float) -> Any:
 @dataclass(frozen=True)
 class SamplingSettings:
     samples: int = knob(1, "Takes to generate (different motion for the same audio).", min=1)
-    guidance_face: float = knob(GUIDANCE_FACE, "Classifier-free guidance scale of the face.")
+    guidance_face: float = knob(GUIDANCE_FACE, "Classifier-free guidance scale of the face, apart from its mouth and "
+                                               "eye gaze.")
+    guidance_mouth: float = knob(GUIDANCE_MOUTH, "Classifier-free guidance scale of the mouth and jaw (the mouth* and "
+                                                 "jaw* coefficients).")
+    guidance_gaze: float = knob(GUIDANCE_GAZE, "Classifier-free guidance scale of the eye gaze (the eyeLook* "
+                                               "coefficients).")
     guidance_body: float = knob(GUIDANCE_BODY, "Classifier-free guidance scale of the body.")
     guidance_guide: float = knob(GUIDANCE_GUIDE, "Classifier-free guidance scale of the guide-pose tokens' logits "
                                                  "(1 = none, as in the paper).")

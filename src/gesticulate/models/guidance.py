@@ -16,8 +16,12 @@ from gesticulate.models.film_transformer import Conditioning, FiLMTransformer
 
 
 def combine(x0_cond: Tensor, x0_uncond: Tensor, scale: float | Tensor) -> Tensor:
+    """scale: a float, (B,) one per sample, or a tensor of x0's rank that broadcasts against it (one per channel:
+    (1, 1, D))."""
     if isinstance(scale, Tensor):
-        scale = scale.to(x0_cond).reshape(-1, *([1] * (x0_cond.dim() - 1)))
+        scale = scale.to(x0_cond)
+        if scale.dim() == 1:
+            scale = scale.reshape(-1, *([1] * (x0_cond.dim() - 1)))
     return x0_uncond + scale * (x0_cond - x0_uncond)
 
 
@@ -25,7 +29,7 @@ def guided_denoiser(net: FiLMTransformer, cond: Conditioning, uncond: Conditioni
                     scale: float | Tensor = 1.0, mask: Tensor | None = None) -> Denoiser:
     """A Denoiser (x_t, t) -> guided x0 for the batch described by `cond` / `uncond`.
 
-    `uncond` None (an unconditional model) ignores the scale. `scale` may be per sample (B,).
+    `uncond` None (an unconditional model) ignores the scale. `scale` may be per sample or per channel (combine).
     """
     caches = net.new_caches()
     plain = isinstance(scale, (int, float))

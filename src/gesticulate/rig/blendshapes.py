@@ -30,6 +30,9 @@ ARKIT_BLENDSHAPES: tuple[str, ...] = (
     "tongueOut",
 )
 FACE_DIM = len(ARKIT_BLENDSHAPES)
+# the parts of the face that its sampling guides on scales of their own (SamplingSettings.guidance_mouth, _gaze)
+MOUTH: tuple[int, ...] = tuple(i for i, name in enumerate(ARKIT_BLENDSHAPES) if name.startswith(("jaw", "mouth")))
+GAZE: tuple[int, ...] = tuple(i for i, name in enumerate(ARKIT_BLENDSHAPES) if name.startswith("eyeLook"))
 # "Left"/"Right" are the avatar's own left and right, as in ARKit.
 
 

@@ -32,11 +32,12 @@ def build(pipe, limits: Limits = Limits()):
     default_person = pipe.bundle.default_person or (people[0] if people else None)
     knobs = SamplingSettings()
 
-    def generate(audio, partner, samples, guidance_face, guidance_body, top_p, steps, sampler, seed, person,
-                 progress=gr.Progress()):
+    def generate(audio, partner, samples, guidance_face, guidance_mouth, guidance_gaze, guidance_body, top_p, steps,
+                 sampler, seed, person, progress=gr.Progress()):
         try:
             wave = read_conversation(audio, partner, limits)
             settings = settings_of(dict(samples=int(samples), guidance_face=float(guidance_face),
+                                        guidance_mouth=float(guidance_mouth), guidance_gaze=float(guidance_gaze),
                                         guidance_body=float(guidance_body), top_p=float(top_p), steps=int(steps),
                                         sampler=sampler, seed=int(seed), person=person if people else None))
             directory = workspace.new()
@@ -64,6 +65,8 @@ def build(pipe, limits: Limits = Limits()):
                 with gr.Accordion("Settings", open=False):
                     samples = gr.Slider(1, 5, value=3, step=1, label="takes")
                     guidance_face = gr.Number(knobs.guidance_face, label="guidance, face")
+                    guidance_mouth = gr.Number(knobs.guidance_mouth, label="guidance, mouth")
+                    guidance_gaze = gr.Number(knobs.guidance_gaze, label="guidance, eye gaze")
                     guidance_body = gr.Number(knobs.guidance_body, label="guidance, body")
                     top_p = gr.Slider(0.05, 1.0, value=knobs.top_p, step=0.01, label="top-p (guide poses)")
                     steps = gr.Slider(1, 100, value=knobs.steps, step=1, label="diffusion steps")
@@ -77,8 +80,8 @@ def build(pipe, limits: Limits = Limits()):
                 viewer = gr.Model3D(label="Take 1 in 3D (glb)")
                 files = gr.File(file_count="multiple", label="Downloads: motion .npz, glb, BVH, Live Link CSV")
                 plot = gr.Plot(label="Motion over time (distance to the mean pose)")
-        button.click(generate, [audio, partner, samples, guidance_face, guidance_body, top_p, steps, sampler, seed,
-                                person], [video, viewer, files, plot], api_name="generate")
+        button.click(generate, [audio, partner, samples, guidance_face, guidance_mouth, guidance_gaze, guidance_body, top_p,
+                                steps, sampler, seed, person], [video, viewer, files, plot], api_name="generate")
     page.queue(max_size=limits.queue, default_concurrency_limit=limits.workers)
     page.workspace = workspace
     return page
