@@ -180,7 +180,7 @@ def test_guidance_scale_one_is_conditional_zero_is_unconditional():
         for s in (torch.tensor([1.0, 1.0]), torch.tensor([0.0, 0.0]), torch.tensor([2.5, -1.0])):
             got = guided_denoiser(body.denoiser, cond, uncond, s)(x, steps)
             torch.testing.assert_close(got, combine(x_c, x_u, s), atol=1e-5, rtol=1e-5)
-        # and a scale per channel (the face's gaze has its own)
+        # and a scale per channel (the face's mouth and gaze have their own)
         s = torch.linspace(0.0, 3.0, BODY).reshape(1, 1, BODY)
         got = guided_denoiser(body.denoiser, cond, uncond, s)(x, steps)
         torch.testing.assert_close(got, x_u + s * (x_c - x_u), atol=1e-5, rtol=1e-5)
