@@ -10,8 +10,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field, fields
 from typing import Any
 
-from gesticulate.generation.defaults import (GUIDANCE_BODY, GUIDANCE_FACE, GUIDANCE_GAZE, GUIDANCE_GUIDE, GUIDANCE_MOUTH,
-                                             SAMPLER, STEPS, TOP_P)
+from gesticulate.generation.defaults import (GUIDANCE_BODY, GUIDANCE_FACE, GUIDANCE_GAZE, GUIDANCE_GUIDE,
+                                             GUIDANCE_MOUTH, SAMPLER, STEPS, TOP_P)
 from gesticulate.models.config import SAMPLERS
 
 PARTS = ("body", "face")

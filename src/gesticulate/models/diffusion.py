@@ -54,10 +54,10 @@ def make_scheduler(sampler: str, config: DiffusionConfig = DiffusionConfig()) ->
 
 def solver_timesteps(steps: int, config: DiffusionConfig = DiffusionConfig()) -> list[int]:
     """The timesteps a `steps`-step solve evaluates the network at (at most one per training timestep): evenly spaced
-    from the last training timestep down to 0. Ending at 0 is what matters: diffusers' "trailing" spacing (used before) ends at T / steps - 1 (49 in
-    20 steps) and the solve returns the x0 predicted there, and the noise a denoiser leaves in it shows as
-    frame-to-frame jitter (the body's speed minima fell at random: beat consistency 0.456 against 0.536 with the
-    same 20 steps ending at 0, the data's 0.565; docs/models.md, "Solver timesteps")."""
+    from the last training timestep down to 0. Ending at 0 is what matters: diffusers' "trailing" spacing (used
+    before) ends at T / steps - 1 (49 in 20 steps) and the solve returns the x0 predicted there, and the noise a
+    denoiser leaves in it shows as frame-to-frame jitter (the body's speed minima fell at random: beat consistency
+    0.456 against 0.536 with the same 20 steps ending at 0, the data's 0.565; docs/models.md, "Solver timesteps")."""
     if steps < 1:
         raise ValueError(f"steps must be >= 1, got {steps}")
     last = config.num_train_timesteps - 1

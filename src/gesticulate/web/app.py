@@ -80,8 +80,8 @@ def build(pipe, limits: Limits = Limits()):
                 viewer = gr.Model3D(label="Take 1 in 3D (glb)")
                 files = gr.File(file_count="multiple", label="Downloads: motion .npz, glb, BVH, Live Link CSV")
                 plot = gr.Plot(label="Motion over time (distance to the mean pose)")
-        button.click(generate, [audio, partner, samples, guidance_face, guidance_mouth, guidance_gaze, guidance_body, top_p,
-                                steps, sampler, seed, person], [video, viewer, files, plot], api_name="generate")
+        button.click(generate, [audio, partner, samples, guidance_face, guidance_mouth, guidance_gaze, guidance_body,
+                                top_p, steps, sampler, seed, person], [video, viewer, files, plot], api_name="generate")
     page.queue(max_size=limits.queue, default_concurrency_limit=limits.workers)
     page.workspace = workspace
     return page
