@@ -1,16 +1,18 @@
 """What does streaming cost the motion? Offline generation against streams, on the validation scenes.
 
     python benchmarks/stream_quality.py BUNDLE PEOPLE_DIR [--chunks-per-person 4] [--steps 20 4]
-                                        [--no-windows] [--window 10] [--stream-steps 8]
+                                        [--no-windows] [--window 10] [--stream-steps 8] [--spacing-face 0.6]
+                                        [--crossfade]
                                         [--every 0.2 0.3] [--live-steps 4] [--immediate]
 
 Rows, each chunk generated as its own person with one take (seed = the chunk's index), against the
 ground truth of every person's validation chunks (never the test scenes): offline generation at each
-of --steps; the stream in live streaming's windows and steps (generation.defaults.STREAM_*), which is what
-`evaluate --streaming` reports (--window / --stream-steps: other windows, the same hop); and the low-latency
-stream in the live page's windows (Pipeline.stream's `every`) at each of --every seconds and --live-steps (with
---immediate, also each of those handing its frames out at once). Figures: body FD_g and FD_k, the three lip errors
-(mm^2), the listener/speaker motion ratio and the mouth's correlation with the self's loudness.
+of --steps; the stream in live streaming's windows and settings (generation.defaults.STREAM_*), which is what
+`evaluate --streaming` reports (--window / --stream-steps / --spacing-face / --crossfade: other ones, the same
+hop); and the low-latency stream in the live page's windows (Pipeline.stream's `every`) at each of --every seconds
+and --live-steps (with --immediate, also each of those handing its frames out at once). Figures: body FD_g, FD_k
+and keyframe speed peak, face FD_g, the three lip errors (mm^2), the listener/speaker motion ratio and the mouth's
+correlation with the self's loudness.
 """
 
 from __future__ import annotations
@@ -25,7 +27,8 @@ import numpy as np
 from gesticulate.evaluation import metrics
 from gesticulate.evaluation.beat import audio_onsets
 from gesticulate.evaluation.evaluate import MethodMotion, TestChunk, _behaviour, _lip_table
-from gesticulate.generation.defaults import LIVE_WINDOW, STREAM_HOP, STREAM_STEPS, STREAM_WINDOW
+from gesticulate.generation.defaults import (LIVE_WINDOW, STREAM_CROSSFADE, STREAM_HOP, STREAM_SPACING_FACE, STREAM_STEPS,
+                                             STREAM_WINDOW)
 from gesticulate.pipeline import Pipeline
 from gesticulate.timebase import FPS, SAMPLE_RATE
 from settings_sweep import validation_chunks
@@ -40,11 +43,13 @@ def offline(pipe: Pipeline, steps: int) -> Generate:
     return run
 
 
-def streamed(pipe: Pipeline, steps: int, every: int | None, immediate: bool = False) -> Generate:
+def streamed(pipe: Pipeline, steps: int, every: int | None, immediate: bool = False,
+             spacing_face: float = 1.0) -> Generate:
     def run(chunk: TestChunk, audio: np.ndarray, seed: int) -> tuple[np.ndarray, np.ndarray]:
         size = SAMPLE_RATE // 10  # 100 ms chunks
         parts = list(pipe.stream((audio[i : i + size] for i in range(0, len(audio), size)), seed=seed,
-                                 person=chunk.person, steps=steps, every=every, immediate=immediate))
+                                 person=chunk.person, steps=steps, every=every, immediate=immediate,
+                                 spacing_face=spacing_face))
         return np.concatenate([p.body for p in parts]), np.concatenate([p.face for p in parts])
     return run
 
@@ -59,6 +64,10 @@ def main() -> None:
     parser.add_argument("--window", type=float, default=STREAM_WINDOW / FPS,
                         help="seconds of the streamed windows (default live streaming's); they still hop by its hop")
     parser.add_argument("--stream-steps", type=int, default=STREAM_STEPS, help="solver steps of the streamed windows")
+    parser.add_argument("--spacing-face", type=float, default=STREAM_SPACING_FACE,
+                        help="the face's timestep spacing in the streamed windows")
+    parser.add_argument("--crossfade", action="store_true", default=STREAM_CROSSFADE,
+                        help="the streamed windows crossfade into the next (offline's join)")
     parser.add_argument("--every", type=float, nargs="*", default=[0.2, 0.3], help="seconds, low-latency rows")
     parser.add_argument("--live-steps", type=int, default=4)
     parser.add_argument("--immediate", action="store_true", help="also the low-latency rows handing frames out at once")
@@ -70,12 +79,13 @@ def main() -> None:
     whole = Pipeline.from_pretrained(args.bundle)
     window = round(args.window * FPS)
     # one bundle loaded, three window plans over it
-    windows = Pipeline(whole.bundle, whole.device, window=window, overlap=window - STREAM_HOP)
+    windows = Pipeline(whole.bundle, whole.device, window=window, overlap=window - STREAM_HOP, crossfade=args.crossfade)
     live = Pipeline(whole.bundle, whole.device, window=LIVE_WINDOW, overlap=LIVE_WINDOW - STREAM_HOP)
     rows = {f"offline, {s} steps": offline(whole, s) for s in args.steps}
     if not args.no_windows:
-        rows[f"stream, windows of {window / FPS:g} s every {STREAM_HOP // FPS} s, {args.stream_steps} steps"] = \
-            streamed(windows, args.stream_steps, None)
+        rows[f"stream, windows of {window / FPS:g} s every {STREAM_HOP // FPS} s, {args.stream_steps} steps, face "
+             f"spacing {args.spacing_face:g}{', crossfading' * args.crossfade}"] = \
+            streamed(windows, args.stream_steps, None, spacing_face=args.spacing_face)
     for every in args.every:
         for immediate in (False, True)[: 1 + args.immediate]:
             rows[f"low latency, every {every:g} s, {args.live_steps} steps{', immediate' * immediate}"] = \
@@ -87,7 +97,8 @@ def main() -> None:
         body, face = (np.stack(x)[None] for x in zip(*made))
         lips = _lip_table(gt.face, face)
         behaviour = _behaviour(audio, onsets, MethodMotion(body, face))
-        print(f"{name:48s} FD_g {metrics.fd_g(gt.body, body):.4f}  FD_k {metrics.fd_k(gt.body, body):.5f}  lips "
+        print(f"{name:48s} FD_g {metrics.fd_g(gt.body, body):.4f}  FD_k {metrics.fd_k(gt.body, body):.5f}  keyframe "
+              f"speed peak {behaviour['keyframe speed peak']:.2f}  face FD_g {metrics.fd_g(gt.face, face):.4f}  lips "
               f"{lips['horizontal']:.2f} / {lips['vertical']:.2f} / {lips['mesh_l2']:.2f}  listener/speaker "
               f"{behaviour['listener/speaker']:.3f}  mouth~loudness {behaviour['mouth~loudness']:.3f}  "
               f"({time.perf_counter() - start:.0f} s)", flush=True)

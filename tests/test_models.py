@@ -222,6 +222,16 @@ def test_sampling_is_finite_shaped_and_seeded(sampler):
     assert torch.isfinite(d).all()
 
 
+def test_a_spacing_below_one_puts_more_of_a_solves_steps_at_high_noise():
+    even, dense = solver_timesteps(8), solver_timesteps(8, spacing=0.6)
+    assert even == [999, 856, 714, 571, 428, 285, 143, 0] and dense == [999, 911, 816, 714, 601, 471, 311, 0]
+    assert sum(t > 500 for t in dense) > sum(t > 500 for t in even)
+    long = solver_timesteps(1000, spacing=0.5)  # near the noisiest end they fall on the same timestep: kept once
+    assert long == sorted(set(long), reverse=True) and long[0] == 999 and long[-1] == 0 and len(long) < 1000
+    with pytest.raises(ValueError, match="spacing"):
+        solver_timesteps(8, spacing=0)
+
+
 def test_ddim_is_dpm_solver_of_order_one_and_solves_end_at_zero():
     from diffusers import DDIMScheduler
 

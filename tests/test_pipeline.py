@@ -103,10 +103,13 @@ def test_blend_keeps_known_frames_then_crossfades() -> None:
     buf[:, 4:8] = 0.0
     values, mask = known_frames(np.full((1, 10, 1), 7.0, np.float32), win)
     assert mask[0].tolist() == [True, True, False, False, False, False] and (values[0, :2] == 7).all()
+    replaced = buf.copy()
     blend(buf, new, win)
     w = fade_in(2)
     np.testing.assert_allclose(buf[0, :, 0], [0, 0, 0, 0, 0, 0, w[0], w[1], 1, 1])
     assert 0 < w[0] < w[1] < 1
+    blend(replaced, new, win, crossfade=False)  # the fade's frames are the new window's alone
+    np.testing.assert_allclose(replaced[0, :, 0], [0, 0, 0, 0, 0, 0, 1, 1, 1, 1])
 
 
 def test_window_features_equal_whole_clip_features() -> None:
@@ -166,6 +169,15 @@ def test_the_mouth_and_the_gaze_take_their_own_guidance_scales(pipe: Pipeline, s
         others = [i for i in range(FACE_DIM) if i not in part]
         assert (np.abs(own.face - same.face).max(axis=(0, 1))[list(part)] > 1e-4).all()
         np.testing.assert_allclose(own.face[..., others], same.face[..., others], rtol=0, atol=1e-6)
+
+
+def test_the_face_solves_timestep_spacing_moves_the_face_alone(pipe: Pipeline, speech: Path) -> None:
+    base = pipe(speech, steps=4, seed=4)
+    dense = pipe(speech, steps=4, seed=4, spacing_face=0.5)
+    np.testing.assert_array_equal(dense.body, base.body)
+    assert np.abs(dense.face - base.face).max() > 1e-4 and dense.settings["spacing_face"] == 0.5
+    with pytest.raises(ValueError, match="spacing_face must be above 0 and at most 1"):
+        pipe(speech, spacing_face=0.0)
 
 
 def test_one_second_of_audio(pipe: Pipeline) -> None:

@@ -53,6 +53,21 @@ def test_a_stream_gives_exactly_the_offline_motion(pipe: Pipeline, seconds: floa
         assert len(starts) > 2  # motion came out window by window, not at the end
 
 
+def test_without_the_crossfade_a_stream_is_still_the_offline_motion(pipe: Pipeline) -> None:
+    """Each window's last second then gives way to the next window's own (live streaming's windows)."""
+    plain = Pipeline(pipe.bundle, pipe.device, window=150, overlap=60, fade=30, crossfade=False)
+    rng = np.random.default_rng(3)
+    audio = (0.1 * rng.standard_normal((7 * 48_000, 2))).astype(np.float32)
+    offline = plain(audio, steps=STEPS, seed=4)
+    face, body, _ = joined(plain.stream(chunked(audio, rng), steps=STEPS, seed=4))
+    np.testing.assert_array_equal(body, offline.body[0])
+    np.testing.assert_array_equal(face, offline.face[0])
+    faded = pipe(audio, steps=STEPS, seed=4)  # the second window's in-painted frames end at 120, its fade at 150
+    np.testing.assert_array_equal(offline.body[:, :120], faded.body[:, :120])
+    assert not np.allclose(offline.body[:, 120:150], faded.body[:, 120:150])
+    assert offline.settings["crossfade"] is False
+
+
 def test_a_stream_at_another_rate_and_a_generator_of_chunks(pipe: Pipeline) -> None:
     rng = np.random.default_rng(1)
 

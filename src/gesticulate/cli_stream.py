@@ -43,6 +43,10 @@ def stream_motion(
     immediate: bool = typer.Option(False, "--immediate", help="With --every: hand each window's frames out as soon as "
                                                               "it has run, --every sooner (the joins then rest on "
                                                               "in-painting alone)."),
+    crossfade: bool = typer.Option(True, "--crossfade/--no-crossfade", help="Crossfade each window's last second "
+                                                                           "into the next window's (as offline), or "
+                                                                           "take the next window's alone (better for "
+                                                                           "windows a second apart)."),
     livelink: Optional[str] = typer.Option(None, "--livelink", help="HOST:PORT: send the face as Live Link Face "
                                                                     "packets (Unreal / MetaHuman)."),
     model: Path = typer.Option(defaults.DEFAULT_MODEL, "--model", show_default="the bundled default model",
@@ -93,7 +97,7 @@ def stream_motion(
     faces, bodies, latencies = [], [], []
     try:
         pipe = Pipeline.from_pretrained(model, device=device, window=30 * window, overlap=30 * overlap,
-                                        fade=30)  # the last second of each overlap crossfades, as offline
+                                        fade=30, crossfade=crossfade)  # the last second of each overlap
         for chunk in pipe.stream(feed, source_rate, settings, every=every_frames, catch_up=catch_up,
                                  immediate=immediate):
             lag = feed.latencies(chunk.start, chunk.stop)
@@ -112,7 +116,8 @@ def stream_motion(
     lag = np.concatenate(latencies)
     motion = Motion(face=np.concatenate(faces)[None], body=np.concatenate(bodies)[None], fps=pipe.fps, rig=pipe.rig,
                     settings={**asdict(settings), "parts": list(settings.parts), "stream": True, "window": window,
-                              "hop": hop, "every": every, "immediate": immediate, "realtime": realtime,
+                              "hop": hop, "crossfade": crossfade, "every": every, "immediate": immediate,
+                              "realtime": realtime,
                               "audio": "stdin" if stdin else str(audio)})
     npz = motion.save(out / f"{name}.npz")
     p50, p95 = np.percentile(lag, [50, 95])

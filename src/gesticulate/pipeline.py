@@ -68,9 +68,9 @@ class Pipeline:
     """The five trained models of a bundle, composed; call it on audio to get a Motion."""
 
     def __init__(self, bundle: Bundle, device: torch.device | str = "cpu", *, window: int = WINDOW,
-                 overlap: int = OVERLAP, fade: int = FADE):
+                 overlap: int = OVERLAP, fade: int = FADE, crossfade: bool = True):
         self.bundle, self.device = bundle, torch.device(device)
-        self.window, self.overlap, self.fade = window, overlap, fade
+        self.window, self.overlap, self.fade, self.crossfade = window, overlap, fade, crossfade
         self.stride = bundle.body.config.guide_stride
         plan_windows(1, window, overlap, fade, self.stride)  # validate the window settings now
         self.specs = {
@@ -85,7 +85,11 @@ class Pipeline:
         """Load a bundle directory (raises generation.BundleError naming what is missing or wrong).
 
         face / body: other sub-directories to take those models from (ablations, e.g. "body-wo-P");
-        kwargs: window, overlap, fade (frames) of long-audio generation.
+        kwargs: window, overlap, fade (frames) of long-audio generation, and crossfade: whether a window's `fade`
+        frames crossfade from the previous window's into its own (default) or are its own alone. Those are the
+        previous window's last frames, past its last guide keyframe and its audio's end, and the new window's have
+        a second of audio past them: live streaming's windows, one every second, join better without the
+        crossfade (docs/models.md, "Streaming windows").
         """
         return cls(load_bundle(directory, device, face=face, body=body), device, **kwargs)
 
@@ -148,7 +152,8 @@ class Pipeline:
         timings["total"] = time.perf_counter() - t_start
         settings = {**asdict(opts), "parts": list(opts.parts), "person": None if index is None else self.people[index],
                     "window": self.window, "overlap": self.overlap,
-                    "fade": self.fade, "windows": len(windows), "frames": frames, "bundle": str(self.bundle.directory),
+                    "fade": self.fade, "crossfade": self.crossfade, "windows": len(windows), "frames": frames,
+                    "bundle": str(self.bundle.directory),
                     "guide_poses_given": guide_poses is not None,
                     "audio": _describe(audio), "partner": _describe(partner)}
         return Motion(face=clip.face, body=clip.body, fps=self.fps, rig=self.rig, settings=settings,
@@ -332,14 +337,15 @@ class Pipeline:
                 body = b.body.sample(self._input(inputs, "body"), win.frames, guide_poses,
                                      guidance_scale=opts.guidance_body, **diffusion,
                                      **_known(clip.body, win, self.device), person=person)
-                blend(clip.body, body.float().cpu().numpy(), win)
+                blend(clip.body, body.float().cpu().numpy(), win, self.crossfade)
             done += 1
             report(done)
         if "face" in opts.parts:
             with clock("face"):
                 face = b.face.sample(self._input(inputs, "face"), win.frames, guidance_scale=self._face_guidance(opts),
-                                     **diffusion, **_known(clip.face, win, self.device), person=person)
-                blend(clip.face, face.float().cpu().numpy(), win)
+                                     **diffusion, **_known(clip.face, win, self.device), person=person,
+                                     spacing=opts.spacing_face)
+                blend(clip.face, face.float().cpu().numpy(), win, self.crossfade)
             report(done + 1)
 
     def _face_guidance(self, opts: SamplingSettings) -> float | torch.Tensor:

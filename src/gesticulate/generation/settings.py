@@ -38,6 +38,9 @@ class SamplingSettings:
     temperature: float = knob(1.0, "Softmax temperature of the guide-pose sampling.", min=0.0)
     steps: int = knob(STEPS, "Diffusion solver steps.", min=1)
     sampler: str = knob(SAMPLER, f"Diffusion solver: {' or '.join(SAMPLERS)}.")
+    spacing_face: float = knob(1.0, "Spacing of the face solve's timesteps, t_i = T (1 - i / (steps - 1)) ** spacing: "
+                                    "1 = even; below 1 = more of them at high noise, which few steps need (0.6 at 8).",
+                               max=1.0)
     seed: int = knob(0, "Random seed: the same seed gives the same motion.")
     person: str | None = knob(None, "Which person of a person-conditioned bundle moves (its people.json names them; "
                                     "default: the bundle's default person, else its first). A bundle of one person takes "
@@ -51,6 +54,8 @@ class SamplingSettings:
             raise ValueError(f"samples ({self.samples}) and steps ({self.steps}) must be at least 1")
         if self.sampler not in SAMPLERS:
             raise ValueError(f"unknown sampler {self.sampler!r}; choose from {', '.join(SAMPLERS)}")
+        if not 0 < self.spacing_face <= 1:
+            raise ValueError(f"spacing_face must be above 0 and at most 1, got {self.spacing_face}")
         if not 0.0 <= self.top_p <= 1.0 or self.temperature < 0:
             raise ValueError(f"need 0 <= top_p <= 1 and temperature >= 0, got {self.top_p}, {self.temperature}")
         if self.person is not None and (not isinstance(self.person, str) or not self.person):

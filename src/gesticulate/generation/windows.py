@@ -65,11 +65,13 @@ def known_frames(buffer: np.ndarray, win: Window) -> tuple[np.ndarray, np.ndarra
     return values, mask
 
 
-def blend(buffer: np.ndarray, new: np.ndarray, win: Window) -> None:
-    """Write a window's output (S, frames, D) into the clip buffer (S, T, D): keep, crossfade, then replace."""
+def blend(buffer: np.ndarray, new: np.ndarray, win: Window, crossfade: bool = True) -> None:
+    """Write a window's output (S, frames, D) into the clip buffer (S, T, D): keep, crossfade, then replace.
+
+    crossfade False: the `fade` frames are the new window's alone (the previous window's are dropped)."""
     a = win.start + win.known
-    b = a + win.fade
-    if win.fade:
+    b = a + win.fade * crossfade
+    if b > a:
         w = fade_in(win.fade)[None, :, None]
         buffer[:, a:b] = (1 - w) * buffer[:, a:b] + w * new[:, win.known : win.known + win.fade]
     buffer[:, b : win.stop] = new[:, b - win.start :]

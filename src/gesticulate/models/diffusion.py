@@ -52,16 +52,23 @@ def make_scheduler(sampler: str, config: DiffusionConfig = DiffusionConfig()) ->
                                        final_sigmas_type="zero", lower_order_final=True)
 
 
-def solver_timesteps(steps: int, config: DiffusionConfig = DiffusionConfig()) -> list[int]:
-    """The timesteps a `steps`-step solve evaluates the network at (at most one per training timestep): evenly spaced
-    from the last training timestep down to 0. Ending at 0 is what matters: diffusers' "trailing" spacing (used
-    before) ends at T / steps - 1 (49 in 20 steps) and the solve returns the x0 predicted there, and the noise a
-    denoiser leaves in it shows as frame-to-frame jitter (the body's speed minima fell at random: beat consistency
-    0.456 against 0.536 with the same 20 steps ending at 0, the data's 0.565; docs/models.md, "Solver timesteps")."""
+def solver_timesteps(steps: int, config: DiffusionConfig = DiffusionConfig(), spacing: float = 1.0) -> list[int]:
+    """The timesteps a `steps`-step solve evaluates the network at (at most one per training timestep): from the last
+    training timestep down to 0, t_i = T (1 - i / (steps - 1)) ** spacing. Ending at 0 is what matters: diffusers'
+    "trailing" spacing (used before) ends at T / steps - 1 (49 in 20 steps) and the solve returns the x0 predicted
+    there, and the noise a denoiser leaves in it shows as frame-to-frame jitter (the body's speed minima fell at
+    random: beat consistency 0.456 against 0.536 with the same 20 steps ending at 0, the data's 0.565; docs/models.md,
+    "Solver timesteps"). spacing 1 spaces them evenly; below 1 spends more of them at high noise, where a solve of few
+    steps loses the guided face (docs/models.md, "Few solver steps")."""
     if steps < 1:
         raise ValueError(f"steps must be >= 1, got {steps}")
+    if not spacing > 0:
+        raise ValueError(f"spacing must be above 0, got {spacing}")
     last = config.num_train_timesteps - 1
-    return torch.linspace(last, 0, min(steps, last + 1)).round().long().tolist()
+    t = torch.linspace(last, 0, min(steps, last + 1))
+    if spacing != 1:
+        t = last * (t / last) ** spacing
+    return list(dict.fromkeys(t.round().long().tolist()))
 
 
 @torch.no_grad()
@@ -77,18 +84,20 @@ def sample(
     known_mask: Tensor | None = None,
     device: torch.device | str | None = None,
     dtype: torch.dtype = torch.float32,
+    spacing: float = 1.0,
 ) -> Tensor:
     """Draw x0 of `shape` (B, T, C) from pure noise in `steps` denoising steps.
 
     known / known_mask: in-painting. Where known_mask (B, T) or (B, T, C) is True, the state is
     replaced after every step by `known` noised to the next step's level (one fixed noise draw),
     and the x0 prediction by `known` itself, so the result equals `known` there and the rest
-    joins it smoothly (used to chain windows of long audio). Seeded entirely by `generator`.
+    joins it smoothly (used to chain windows of long audio). spacing: of the timesteps (solver_timesteps).
+    Seeded entirely by `generator`.
     """
     if device is None:
         device = known.device if known is not None else "cpu"
     scheduler = make_scheduler(sampler, config)
-    scheduler.set_timesteps(timesteps=solver_timesteps(steps, config), device=device)
+    scheduler.set_timesteps(timesteps=solver_timesteps(steps, config, spacing), device=device)
     timesteps = scheduler.timesteps
     schedule = NoiseSchedule(config)
     x = randn(shape, generator, device, dtype) * scheduler.init_noise_sigma

@@ -110,9 +110,11 @@ class FaceDiffusion(ConditionalDiffusion):
     def sample(self, audio: Tensor | None, num_frames: int, *, batch_size: int | None = None,
                guidance_scale: float | Tensor = 1.0, sampler: str = "ddim", steps: int = 50,
                generator: torch.Generator | None = None, known: Tensor | None = None,
-               known_mask: Tensor | None = None, mask: Tensor | None = None, person: Tensor | None = None) -> Tensor:
+               known_mask: Tensor | None = None, mask: Tensor | None = None, person: Tensor | None = None,
+               spacing: float = 1.0) -> Tensor:
         """Face (B, T, face_dim) for the audio, normalised. README guidance for the face: 10.
-        person (B,): who moves, in both passes of guidance (person-conditioned models)."""
+        person (B,): who moves, in both passes of guidance (person-conditioned models); spacing: of the solver's
+        timesteps (diffusion.solver_timesteps)."""
         if audio is not None:
             b, device = audio.shape[0], audio.device
         else:
@@ -124,4 +126,5 @@ class FaceDiffusion(ConditionalDiffusion):
 
             return self.guided_sample(encode, b, num_frames,
                                       device, guidance_scale=guidance_scale, sampler=sampler, steps=steps,
-                                      generator=generator, known=known, known_mask=known_mask, mask=mask)
+                                      generator=generator, known=known, known_mask=known_mask, mask=mask,
+                                      spacing=spacing)
