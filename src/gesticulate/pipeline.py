@@ -89,7 +89,7 @@ class Pipeline:
         frames crossfade from the previous window's into its own (default) or are its own alone. Those are the
         previous window's last frames, past its last guide keyframe and its audio's end, and the new window's have
         a second of audio past them: live streaming's windows, one every second, join better without the
-        crossfade (docs/models.md, "Streaming windows").
+        crossfade (docs/models.md, "Live streaming's joins").
         """
         return cls(load_bundle(directory, device, face=face, body=body), device, **kwargs)
 

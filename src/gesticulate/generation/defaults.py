@@ -39,10 +39,10 @@ FADE = 30  # of which the last second crossfades; the first two are in-painted
 STREAM_WINDOW = 300
 STREAM_HOP = 30
 STREAM_STEPS = 8
-# beyond that: the face's 8 steps spaced more densely at high noise, and each window's last second dropped for the
-# next window's instead of crossfaded into it. On 36 validation chunks face FD_g 0.0288 -> 0.0136 (offline at 20
-# steps 0.0073) and the body's keyframe speed peak 2.66 -> 1.59 (offline 1.63); lip vertical 3.27 -> 3.47 mm^2
-# (docs/models.md, "Streaming windows")
+# beyond that: the face's 8 steps spaced more densely at high noise, and each window's last second (past its last
+# keyframe and its audio) dropped for the next window's instead of crossfaded into it. On 36 validation chunks face
+# FD_g 0.0288 -> 0.0152 (offline at 20 steps 0.0073), the body's keyframe speed peak 2.66 -> 1.72 (offline 1.63),
+# lip vertical 3.27 -> 3.41 mm^2 (offline 2.56): docs/models.md, "Few solver steps" and "Live streaming's joins".
 STREAM_SPACING_FACE = 0.6
 STREAM_CROSSFADE = False
 # the web app's live page: a window ending at the newest audio every 0.3 s, 4 solver steps, each window's newest frames
