@@ -27,8 +27,8 @@ import numpy as np
 from gesticulate.evaluation import metrics
 from gesticulate.evaluation.beat import audio_onsets
 from gesticulate.evaluation.evaluate import MethodMotion, TestChunk, _behaviour, _lip_table
-from gesticulate.generation.defaults import (LIVE_WINDOW, STREAM_CROSSFADE, STREAM_HOP, STREAM_SPACING_FACE, STREAM_STEPS,
-                                             STREAM_WINDOW)
+from gesticulate.generation.defaults import (LIVE_WINDOW, STREAM_CROSSFADE, STREAM_HOP, STREAM_SPACING_FACE,
+                                             STREAM_STEPS, STREAM_WINDOW)
 from gesticulate.pipeline import Pipeline
 from gesticulate.timebase import FPS, SAMPLE_RATE
 from settings_sweep import validation_chunks
