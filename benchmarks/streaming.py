@@ -25,21 +25,22 @@ import numpy as np
 import torch
 
 from gesticulate.generation.audio_input import conversation
-from gesticulate.generation.defaults import DEFAULT_MODEL, DEMO_AUDIO, LIVE_WINDOW, STREAM_HOP, STREAM_STEPS, \
-    STREAM_WINDOW
+from gesticulate.generation.defaults import (DEFAULT_MODEL, DEMO_AUDIO, LIVE_WINDOW, STREAM_CROSSFADE, STREAM_HOP,
+                                             STREAM_SPACING_FACE, STREAM_STEPS, STREAM_WINDOW)
 from gesticulate.pipeline import Pipeline
 from gesticulate.stream.feed import Feed
 from gesticulate.timebase import FPS, SAMPLE_RATE
 
 
 def run(pipe: Pipeline, audio: np.ndarray, chunk_ms: int, steps: int, every: int | None,
-        immediate: bool) -> dict[str, object]:
+        immediate: bool, spacing_face: float = 1.0) -> dict[str, object]:
     size = SAMPLE_RATE * chunk_ms // 1000
     live = every is not None
     feed = Feed((audio[i : i + size] for i in range(0, len(audio), size)), SAMPLE_RATE, realtime=True, catch_up=live)
     lags = []
     pulled = time.perf_counter()
-    for chunk in pipe.stream(feed, SAMPLE_RATE, steps=steps, every=every, catch_up=live, immediate=immediate):
+    for chunk in pipe.stream(feed, SAMPLE_RATE, steps=steps, every=every, catch_up=live, immediate=immediate,
+                             spacing_face=spacing_face):
         lags.append(feed.latencies(chunk.start, chunk.stop))
         pulled = time.perf_counter()
     lag = np.concatenate(lags)
@@ -76,6 +77,9 @@ def main() -> None:
 
         bundles.append(("paper preset", write_random_bundle(Path(tmp.name) / "paper", size="paper")))
     windows = dict(window=FPS * args.window, overlap=FPS * (args.window - args.hop))
+    plain = args.every is None  # live streaming's windows run with its face spacing and joins (the same work)
+    if plain:
+        windows["crossfade"] = STREAM_CROSSFADE
     live = "" if args.every is None else f", low latency every {args.every:g} s{', immediate' * args.immediate}"
     print(f"{args.minutes:g} min of {args.audio.name} at real-time pace in {args.chunk_ms} ms chunks; windows of "
           f"{args.window} s every {args.hop} s{live}; "
@@ -83,8 +87,8 @@ def main() -> None:
     for name, bundle in bundles:
         pipe = Pipeline.from_pretrained(bundle, **windows)
         start = time.process_time()
-        r = run(pipe, audio, args.chunk_ms, args.steps, None if args.every is None else round(FPS * args.every),
-                args.immediate)
+        r = run(pipe, audio, args.chunk_ms, args.steps, None if plain else round(FPS * args.every), args.immediate,
+                STREAM_SPACING_FACE if plain else 1.0)
         cpu = time.process_time() - start
         print(f"  {name}: latency p50 {r['p50']:.2f} s, p95 {r['p95']:.2f} s, max {r['max']:.2f} s over {r['frames']} "
               f"frames; p95 per minute {', '.join(f'{v:.2f}' for v in r['per_minute_p95'])} s; "

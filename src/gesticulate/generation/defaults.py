@@ -32,17 +32,18 @@ SAMPLER = "dpmsolver++"
 WINDOW = 600  # 20 s: the training window
 OVERLAP = 90  # 3 guide keyframes shared by consecutive windows
 FADE = 30  # of which the last second crossfades; the first two are in-painted
-# live streaming's windows: 10 s every second at 8 solver steps, so a frame's motion comes out 1 to 2 s after its
-# audio (plus the time to generate a window; the first window's once its 10 s are in) instead of up to 20 s. About
-# the CPU of 4 s windows at 20 steps, and lips far nearer offline: short windows, not few steps, cost the lips; the
-# body loses a little (docs/models.md, "Streaming windows")
-STREAM_WINDOW = 300
+# live streaming's windows: 15 s every second at 8 solver steps, so a frame's motion comes out 1 to 2 s after its
+# audio (plus the time to generate a window; the first window's once its 15 s are in) instead of up to 20 s. Short
+# windows, not few steps, cost the lips: on 36 validation chunks lip vertical 3.41 mm^2 in 10 s windows, 2.63 in 15 s,
+# 2.56 offline, for 1.43 cores of 2 instead of 1.11 (docs/models.md, "Streaming windows", "Live streaming's joins")
+STREAM_WINDOW = 450
 STREAM_HOP = 30
 STREAM_STEPS = 8
 # beyond that: the face's 8 steps spaced more densely at high noise, and each window's last second (past its last
-# keyframe and its audio) dropped for the next window's instead of crossfaded into it. On 36 validation chunks face
-# FD_g 0.0288 -> 0.0152 (offline at 20 steps 0.0073), the body's keyframe speed peak 2.66 -> 1.72 (offline 1.63),
-# lip vertical 3.27 -> 3.41 mm^2 (offline 2.56): docs/models.md, "Few solver steps" and "Live streaming's joins".
+# keyframe and its audio) dropped for the next window's instead of crossfaded into it. In 10 s windows on 36
+# validation chunks face FD_g 0.0288 -> 0.0152 (offline at 20 steps 0.0073), the body's keyframe speed peak 2.66 ->
+# 1.72 (offline 1.63), lip vertical 3.27 -> 3.41 mm^2 (offline 2.56): docs/models.md, "Few solver steps" and "Live
+# streaming's joins".
 STREAM_SPACING_FACE = 0.6
 STREAM_CROSSFADE = False
 # the web app's live page: a window ending at the newest audio every 0.3 s, 4 solver steps, each window's newest frames
