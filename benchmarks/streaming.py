@@ -76,11 +76,10 @@ def main() -> None:
         from gesticulate.generation.random_bundle import write_random_bundle
 
         bundles.append(("paper preset", write_random_bundle(Path(tmp.name) / "paper", size="paper")))
-    windows = dict(window=FPS * args.window, overlap=FPS * (args.window - args.hop))
     plain = args.every is None  # live streaming's windows run with its face spacing and joins (the same work)
-    if plain:
-        windows["crossfade"] = STREAM_CROSSFADE
-    live = "" if args.every is None else f", low latency every {args.every:g} s{', immediate' * args.immediate}"
+    windows = dict(window=FPS * args.window, overlap=FPS * (args.window - args.hop),
+                   crossfade=STREAM_CROSSFADE if plain else True)
+    live = "" if plain else f", low latency every {args.every:g} s{', immediate' * args.immediate}"
     print(f"{args.minutes:g} min of {args.audio.name} at real-time pace in {args.chunk_ms} ms chunks; windows of "
           f"{args.window} s every {args.hop} s{live}; "
           f"{args.steps} diffusion steps; {args.threads} torch thread(s)")
