@@ -2,7 +2,7 @@
 
     python benchmarks/stream_quality.py BUNDLE PEOPLE_DIR [--chunks-per-person 4] [--steps 20 4]
                                         [--no-windows] [--window 10] [--stream-steps 8] [--spacing-face 0.6]
-                                        [--crossfade]
+                                        [--crossfade] [--distilled-face]
                                         [--every 0.2 0.3] [--live-steps 4] [--immediate]
 
 Rows, each chunk generated as its own person with one take (seed = the chunk's index), against the
@@ -43,13 +43,12 @@ def offline(pipe: Pipeline, steps: int) -> Generate:
     return run
 
 
-def streamed(pipe: Pipeline, steps: int, every: int | None, immediate: bool = False,
-             spacing_face: float = 1.0) -> Generate:
+def streamed(pipe: Pipeline, every: int | None, immediate: bool = False, **settings) -> Generate:
+    """settings: SamplingSettings fields (steps, spacing_face, distilled_face, ...)."""
     def run(chunk: TestChunk, audio: np.ndarray, seed: int) -> tuple[np.ndarray, np.ndarray]:
         size = SAMPLE_RATE // 10  # 100 ms chunks
         parts = list(pipe.stream((audio[i : i + size] for i in range(0, len(audio), size)), seed=seed,
-                                 person=chunk.person, steps=steps, every=every, immediate=immediate,
-                                 spacing_face=spacing_face))
+                                 person=chunk.person, every=every, immediate=immediate, **settings))
         return np.concatenate([p.body for p in parts]), np.concatenate([p.face for p in parts])
     return run
 
@@ -68,6 +67,8 @@ def main() -> None:
                         help="the face's timestep spacing in the streamed windows")
     parser.add_argument("--crossfade", action="store_true", default=STREAM_CROSSFADE,
                         help="the streamed windows crossfade into the next (offline's join)")
+    parser.add_argument("--distilled-face", action="store_true",
+                        help="the streamed and low-latency rows sample the face with the bundle's distilled face")
     parser.add_argument("--every", type=float, nargs="*", default=[0.2, 0.3], help="seconds, low-latency rows")
     parser.add_argument("--live-steps", type=int, default=4)
     parser.add_argument("--immediate", action="store_true", help="also the low-latency rows handing frames out at once")
@@ -83,13 +84,16 @@ def main() -> None:
     live = Pipeline(whole.bundle, whole.device, window=LIVE_WINDOW, overlap=LIVE_WINDOW - STREAM_HOP)
     rows = {f"offline, {s} steps": offline(whole, s) for s in args.steps}
     if not args.no_windows:
-        rows[f"stream, windows of {window / FPS:g} s every {STREAM_HOP // FPS} s, {args.stream_steps} steps, face "
-             f"spacing {args.spacing_face:g}{', crossfading' * args.crossfade}"] = \
-            streamed(windows, args.stream_steps, None, spacing_face=args.spacing_face)
+        face = "distilled face" if args.distilled_face else f"face spacing {args.spacing_face:g}"
+        rows[f"stream, windows of {window / FPS:g} s every {STREAM_HOP // FPS} s, {args.stream_steps} steps, "
+             f"{face}{', crossfading' * args.crossfade}"] = \
+            streamed(windows, None, steps=args.stream_steps, spacing_face=args.spacing_face,
+                     distilled_face=args.distilled_face)
     for every in args.every:
         for immediate in (False, True)[: 1 + args.immediate]:
-            rows[f"low latency, every {every:g} s, {args.live_steps} steps{', immediate' * immediate}"] = \
-                streamed(live, args.live_steps, round(FPS * every), immediate)
+            rows[f"low latency, every {every:g} s, {args.live_steps} steps{', immediate' * immediate}"
+                 f"{', distilled face' * args.distilled_face}"] = \
+                streamed(live, round(FPS * every), immediate, steps=args.live_steps, distilled_face=args.distilled_face)
     print(f"{len(chunks)} validation chunks of 20 s, one take each")
     for name, generate in rows.items():
         start = time.perf_counter()

@@ -1,7 +1,8 @@
 """Streaming latency: audio fed at real-time pace in small chunks through Pipeline.stream.
 
     python benchmarks/streaming.py [--audio FILE] [--minutes 5] [--chunk-ms 100] [--window 10] [--hop 1]
-                                   [--every 0.2 [--immediate]] [--steps 8] [--threads 2] [--paper]
+                                   [--every 0.2 [--immediate]] [--steps 8] [--distilled-face] [--threads 2]
+                                   [--paper]
 
 Prints, for the bundled model (and with --paper a paper-preset bundle of random weights: its speed
 only), each frame's latency (from its audio having arrived to the frame coming out) as p50 / p95 /
@@ -32,15 +33,15 @@ from gesticulate.stream.feed import Feed
 from gesticulate.timebase import FPS, SAMPLE_RATE
 
 
-def run(pipe: Pipeline, audio: np.ndarray, chunk_ms: int, steps: int, every: int | None,
-        immediate: bool, spacing_face: float = 1.0) -> dict[str, object]:
+def run(pipe: Pipeline, audio: np.ndarray, chunk_ms: int, every: int | None, immediate: bool,
+        **settings) -> dict[str, object]:
+    """settings: SamplingSettings fields (steps, spacing_face, distilled_face, ...)."""
     size = SAMPLE_RATE * chunk_ms // 1000
     live = every is not None
     feed = Feed((audio[i : i + size] for i in range(0, len(audio), size)), SAMPLE_RATE, realtime=True, catch_up=live)
     lags = []
     pulled = time.perf_counter()
-    for chunk in pipe.stream(feed, SAMPLE_RATE, steps=steps, every=every, catch_up=live, immediate=immediate,
-                             spacing_face=spacing_face):
+    for chunk in pipe.stream(feed, SAMPLE_RATE, every=every, catch_up=live, immediate=immediate, **settings):
         lags.append(feed.latencies(chunk.start, chunk.stop))
         pulled = time.perf_counter()
     lag = np.concatenate(lags)
@@ -60,6 +61,7 @@ def main() -> None:
     parser.add_argument("--immediate", action="store_true", help="with --every: each window's frames out at once")
     parser.add_argument("--steps", type=int, default=STREAM_STEPS)  # the live page's: --steps 4
     parser.add_argument("--threads", type=int, default=2)
+    parser.add_argument("--distilled-face", action="store_true", help="the face from the bundle's distilled face")
     parser.add_argument("--paper", action="store_true", help="also a paper-preset bundle (random weights)")
     args = parser.parse_args()
     if args.immediate and args.every is None:
@@ -75,19 +77,21 @@ def main() -> None:
     if args.paper:
         from gesticulate.generation.random_bundle import write_random_bundle
 
-        bundles.append(("paper preset", write_random_bundle(Path(tmp.name) / "paper", size="paper")))
+        bundles.append(("paper preset", write_random_bundle(Path(tmp.name) / "paper", size="paper",
+                                                            distilled=args.distilled_face)))
     plain = args.every is None  # live streaming's windows run with its face spacing and joins (the same work)
     windows = dict(window=FPS * args.window, overlap=FPS * (args.window - args.hop),
                    crossfade=STREAM_CROSSFADE if plain else True)
     live = "" if plain else f", low latency every {args.every:g} s{', immediate' * args.immediate}"
     print(f"{args.minutes:g} min of {args.audio.name} at real-time pace in {args.chunk_ms} ms chunks; windows of "
           f"{args.window} s every {args.hop} s{live}; "
-          f"{args.steps} diffusion steps; {args.threads} torch thread(s)")
+          f"{args.steps} diffusion steps{' (the face distilled)' * args.distilled_face}; {args.threads} torch thread(s)")
     for name, bundle in bundles:
         pipe = Pipeline.from_pretrained(bundle, **windows)
         start = time.process_time()
-        r = run(pipe, audio, args.chunk_ms, args.steps, None if plain else round(FPS * args.every), args.immediate,
-                STREAM_SPACING_FACE if plain else 1.0)
+        r = run(pipe, audio, args.chunk_ms, None if plain else round(FPS * args.every), args.immediate,
+                steps=args.steps, spacing_face=STREAM_SPACING_FACE if plain else 1.0,
+                distilled_face=args.distilled_face)
         cpu = time.process_time() - start
         print(f"  {name}: latency p50 {r['p50']:.2f} s, p95 {r['p95']:.2f} s, max {r['max']:.2f} s over {r['frames']} "
               f"frames; p95 per minute {', '.join(f'{v:.2f}' for v in r['per_minute_p95'])} s; "

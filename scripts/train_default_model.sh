@@ -3,17 +3,19 @@
 # the paper's ablations and the half-precision releases into src/gesticulate/assets/default-model
 # and models/default-ablations.
 #
-#   bash scripts/train_default_model.sh [WORKDIR] [all|model|ablations]   (default: out/default-model all)
+#   bash scripts/train_default_model.sh [WORKDIR] [all|model|ablations|distil]   (default: out/default-model all)
 #
-# Two stages, each under 2.5 hours on 2 cores: "model" (the corpus, the five models, the bundle's release)
-# and "ablations" (the paper's four ablations and their release); "all" runs both. Each stage runs two chains
-# side by side with one torch thread each (faster than one run on two threads on a 2-core machine). Every
+# Three stages, each under 2.5 hours on 2 cores: "model" (the corpus, the five models, the bundle's release),
+# "ablations" (the paper's four ablations and their release) and "distil" (the face distilled into live streaming's
+# few-step face, after "model", and its release); "all" runs all three. The first two run two chains side by side
+# with one torch thread each (faster than one run on two threads on a 2-core machine). Every
 # step resumes from its last checkpoint and a finished model is skipped, so the same command continues an
 # interrupted run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 work=${1:-out/default-model} stage=${2:-all}
-case $stage in all|model|ablations) ;; *) echo "unknown stage '$stage': choose all, model or ablations" >&2; exit 2;; esac
+case $stage in all|model|ablations|distil) ;; *) echo "unknown stage '$stage': choose all, model, ablations or distil" >&2
+  exit 2;; esac
 corpus=$work/people bundle=$work/bundle
 continued=$work/continued  # the faces trained on gently; released over the bundle's 3000-step ones
 bash scripts/setup.sh all
@@ -59,7 +61,7 @@ body_ablations() {  # about 1 h 15 min
   train body 1300 --ablation uncond
 }
 
-if [ "$stage" != ablations ]; then
+if [ "$stage" = all ] || [ "$stage" = model ]; then
   # 32 scenes a person (their first 16 are those of a 16-scene corpus of the same seed, byte for byte); a corpus
   # without its last scene (an earlier, smaller one) is written again
   scenes=32
@@ -70,9 +72,16 @@ if [ "$stage" != ablations ]; then
   $g train release --out "$bundle" --to src/gesticulate/assets/default-model --person bram
   $g train release --out "$continued" --to src/gesticulate/assets/default-model --person bram  # the continued face
 fi
-if [ "$stage" != model ]; then
+if [ "$stage" = all ] || [ "$stage" = ablations ]; then
   side_by_side face_ablation body_ablations
   # beside the bundle, for `gesticulate evaluate --ablations models/default-ablations`
   $g train release --out "$bundle" --to models/default-ablations --ablations
   $g train release --out "$continued" --to models/default-ablations --ablations  # the continued face w/o L
+fi
+if [ "$stage" = all ] || [ "$stage" = distil ]; then
+  # the continued face distilled into 4 single passes (docs/models.md, "A face distilled for live streaming"), alone
+  # on both cores; released into the bundle beside the face it came from
+  $g train face --data "$corpus" --out "$continued" --steps 1000 --lr 1e-4 --warmup-steps 50 --threads 2 \
+    --distil-from "$continued/face"
+  $g train release --out "$continued" --to src/gesticulate/assets/default-model --person bram
 fi

@@ -748,3 +748,62 @@ def test_a_person_conditioned_model_round_trips(tmp_path):
     with torch.no_grad():
         assert torch.equal(model(x, steps, audio, guide, person=torch.tensor([2])),
                            loaded(x, steps, audio, guide, person=torch.tensor([2])))
+
+
+# --- distillation -------------------------------------------------------------------------------
+
+
+def test_a_teacher_solve_and_its_ddim_x0_are_exact_for_a_denoiser_of_one_clean_motion():
+    """A denoiser that always predicts the same x0 makes every solver step a DDIM step to it: the teacher's landing
+    point at the next timestep must give that x0 back, and a solve to the end must be it."""
+    from gesticulate.models.diffusion import NoiseSchedule
+    from gesticulate.models.distillation import ddim_x0, teacher_solve
+
+    schedule, x0 = NoiseSchedule(), torch.randn(2, 12, 3, generator=torch.Generator().manual_seed(0))
+    x_s = schedule.add_noise(x0, torch.randn_like(x0), torch.full((2,), 749))
+    x_t = teacher_solve(lambda x, t: x0, x_s, 749, 500, 5)
+    assert not torch.allclose(x_t, x0, atol=0.1)  # still noisy at t = 500
+    assert torch.allclose(ddim_x0(x_s, x_t, 749, 500, schedule), x0, atol=1e-5)
+    assert torch.allclose(teacher_solve(lambda x, t: x0, x_s, 749, None, 5), x0, atol=1e-5)
+
+
+def test_a_student_equal_to_its_unguided_one_step_teacher_has_nothing_to_learn():
+    """With guidance 1 (the conditional pass alone) and one teacher step per student step to the clean face, the
+    target is the teacher's own x0, so a student with the teacher's weights scores a loss of 0; any other student
+    does not, and its loss reaches every trainable parameter but the frozen lip regressor's."""
+    from gesticulate.models.config import FewStepConfig
+    from gesticulate.models.distillation import distillation_loss
+
+    config = dataclasses.replace(face_cfg(), few_step=FewStepConfig(timesteps=(999,), teacher_steps=1,
+                                                                             guidance_face=1.0, guidance_mouth=1.0,
+                                                                             guidance_gaze=1.0))
+    torch.manual_seed(0)
+    teacher = FaceDiffusion(dataclasses.replace(config, few_step=None)).eval()
+    with torch.no_grad():  # a fresh network's zero output layer would make every prediction 0
+        for p in teacher.parameters():
+            p.add_(0.1 * torch.randn_like(p))
+    student = FaceDiffusion(config).eval()
+    student.load_state_dict(teacher.state_dict())
+    face, audio = torch.randn(2, 30, config.face_dim), feats(2, 30)
+    with torch.no_grad():
+        assert float(distillation_loss(student, teacher, face, audio)["loss"]) < 1e-10
+    other = FaceDiffusion(config).train()
+    loss = distillation_loss(other, teacher, face, audio)["loss"]
+    loss.backward()
+    assert float(loss.detach()) > 1e-3
+    trainable = [p for p in other.parameters() if p.requires_grad]
+    assert trainable and all(p.grad is not None for p in trainable)
+    assert all(p.grad is None for p in other.lip_regressor.parameters())
+
+
+def test_a_distilled_face_samples_in_one_conditional_pass_a_timestep():
+    from gesticulate.models.config import FewStepConfig
+
+    few = FewStepConfig(2.5, 1.5, 3.0)
+    face = FaceDiffusion(dataclasses.replace(face_cfg(), few_step=few)).eval()
+    batches = []
+    forward = face.denoiser.forward
+    face.denoiser.forward = lambda x, *a, **k: (batches.append(x.shape[0]), forward(x, *a, **k))[1]
+    out = face.sample(feats(3, 30), 30, guidance_scale=2.5, steps=20)
+    assert out.shape == (3, 30, face.config.face_dim) and torch.isfinite(out).all()
+    assert batches == [3] * len(few.timesteps)  # no unconditional pass, its own steps

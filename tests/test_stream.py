@@ -22,7 +22,7 @@ pytestmark = pytest.mark.usefixtures("one_thread")
 @pytest.fixture(scope="module")
 def pipe(tmp_path_factory) -> Pipeline:
     # short windows, so a short clip spans several (the bundled model's are 20 s)
-    return Pipeline.from_pretrained(write_random_bundle(tmp_path_factory.mktemp("bundle") / "tiny"),
+    return Pipeline.from_pretrained(write_random_bundle(tmp_path_factory.mktemp("bundle") / "tiny", distilled=True),
                                     window=150, overlap=60, fade=30)
 
 
@@ -66,6 +66,21 @@ def test_without_the_crossfade_a_stream_is_still_the_offline_motion(pipe: Pipeli
     np.testing.assert_array_equal(offline.body[:, :120], faded.body[:, :120])
     assert not np.allclose(offline.body[:, 120:150], faded.body[:, 120:150])
     assert offline.settings["crossfade"] is False
+
+
+def test_a_stream_with_the_distilled_face_is_its_offline_motion(pipe: Pipeline) -> None:
+    """Live streaming's face: the distilled one in-paints and joins its windows as the full face does; the body
+    stays the same."""
+    rng = np.random.default_rng(5)
+    audio = (0.1 * rng.standard_normal((7 * 48_000, 2))).astype(np.float32)
+    offline = pipe(audio, steps=STEPS, seed=4, distilled_face=True)
+    face, body, _ = joined(pipe.stream(chunked(audio, rng), steps=STEPS, seed=4, distilled_face=True))
+    np.testing.assert_array_equal(body, offline.body[0])
+    np.testing.assert_array_equal(face, offline.face[0])
+    full = pipe(audio, steps=STEPS, seed=4)
+    np.testing.assert_array_equal(full.body, offline.body)
+    assert not np.allclose(full.face, offline.face)
+    assert offline.settings["distilled_face"] is True
 
 
 def test_a_stream_at_another_rate_and_a_generator_of_chunks(pipe: Pipeline) -> None:

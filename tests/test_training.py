@@ -428,6 +428,9 @@ def test_cli(rig_corpus, official_corpus, tmp_path):
     assert too_long.exit_code == 2 and "fewer than the 4 steps" in too_long.output
     face = runner.invoke(train_app, ["face", "--data", str(rig_corpus), "--out", str(out)])
     assert face.exit_code == 2 and "gesticulate train lip" in face.output
+    vq_distilled = runner.invoke(train_app, ["vq", "--data", str(rig_corpus), "--out", str(out), "--distil-from",
+                                             str(out / "vq")])
+    assert vq_distilled.exit_code == 2 and "distils a face model" in vq_distilled.output
     lip = runner.invoke(train_app, ["lip", "--data", str(official_corpus), "--out", str(tmp_path / "o")])
     assert lip.exit_code == 2 and "w/o L" in lip.output
     assert "DDP" in runner.invoke(train_app, ["--help"]).output
@@ -543,3 +546,34 @@ def test_a_run_recorded_before_a_config_field_existed_resumes(tmp_path):
     (tmp_path / RUN_CONFIG_FILE).write_text(json.dumps(recorded))
     with pytest.raises(TrainingError, match="different model config"):
         _check_run_config(tmp_path, model, {})
+
+
+def test_a_face_distils_into_a_few_step_face_the_pipeline_and_a_release_take(bundle, rig_corpus, rig_configs,
+                                                                            tmp_path):
+    from gesticulate.bundle import BundleError, release_bundle
+    from gesticulate.models.config import FewStepConfig
+    from gesticulate.pipeline import Pipeline
+
+    out, _ = bundle
+    trained = tmp_path / "bundle"
+    shutil.copytree(out, trained, ignore=shutil.ignore_patterns("run"))
+    few_step = FewStepConfig(2.5, 1.5, 3.0)
+    result = train_model("face", rig_corpus, trained, configs=rig_configs, distil_from=trained / "face",
+                         few_step=few_step, **tiny())
+    assert result.directory == trained / "face-distilled"
+    student, teacher = load_model(result.directory), load_model(trained / "face")
+    assert student.config.few_step == few_step and teacher.config.few_step is None
+    assert json.loads((result.directory / "training.json").read_text())["distilled_from"] == {
+        "model": "face", "steps": RECIPE.steps}
+    with pytest.raises(TrainingError, match="distils a face"):
+        train_model("body", rig_corpus, trained, configs=rig_configs, distil_from=trained / "face", few_step=few_step,
+                    **tiny())
+    release = release_bundle(trained, tmp_path / "release")
+    assert (release / "face-distilled" / "model.safetensors").is_file()
+    pipe = Pipeline.from_pretrained(release)
+    audio = np.random.default_rng(0).normal(0, 0.1, (48000 * 2, 2)).astype(np.float32)
+    fast, full = pipe(audio, distilled_face=True, parts=("face",)), pipe(audio, parts=("face",))
+    assert fast.face.shape == full.face.shape and not np.allclose(fast.face, full.face)
+    (release / "face-distilled" / "model.safetensors").unlink()
+    with pytest.raises(BundleError, match="no distilled face"):
+        Pipeline.from_pretrained(release)(audio, distilled_face=True)

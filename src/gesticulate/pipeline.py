@@ -28,7 +28,8 @@ import numpy as np
 import torch
 
 from gesticulate.audio.load import SAMPLE_RATE, SAMPLES_PER_FRAME, AudioError
-from gesticulate.bundle import Bundle, load_bundle
+from gesticulate.bundle import Bundle, BundleError, load_bundle, model_dir
+from gesticulate.bundle.layout import distilled_dir
 from gesticulate.generation.audio_input import AudioInput, conversation
 from gesticulate.generation.defaults import FADE, OVERLAP, WINDOW
 from gesticulate.generation.features import InputSpec, WindowInputs
@@ -36,10 +37,10 @@ from gesticulate.generation.guide_track import GuideTrack
 from gesticulate.generation.settings import PARTS, SamplingSettings
 from gesticulate.generation.streaming import MotionChunk, StreamAudio
 from gesticulate.generation.windows import Window, blend, known_frames, plan_windows
-from gesticulate.models import num_guide_poses
+from gesticulate.models import FaceDiffusion, num_guide_poses
+from gesticulate.models.guidance import face_scale
 from gesticulate.motion import Motion
 from gesticulate.progress import ProgressFn
-from gesticulate.rig.blendshapes import GAZE, MOUTH
 from gesticulate.rig.metadata import RigMetadata
 
 __all__ = ["PARTS", "MotionChunk", "Pipeline", "SamplingSettings"]
@@ -129,6 +130,7 @@ class Pipeline:
         opts = _settings(settings, overrides)
         samples = opts.samples
         index = self.bundle.person_index(opts.person)  # a bad name is refused before any model work
+        self._face_model(opts)
         person = None if index is None else torch.full((samples,), index, dtype=torch.long, device=self.device)
         t_start = time.perf_counter()
         timings: dict[str, float] = defaultdict(float)
@@ -194,6 +196,7 @@ class Pipeline:
         if immediate and every is None:
             raise ValueError("immediate is for the low-latency stream: give `every` too")
         index = self.bundle.person_index(opts.person)  # checked now, not at the first chunk
+        self._face_model(opts)
         person = None if index is None else torch.full((1,), index, dtype=torch.long, device=self.device)
         return self._stream(iter(chunks), StreamAudio(sample_rate), opts, person, every, catch_up, immediate)
 
@@ -342,20 +345,27 @@ class Pipeline:
             report(done)
         if "face" in opts.parts:
             with clock("face"):
-                face = b.face.sample(self._input(inputs, "face"), win.frames, guidance_scale=self._face_guidance(opts),
-                                     **diffusion, **_known(clip.face, win, self.device), person=person,
-                                     spacing=opts.spacing_face)
+                face = self._face_model(opts).sample(self._input(inputs, "face"), win.frames,
+                                                     guidance_scale=self._face_guidance(opts), **diffusion,
+                                                     **_known(clip.face, win, self.device), person=person,
+                                                     spacing=opts.spacing_face)
                 blend(clip.face, face.float().cpu().numpy(), win, self.crossfade)
             report(done + 1)
 
+    def _face_model(self, opts: SamplingSettings) -> FaceDiffusion:
+        """The face model the settings ask for: the bundle's, or its distilled one (a BundleError if it has none)."""
+        if not opts.distilled_face:
+            return self.bundle.face
+        if self.bundle.face_distilled is None:
+            face = model_dir(self.bundle.directory, "face")
+            raise BundleError(f"{self.bundle.directory} has no distilled face ({distilled_dir(face).name}/) for "
+                              f"distilled_face; make one with `gesticulate train face --data CORPUS --out "
+                              f"{self.bundle.directory} --distil-from {face}`")
+        return self.bundle.face_distilled
+
     def _face_guidance(self, opts: SamplingSettings) -> float | torch.Tensor:
-        """The face's guidance scale: guidance_face, the mouth's and the gaze's channels their own (one per channel)."""
-        if opts.guidance_mouth == opts.guidance_gaze == opts.guidance_face:
-            return opts.guidance_face
-        scale = torch.full((1, 1, self.bundle.face_dim), opts.guidance_face, device=self.device)
-        scale[..., list(MOUTH)] = opts.guidance_mouth
-        scale[..., list(GAZE)] = opts.guidance_gaze
-        return scale
+        return face_scale(self.bundle.face_dim, opts.guidance_face, opts.guidance_mouth, opts.guidance_gaze,
+                          self.device)
 
     def _input(self, inputs: WindowInputs, model: str) -> torch.Tensor | None:
         spec = self.specs[model]

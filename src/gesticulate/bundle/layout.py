@@ -10,6 +10,7 @@
         run/                  its Lightning checkpoints (run/checkpoints/last.ckpt) and CSV logs
     DIR/lip/lip_keypoint_stats.npz   the lip regressor's target statistics
     DIR/<kind>-<ablation>/    ablation models beside the full ones, e.g. DIR/body-wo-P
+    DIR/face-distilled/       the face distilled into a few-step sampler (optional; live streaming's face)
 
 The pipeline loads face/, vq/, guide/ and body/; the lip regressor is read from inside the face model.
 """
@@ -34,13 +35,14 @@ PEOPLE_FILE = "people.json"
 class BundleError(ValueError):
     """The bundle directory cannot be used; the message names the file and what makes it."""
 TRAINING_FILE = "training.json"
+DISTILLED = "distilled"
 RUN_DIR = "run"
 # written once per bundle, by the first model trained
 SHARED_FILES = (RIG_FILE, STATS_FILE, FEATURE_STATS_FILE, PEOPLE_FILE)
 
 __all__ = ["CONFIG_FILE", "FEATURE_STATS_FILE", "LIP_STATS_FILE", "PEOPLE_FILE", "RIG_FILE", "RUN_DIR", "SHARED_FILES",
-           "STATS_FILE", "TRAINING_FILE", "WEIGHTS_FILE", "ablation_slug", "finished_steps", "fingerprint", "model_dir",
-           "train_command"]
+           "STATS_FILE", "TRAINING_FILE", "WEIGHTS_FILE", "ablation_slug", "distilled_dir", "finished_steps", "fingerprint",
+           "model_dir", "train_command"]
 
 
 def ablation_slug(ablation: str) -> str:
@@ -51,6 +53,12 @@ def ablation_slug(ablation: str) -> str:
 def model_dir(bundle: str | Path, kind: str, ablation: str = FULL) -> Path:
     """Where a bundle keeps the `kind` model ("body", ...) of an ablation: BUNDLE/body-wo-P."""
     return Path(bundle) / (kind if ablation == FULL else f"{kind}-{ablation_slug(ablation)}")
+
+
+def distilled_dir(directory: str | Path) -> Path:
+    """Where the model in `directory` (BUNDLE/face) has its distilled student: BUNDLE/face-distilled."""
+    directory = Path(directory)
+    return directory.with_name(f"{directory.name}-{DISTILLED}")
 
 
 def train_command(kind: str, bundle: str | Path, data: str | Path = "CORPUS") -> str:

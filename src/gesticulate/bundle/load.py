@@ -20,6 +20,7 @@ from gesticulate.bundle.layout import (
     STATS_FILE,
     WEIGHTS_FILE,
     BundleError,
+    distilled_dir,
     model_dir,
     train_command,
 )
@@ -44,6 +45,7 @@ class Bundle:
     rig: RigMetadata
     people: tuple[str, ...] = ()  # who a person-conditioned bundle can move, in index order; () when it is not
     default_person: str | None = None  # whom it moves when a generation names nobody (None: the first)
+    face_distilled: FaceDiffusion | None = None  # the face distilled into a few-step sampler (face-distilled/), if any
 
     def person_index(self, name: str | None) -> int | None:
         """The index of person `name` (None: the bundle's default person; a bundle without people: None), or a
@@ -132,7 +134,7 @@ def load_bundle(directory: str | Path, device: torch.device | str = "cpu", *, fa
     """Load and cross-check every part of a bundle (models in eval mode on `device`).
 
     face / body: other sub-directories (or model directories) to take those models from than the
-    bundle's own, e.g. "body-wo-P" for an ablation.
+    bundle's own, e.g. "body-wo-P" for an ablation. The bundle's own face brings its distilled face when there is one.
     """
     directory = Path(directory)
     if not directory.is_dir():
@@ -147,7 +149,12 @@ def load_bundle(directory: str | Path, device: torch.device | str = "cpu", *, fa
     stats, rig = _stats(directory, body_dim, face_dim), _rig(directory, body_dim, face_dim)
     fps = {m.config.audio.fps for m in (face_model, body_model, guide) if m is not None}
     _check(fps == {rig.fps}, f"{directory}: the models run at {sorted(fps)} fps but the rig at {rig.fps} fps")
+    distilled = None
+    if face is None and (distilled_dir(model_dir(directory, "face")) / WEIGHTS_FILE).is_file():
+        distilled = _model(directory, "face", device, distilled_dir(model_dir(directory, "face")).name)
+        _check(distilled.config.few_step is not None and distilled.config.face_dim == face_dim,
+               f"{directory}: its distilled face is not a distilled {face_dim}-d face model")
     people, default_person = read_people_file(directory)
-    _check_people(directory, people, {k: m for k, m in (("face", face_model), ("body", body_model), ("guide", guide))
-                                      if m is not None})
-    return Bundle(directory, face_model, body_model, vq, guide, stats, rig, people, default_person)
+    _check_people(directory, people, {k: m for k, m in (("face", face_model), ("body", body_model), ("guide", guide),
+                                                        ("distilled face", distilled)) if m is not None})
+    return Bundle(directory, face_model, body_model, vq, guide, stats, rig, people, default_person, distilled)

@@ -13,11 +13,12 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from gesticulate.bundle.layout import STATS_FILE, model_dir
+from gesticulate.bundle.layout import STATS_FILE, distilled_dir, model_dir
 from gesticulate.bundle.write import write_people
 from gesticulate.data.stats import Stats
 from gesticulate.models import KINDS, PAPER_ABLATIONS, ModelPreset, preset, save_model
-from gesticulate.models.config import with_people
+from gesticulate.generation.defaults import GUIDANCE_FACE, GUIDANCE_GAZE, GUIDANCE_MOUTH
+from gesticulate.models.config import FewStepConfig, with_people
 from gesticulate.rig.metadata import MANNEQUIN, RigMetadata
 
 
@@ -45,11 +46,13 @@ def preset_configs(name: str, body_dim: int, face_dim: int, num_lip_keypoints: i
 
 def write_random_bundle(directory: str | Path, *, body_dim: int = MANNEQUIN.body_dim, face_dim: int = MANNEQUIN.face_dim,
                         rig: RigMetadata | None = MANNEQUIN, seed: int = 0, size: str = "tiny", dim: int = 32,
-                        depth: int = 1, ablations: bool = False, people: tuple[str, ...] = ()) -> Path:
+                        depth: int = 1, ablations: bool = False, people: tuple[str, ...] = (),
+                        distilled: bool = False) -> Path:
     """Write DIR/{lip,face,body,vq,guide}/, data_stats.npz and (unless rig is None) rig.json.
 
     size "tiny": tiny_configs(dim, depth); or a preset name ("small", "paper") at its full size;
     ablations: also the paper's ablation models (DIR/face-wo-L, body-uncond, body-wo-P, body-wo-A);
+    distilled: also DIR/face-distilled, the face's weights sampled as a distilled face is (its cost);
     people: names of the people of a person-conditioned bundle (its people.json), e.g. ("ada", "bram").
     """
     directory = Path(directory)
@@ -79,6 +82,10 @@ def write_random_bundle(directory: str | Path, *, body_dim: int = MANNEQUIN.body
                         p.normal_(0.0, 1.0)
     for name, model in models.items():
         save_model(directory / name, model)
+    if distilled:
+        few_step = FewStepConfig(GUIDANCE_FACE, GUIDANCE_MOUTH, GUIDANCE_GAZE)
+        save_model(distilled_dir(directory / "face"), models["face"],
+                   dataclasses.replace(models["face"].config, few_step=few_step))
     rng = np.random.default_rng(seed)
     Stats(pose_mean=rng.standard_normal(body_dim).astype(np.float32),
           pose_std=(0.5 + rng.random(body_dim)).astype(np.float32),

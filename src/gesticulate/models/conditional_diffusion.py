@@ -64,12 +64,13 @@ class ConditionalDiffusion(nn.Module):
     def guided_sample(self, encode: Encoder, batch: int, num_frames: int, device: torch.device, *,
                       guidance_scale: float | Tensor, sampler: str, steps: int, generator: torch.Generator | None,
                       known: Tensor | None, known_mask: Tensor | None, mask: Tensor | None,
-                      spacing: float = 1.0) -> Tensor:
+                      spacing: float = 1.0, timesteps: list[int] | None = None) -> Tensor:
         """Motion (B, T, motion_dim), normalised: the conditional and (if conditioned) unconditional passes as one;
-        spacing: of the solver's timesteps (diffusion.solver_timesteps). Call it inside `eval_mode()`."""
+        spacing: of the solver's timesteps (diffusion.solver_timesteps), or `timesteps` themselves. Call it inside
+        `eval_mode()`."""
         cond = encode(None)
         uncond = encode(torch.ones(batch, dtype=torch.bool, device=device)) if self.is_conditional else None
         denoise = guided_denoiser(self.denoiser, cond, uncond, guidance_scale, mask)
         return sample(denoise, (batch, num_frames, self.motion_dim), config=self.diffusion, sampler=sampler,
                       steps=steps, generator=generator, known=known, known_mask=known_mask, device=device,
-                      spacing=spacing)
+                      spacing=spacing, timesteps=timesteps)

@@ -85,6 +85,23 @@ class DiffusionConfig:
 
 
 @dataclass
+class FewStepConfig:
+    """A face distilled to sample in one conditional pass at each of `timesteps` (beyond the paper): trained to land,
+    in a DDIM step from each timestep to the next (the last to the clean face), where the face it was distilled from
+    lands in `teacher_steps` guided DPM-Solver++ steps at these guidance scales (models/distillation.py)."""
+    guidance_face: float  # the teacher's guidance scales (models.guidance.face_scale): generation's defaults
+    guidance_mouth: float
+    guidance_gaze: float
+    timesteps: tuple[int, ...] = (999, 749, 500, 250)
+    teacher_steps: int = 5
+
+    def __post_init__(self) -> None:
+        self.timesteps = tuple(int(t) for t in self.timesteps)  # JSON gives a list
+        if list(self.timesteps) != sorted(set(self.timesteps), reverse=True) or not 0 < self.timesteps[-1]:
+            raise ValueError(f"few_step timesteps must fall, each above 0, got {self.timesteps}")
+
+
+@dataclass
 class FaceDiffusionConfig:
     face_dim: int = 52
     audio: AudioEncoderConfig = field(default_factory=AudioEncoderConfig)
@@ -97,6 +114,7 @@ class FaceDiffusionConfig:
     cond_drop_prob: float = 0.2
     lambda_vel: float = 0.0
     num_people: int = 0  # > 0: conditioned on who moves (a person embedding in every FiLM vector); 0: not
+    few_step: FewStepConfig | None = None  # set: a distilled face, sampled as it says (guidance and steps fixed)
 
 
 @dataclass

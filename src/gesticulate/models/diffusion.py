@@ -9,7 +9,7 @@ the conditioning live in the denoiser closure (see guidance.py), not here.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 
 import torch
 from diffusers import DDPMScheduler, DPMSolverMultistepScheduler
@@ -85,6 +85,7 @@ def sample(
     device: torch.device | str | None = None,
     dtype: torch.dtype = torch.float32,
     spacing: float = 1.0,
+    timesteps: Sequence[int] | None = None,
 ) -> Tensor:
     """Draw x0 of `shape` (B, T, C) from pure noise in `steps` denoising steps.
 
@@ -92,12 +93,15 @@ def sample(
     replaced after every step by `known` noised to the next step's level (one fixed noise draw),
     and the x0 prediction by `known` itself, so the result equals `known` there and the rest
     joins it smoothly (used to chain windows of long audio). spacing: of the timesteps (solver_timesteps).
+    timesteps: where to evaluate the denoiser instead (descending; the last step goes to the clean x0).
     Seeded entirely by `generator`.
     """
     if device is None:
         device = known.device if known is not None else "cpu"
     scheduler = make_scheduler(sampler, config)
-    scheduler.set_timesteps(timesteps=solver_timesteps(steps, config, spacing), device=device)
+    if timesteps is None:
+        timesteps = solver_timesteps(steps, config, spacing)
+    scheduler.set_timesteps(timesteps=list(timesteps), device=device)
     timesteps = scheduler.timesteps
     schedule = NoiseSchedule(config)
     x = randn(shape, generator, device, dtype) * scheduler.init_noise_sigma

@@ -114,7 +114,11 @@ class FaceDiffusion(ConditionalDiffusion):
                spacing: float = 1.0) -> Tensor:
         """Face (B, T, face_dim) for the audio, normalised. README guidance for the face: 10.
         person (B,): who moves, in both passes of guidance (person-conditioned models); spacing: of the solver's
-        timesteps (diffusion.solver_timesteps)."""
+        timesteps (diffusion.solver_timesteps). A distilled face (config.few_step) samples as it was distilled to,
+        in one conditional pass a step: guidance_scale, sampler, steps and spacing do not apply."""
+        few, timesteps = self.config.few_step, None
+        if few is not None:
+            guidance_scale, sampler, timesteps = 1.0, "ddim", list(few.timesteps)
         if audio is not None:
             b, device = audio.shape[0], audio.device
         else:
@@ -127,4 +131,4 @@ class FaceDiffusion(ConditionalDiffusion):
             return self.guided_sample(encode, b, num_frames,
                                       device, guidance_scale=guidance_scale, sampler=sampler, steps=steps,
                                       generator=generator, known=known, known_mask=known_mask, mask=mask,
-                                      spacing=spacing)
+                                      spacing=spacing, timesteps=timesteps)

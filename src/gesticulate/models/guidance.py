@@ -13,6 +13,7 @@ from torch import Tensor
 
 from gesticulate.models.diffusion import Denoiser
 from gesticulate.models.film_transformer import Conditioning, FiLMTransformer
+from gesticulate.rig.blendshapes import GAZE, MOUTH
 
 
 def combine(x0_cond: Tensor, x0_uncond: Tensor, scale: float | Tensor) -> Tensor:
@@ -23,6 +24,18 @@ def combine(x0_cond: Tensor, x0_uncond: Tensor, scale: float | Tensor) -> Tensor
         if scale.dim() == 1:
             scale = scale.reshape(-1, *([1] * (x0_cond.dim() - 1)))
     return x0_uncond + scale * (x0_cond - x0_uncond)
+
+
+def face_scale(face_dim: int, face: float, mouth: float, gaze: float,
+               device: torch.device | str | None = None) -> float | Tensor:
+    """The face's guidance scale: `face`, with the mouth's and the eye gaze's channels on their own (one per
+    channel, (1, 1, face_dim)), or a plain float when the three are the same."""
+    if mouth == gaze == face:
+        return face
+    scale = torch.full((1, 1, face_dim), face, device=device)
+    scale[..., list(MOUTH)] = mouth
+    scale[..., list(GAZE)] = gaze
+    return scale
 
 
 def guided_denoiser(net: FiLMTransformer, cond: Conditioning, uncond: Conditioning | None,

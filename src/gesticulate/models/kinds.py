@@ -47,6 +47,7 @@ class ModelKind:
     ablation_help: str = "Only 'full' here."
     whole_windows: bool = False  # trained on always-full windows (1 fps keyframes), not 400-600 frames padded
     learns_lip_keypoints: bool = False  # trains on the rig's lip keypoints: needs a corpus of our avatar
+    distils: bool = False  # distils into a few-step sampler (models/distillation.py)
     build: Builder | None = None  # default network(config)
 
     @property
@@ -99,7 +100,7 @@ _KINDS = (
               paper_ablations=("w/o L",),
               ablation_help="'full', 'w/o L' (no lip regressor), 'w/o A' (no audio encoder) or 'uncond'; "
                             "ablations go to OUT/face-<slug>, e.g. face-wo-L.",
-              build=_face),
+              distils=True, build=_face),
     ModelKind("vq", "gesticulate.models.rvq:GuidePoseVQ", RVQConfig, "rvq", "the residual VQ-VAE over 1 fps guide poses",
               whole_windows=True),
     ModelKind("guide", "gesticulate.models.guide_transformer:GuideTransformer", GuideTransformerConfig, "guide", "the guide-pose transformer; needs OUT/vq",

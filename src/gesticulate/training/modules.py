@@ -12,6 +12,7 @@ import torch
 from torch import Tensor, nn
 
 from gesticulate.models import BodyDiffusion, FaceDiffusion, GuidePoseVQ, GuideTransformer, LipRegressor, ModelKind
+from gesticulate.models.distillation import distillation_loss
 from gesticulate.training.recipes import Recipe, lr_factor
 
 Batch = dict[str, Tensor]
@@ -101,6 +102,15 @@ class FaceModule(TrainingModule):
     def losses(self, batch: Batch) -> dict[str, Tensor]:
         return self.model.training_loss(batch["face"], self.audio(batch), batch["mask"], batch["face_valid"],
                                         person=self.person(batch))
+
+
+class FaceDistilModule(FaceModule):
+    """The face distilled into a sampler of a few single passes (models/distillation.py), from the frozen teacher
+    face in `frozen["teacher"]`; picked by train_model's `distil_from`, not by module_class."""
+
+    def losses(self, batch: Batch) -> dict[str, Tensor]:
+        return distillation_loss(self.model, self.frozen["teacher"], batch["face"], self.audio(batch), batch["mask"],
+                                 batch["face_valid"], person=self.person(batch))
 
 
 class BodyModule(TrainingModule):

@@ -30,7 +30,7 @@ from torch import nn
 
 from gesticulate.audio.features import LogMelConfig
 from gesticulate.bundle import BundleError, finished_steps, model_dir, train_command, write_bundle_files
-from gesticulate.bundle.layout import LIP_STATS_FILE, RUN_DIR, TRAINING_FILE, WEIGHTS_FILE, fingerprint
+from gesticulate.bundle.layout import LIP_STATS_FILE, RUN_DIR, TRAINING_FILE, WEIGHTS_FILE, distilled_dir, fingerprint
 from gesticulate.bundle.write import write_feature_stats, write_training_record
 from gesticulate.data.corpus import Corpus
 from gesticulate.data.feature_cache import cache_corpus, scenes_feature_stats
@@ -47,7 +47,7 @@ from gesticulate.models import (
     save_model,
     set_feature_stats,
 )
-from gesticulate.models.config import config_from_dict, config_to_dict, with_people
+from gesticulate.models.config import FewStepConfig, config_from_dict, config_to_dict, with_people
 from gesticulate.models.kinds import FULL
 from gesticulate.training.data import TrainingData, check_fits_memory, open_training_data
 from gesticulate.training.datasets import ModelWindows, PeopleWindows, WindowInputs, train_loader, val_loader
@@ -59,7 +59,7 @@ from gesticulate.training.lip_targets import (
     num_lip_keypoints,
     scene_lip_keypoints,
 )
-from gesticulate.training.modules import TrainingModule, audio_input, module_class
+from gesticulate.training.modules import FaceDistilModule, TrainingModule, audio_input, module_class
 from gesticulate.training.recipes import Recipe, recipe as default_recipe
 from gesticulate.training.trainer import TrainSettings, fit
 
@@ -276,6 +276,8 @@ def train_model(
     callbacks: list[Callback] | None = None,
     window: WindowConfig = WindowConfig(),
     start_from: str | Path | None = None,
+    distil_from: str | Path | None = None,
+    few_step: FewStepConfig | None = None,
 ) -> TrainResult:
     """Train `kind` (a name of models.KINDS: "lip", "face", "vq", "guide", "body") on the corpus in `data_dir` into `out_dir`.
 
@@ -287,7 +289,9 @@ def train_model(
     the training window lengths (the paper's: 400-600 frames, keyframes every 30). `data_dir` may be a people
     directory: one person-conditioned model of all its people (num_people set from it). `start_from`: a finished
     model directory of this kind and config (a release's too) whose weights a new run starts from instead of
-    random ones (its steps come on top; a resumed run's checkpoint wins).
+    random ones (its steps come on top; a resumed run's checkpoint wins). `distil_from`: a finished face model of
+    this config to distil into the few-step sampler `few_step` says (its timesteps and the teacher's guidance;
+    models/distillation.py), which starts from its weights, into OUT/face-distilled (OUT/face-wo-L-distilled).
     """
     try:
         default = default_recipe(kind, preset)  # checks both names
@@ -305,8 +309,14 @@ def train_model(
     if data.people:
         config = with_people(config, len(data.people))
     r = _recipe(recipe or default, steps, steps_scale, batch_size, lr, warmup_steps)
-    start = _start_weights(Path(start_from), what, config) if start_from is not None else None
+    if distil_from is not None and (not what.distils or start_from is not None or few_step is None):
+        raise TrainingError("--distil-from distils a face model into a few-step sampler (and starts from it: no "
+                            "--start-from)")
+    teacher = None if distil_from is None else Path(distil_from)
+    start = _start_weights(Path(start_from or teacher), what, config) if (start_from or teacher) else None
     directory = model_dir(out_dir, kind, requested)  # a forced "w/o L" face is still this bundle's face
+    if teacher is not None:
+        config, directory = replace(config, few_step=few_step), distilled_dir(directory)
     run_dir = directory / RUN_DIR
     if rank_zero_only.rank == 0:
         try:  # refuses a bundle of other data, even when nothing is left to train
@@ -346,7 +356,10 @@ def train_model(
 
     lip = _lip_stats(*data.corpora.values()) if what.learns_lip_keypoints else None
     train, val = _loaders(what, model, data, r, lip, seed, num_workers, window)
-    module: TrainingModule = module_class(what)(model, r, frozen)
+    if teacher is None:
+        module: TrainingModule = module_class(what)(model, r, frozen)
+    else:
+        module = FaceDistilModule(model, r, {**frozen, "teacher": load_model(teacher)})
     log.info("training %s (%s, %s): %s parameters, %d steps of batch %d%s", kind, preset, ablation,
              f"{count_parameters(model):,}", r.steps, r.batch_size,
              f", {len(data.people)} people ({', '.join(data.people)})" if data.people else "")
@@ -366,7 +379,8 @@ def train_model(
             "kind": kind, "ablation": ablation, "preset": preset, "steps": result.global_step,
             "batch_size": r.batch_size, "devices": result.trainer.world_size, "corpus": str(data_dir.resolve()),
             **({"people": list(data.people)} if data.people else {}),
-            "depends_on": depends_on, **({"start_from": start[1]} if start is not None else {}),
+            "depends_on": depends_on,
+            **({"distilled_from" if teacher else "start_from": start[1]} if start is not None else {}),
             "recipe": r.__dict__, "window": window.__dict__, "precision": precision,
             "seconds_per_step": result.seconds_per_step, "metrics": metrics,
         })
