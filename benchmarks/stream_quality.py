@@ -2,7 +2,7 @@
 
     python benchmarks/stream_quality.py BUNDLE PEOPLE_DIR [--chunks-per-person 4] [--steps 20 4]
                                         [--no-windows] [--window 10] [--stream-steps 8] [--spacing-face 0.6]
-                                        [--crossfade] [--distilled-face]
+                                        [--crossfade] [--grow] [--distilled-face]
                                         [--every 0.2 0.3] [--live-steps 4] [--immediate]
 
 Rows, each chunk generated as its own person with one take (seed = the chunk's index), against the
@@ -67,6 +67,7 @@ def main() -> None:
                         help="the face's timestep spacing in the streamed windows")
     parser.add_argument("--crossfade", action="store_true", default=STREAM_CROSSFADE,
                         help="the streamed windows crossfade into the next (offline's join)")
+    parser.add_argument("--grow", action="store_true", help="the streamed windows grow from the start (1 s, 2 s, ...)")
     parser.add_argument("--distilled-face", action="store_true",
                         help="the streamed and low-latency rows sample the face with the bundle's distilled face")
     parser.add_argument("--every", type=float, nargs="*", default=[0.2, 0.3], help="seconds, low-latency rows")
@@ -80,13 +81,14 @@ def main() -> None:
     whole = Pipeline.from_pretrained(args.bundle)
     window = round(args.window * FPS)
     # one bundle loaded, three window plans over it
-    windows = Pipeline(whole.bundle, whole.device, window=window, overlap=window - STREAM_HOP, crossfade=args.crossfade)
+    windows = Pipeline(whole.bundle, whole.device, window=window, overlap=window - STREAM_HOP, crossfade=args.crossfade,
+                       grow=args.grow)
     live = Pipeline(whole.bundle, whole.device, window=LIVE_WINDOW, overlap=LIVE_WINDOW - STREAM_HOP)
     rows = {f"offline, {s} steps": offline(whole, s) for s in args.steps}
     if not args.no_windows:
         face = "distilled face" if args.distilled_face else f"face spacing {args.spacing_face:g}"
         rows[f"stream, windows of {window / FPS:g} s every {STREAM_HOP // FPS} s, {args.stream_steps} steps, "
-             f"{face}{', crossfading' * args.crossfade}"] = \
+             f"{face}{', crossfading' * args.crossfade}{', growing' * args.grow}"] = \
             streamed(windows, None, steps=args.stream_steps, spacing_face=args.spacing_face,
                      distilled_face=args.distilled_face)
     for every in args.every:

@@ -11,6 +11,7 @@ import pytest
 from gesticulate.audio.load import AudioError
 from gesticulate.export.livelink import APPLE_ORDER
 from gesticulate.generation.random_bundle import write_random_bundle
+from gesticulate.generation.windows import Window, plan_windows
 from gesticulate.pipeline import Pipeline
 from gesticulate.rig.blendshapes import blendshape_index
 from gesticulate.stream.feed import Feed
@@ -66,6 +67,29 @@ def test_without_the_crossfade_a_stream_is_still_the_offline_motion(pipe: Pipeli
     np.testing.assert_array_equal(offline.body[:, :120], faded.body[:, :120])
     assert not np.allclose(offline.body[:, 120:150], faded.body[:, 120:150])
     assert offline.settings["crossfade"] is False
+
+
+def test_growing_windows_lead_into_the_sliding_ones() -> None:
+    grown = plan_windows(300, window=150, overlap=120, fade=30, grow=True)
+    assert grown[:6] == [Window(0, 30, 0, 0), Window(0, 60, 0, 30), Window(0, 90, 30, 30), Window(0, 120, 60, 30),
+                         Window(0, 150, 90, 30), Window(30, 180, 90, 30)]
+    assert grown[5:] == plan_windows(300, window=150, overlap=120, fade=30)[1:]  # after the first whole one
+    assert plan_windows(45, window=150, overlap=120, fade=30, grow=True) == [Window(0, 30, 0, 0), Window(0, 45, 0, 30)]
+
+
+@pytest.mark.parametrize("seconds", [1.5, 3.1, 9.0])
+def test_a_stream_of_growing_windows_is_its_offline_motion_and_starts_a_stride_in(pipe: Pipeline,
+                                                                                   seconds: float) -> None:
+    grow = Pipeline(pipe.bundle, pipe.device, window=150, overlap=120, fade=30, crossfade=False, grow=True)
+    rng = np.random.default_rng(6)
+    audio = (0.1 * rng.standard_normal((int(seconds * 48_000), 2))).astype(np.float32)
+    offline = grow(audio, steps=STEPS, seed=2)
+    chunks = list(grow.stream((audio[i : i + 4800] for i in range(0, len(audio), 4800)), steps=STEPS, seed=2))
+    face, body, starts = joined(chunks)
+    np.testing.assert_array_equal(body, offline.body[0])
+    np.testing.assert_array_equal(face, offline.face[0])
+    if seconds > 5:  # one second out each second from the second second on, not after the first whole window
+        assert [c.stop for c in chunks[:4]] == [30, 60, 90, 120]
 
 
 def test_a_stream_with_the_distilled_face_is_its_offline_motion(pipe: Pipeline) -> None:
@@ -226,10 +250,12 @@ def test_the_stream_command_from_a_file_and_from_stdin_with_live_link(bundle_dir
         receiver.bind(("127.0.0.1", 0))
         receiver.settimeout(5)
         port = receiver.getsockname()[1]
-        result = runner.invoke(app, ["stream", str(tmp_path / "talk.wav"), *common, "--livelink", f"127.0.0.1:{port}"])
+        result = runner.invoke(app, ["stream", str(tmp_path / "talk.wav"), *common, "--grow", "--livelink",
+                                     f"127.0.0.1:{port}"])
         assert result.exit_code == 0, result.output
         packets = [decode(receiver.recv(4096)) for _ in range(90)]
     assert [p.frame for p in packets] == list(range(90))
+    assert re.search(r"frames 0-29 \(1\.0 s\)", result.output)  # --grow: the first second out on its own
     motion = Motion.load(tmp_path / "o" / "talk.npz")
     assert motion.body.shape == (1, 90, 315)
     jaw = APPLE_ORDER.index("JawOpen")  # what Unreal shows is the motion written
@@ -261,6 +287,7 @@ def test_the_stream_command_from_a_file_and_from_stdin_with_live_link(bundle_dir
     (["X.wav", "--window", "4", "--hop", "1", "--every", "2"],
      "--every 2: give 1/30 s (one frame) to half of --window minus --hop (1.5 s)"),
     (["X.wav", "--immediate"], "--immediate is for the low-latency stream: give --every too"),
+    (["X.wav", "--window", "4", "--hop", "1", "--every", "0.5", "--grow"], "--grow is for windows every --hop"),
     (["X.wav", "--livelink", "host:99999"], "HOST:PORT"),
     (["X.wav", "--samples", "2"], "one take"),
     (["missing.wav"], "no such audio file"),

@@ -47,6 +47,9 @@ def stream_motion(
                                                                            "into the next window's (as offline), or "
                                                                            "take the next window's alone (better for "
                                                                            "windows a second apart)."),
+    grow: bool = typer.Option(False, "--grow", help="Let the windows before the first whole one grow by --hop from "
+                                                    "the start, so the first motion comes out after --hop instead "
+                                                    "of after --window."),
     livelink: Optional[str] = typer.Option(None, "--livelink", help="HOST:PORT: send the face as Live Link Face "
                                                                     "packets (Unreal / MetaHuman)."),
     model: Path = typer.Option(defaults.DEFAULT_MODEL, "--model", show_default="the bundled default model",
@@ -74,6 +77,8 @@ def stream_motion(
                              f"({(window - hop) / 2:g} s)")
         if immediate and every is None:
             raise ValueError("--immediate is for the low-latency stream: give --every too")
+        if grow and every is not None:
+            raise ValueError("--grow is for windows every --hop: the low-latency stream (--every) grows its own")
         if settings.samples != 1:
             raise ValueError("a stream makes one take: leave --samples at 1")
         address = parse_address(livelink) if livelink else None
@@ -97,7 +102,7 @@ def stream_motion(
     faces, bodies, latencies = [], [], []
     try:
         pipe = Pipeline.from_pretrained(model, device=device, window=30 * window, overlap=30 * overlap,
-                                        fade=30, crossfade=crossfade)  # the last second of each overlap
+                                        fade=30, crossfade=crossfade, grow=grow)  # fade: the overlap's last second
         for chunk in pipe.stream(feed, source_rate, settings, every=every_frames, catch_up=catch_up,
                                  immediate=immediate):
             lag = feed.latencies(chunk.start, chunk.stop)
@@ -116,7 +121,7 @@ def stream_motion(
     lag = np.concatenate(latencies)
     motion = Motion(face=np.concatenate(faces)[None], body=np.concatenate(bodies)[None], fps=pipe.fps, rig=pipe.rig,
                     settings={**asdict(settings), "parts": list(settings.parts), "stream": True, "window": window,
-                              "hop": hop, "crossfade": crossfade, "every": every, "immediate": immediate,
+                              "hop": hop, "crossfade": crossfade, "grow": grow, "every": every, "immediate": immediate,
                               "realtime": realtime,
                               "audio": "stdin" if stdin else str(audio)})
     npz = motion.save(out / f"{name}.npz")

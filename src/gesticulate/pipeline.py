@@ -36,7 +36,7 @@ from gesticulate.generation.features import InputSpec, WindowInputs
 from gesticulate.generation.guide_track import GuideTrack
 from gesticulate.generation.settings import PARTS, SamplingSettings
 from gesticulate.generation.streaming import MotionChunk, StreamAudio
-from gesticulate.generation.windows import Window, blend, known_frames, plan_windows
+from gesticulate.generation.windows import Window, blend, known_frames, plan_windows, window_plan
 from gesticulate.models import FaceDiffusion, num_guide_poses
 from gesticulate.models.guidance import face_scale
 from gesticulate.motion import Motion
@@ -69,9 +69,9 @@ class Pipeline:
     """The five trained models of a bundle, composed; call it on audio to get a Motion."""
 
     def __init__(self, bundle: Bundle, device: torch.device | str = "cpu", *, window: int = WINDOW,
-                 overlap: int = OVERLAP, fade: int = FADE, crossfade: bool = True):
+                 overlap: int = OVERLAP, fade: int = FADE, crossfade: bool = True, grow: bool = False):
         self.bundle, self.device = bundle, torch.device(device)
-        self.window, self.overlap, self.fade, self.crossfade = window, overlap, fade, crossfade
+        self.window, self.overlap, self.fade, self.crossfade, self.grow = window, overlap, fade, crossfade, grow
         self.stride = bundle.body.config.guide_stride
         plan_windows(1, window, overlap, fade, self.stride)  # validate the window settings now
         self.specs = {
@@ -90,7 +90,9 @@ class Pipeline:
         frames crossfade from the previous window's into its own (default) or are its own alone. Those are the
         previous window's last frames, past its last guide keyframe and its audio's end, and the new window's have
         a second of audio past them: live streaming's windows, one every second, join better without the
-        crossfade (docs/models.md, "Live streaming's joins").
+        crossfade (docs/models.md, "Live streaming's joins"). grow: the windows before the first whole one grow from
+        the clip's start by the windows' stride (generation.windows.window_plan): a stream's first frames then come
+        out a stride after their audio instead of once a whole window is in.
         """
         return cls(load_bundle(directory, device, face=face, body=body), device, **kwargs)
 
@@ -138,7 +140,7 @@ class Pipeline:
         with clock("audio"):
             wave = conversation(audio, partner)
         frames = len(wave) // SAMPLES_PER_FRAME  # whole frames: conversation() pads the last one
-        windows = plan_windows(frames, self.window, self.overlap, self.fade, self.stride)
+        windows = plan_windows(frames, self.window, self.overlap, self.fade, self.stride, self.grow)
         clip = self._new_clip(samples, frames, "body" in opts.parts, guide_poses)
         gen = torch.Generator(device=self.device).manual_seed(opts.seed)
         stages = len(opts.parts) + (clip.track is not None)
@@ -154,7 +156,8 @@ class Pipeline:
         timings["total"] = time.perf_counter() - t_start
         settings = {**asdict(opts), "parts": list(opts.parts), "person": None if index is None else self.people[index],
                     "window": self.window, "overlap": self.overlap,
-                    "fade": self.fade, "crossfade": self.crossfade, "windows": len(windows), "frames": frames,
+                    "fade": self.fade, "crossfade": self.crossfade, "grow": self.grow, "windows": len(windows),
+                    "frames": frames,
                     "bundle": str(self.bundle.directory),
                     "guide_poses_given": guide_poses is not None,
                     "audio": _describe(audio), "partner": _describe(partner)}
@@ -207,22 +210,24 @@ class Pipeline:
         clip = self._new_clip(1, w, "body" in opts.parts, None)  # the buffers hold clip frames [origin, origin + w)
         gen = torch.Generator(device=self.device).manual_seed(opts.seed)
         clock = _Clock(defaultdict(float), self.device)
-        origin = final = windows = 0
+        origin = final = 0
         computed = 0  # the clip frames the last window made: [origin, computed)
 
         def run(stop: int, known: int, fade: int) -> None:
             """The window of clip frames [origin, stop), its first `known` in-painted, then `fade` crossfading."""
-            nonlocal windows
             context = min(1, origin)  # the frame before the window, which its features read
             inputs = WindowInputs(audio.samples, context, context + stop - origin, 1, self.device)
             with torch.inference_mode():  # per window: a generator must not leave it on between yields
                 self._window(clip, inputs, Window(0, stop - origin, known, fade), opts, gen, clock,
                              lambda done: None, person, origin)
-            windows += 1
 
-        def planned(stop: int) -> None:  # a window as offline generation plans it: the first alone, later ones joined
-            first = windows > 0
-            run(stop, (self.overlap - self.fade) * first, self.fade * first)
+        plan = window_plan(w, self.overlap, self.fade, self.stride, self.grow)  # offline generation's windows
+        upcoming, ran = next(plan), None
+
+        def planned(win: Window) -> None:  # a window of the plan, in clip frames
+            while origin < win.start:
+                shift()
+            run(win.stop, win.known, win.fade)
 
         def hand_out(stop: int) -> MotionChunk:
             nonlocal final
@@ -253,6 +258,7 @@ class Pipeline:
                 yield hand_out(out)
 
         def ready() -> Iterator[MotionChunk]:  # what the audio so far completes (and the frame features look into)
+            nonlocal upcoming, ran
             if every is not None:
                 # `every`s one window may move on: half the overlap, as `every` itself, keeps what is out in the window
                 most = self.overlap // 2 // every if catch_up else 1
@@ -260,10 +266,11 @@ class Pipeline:
                     stop = computed + every * min(most, (audio.frames - computed - 1) // every)
                     yield from live(stop, stop if immediate else computed)
                 return
-            while audio.frames > origin + w:
-                planned(origin + w)
-                yield hand_out(origin + w - self.fade)  # the rest crossfades into the next window
-                shift()
+            while audio.frames > upcoming.stop:
+                planned(upcoming)
+                ran, upcoming = upcoming, next(plan)
+                if upcoming.start + upcoming.known > final:  # the rest crossfades into the next window
+                    yield hand_out(upcoming.start + upcoming.known)
 
         for chunk in chunks:
             audio.add(chunk)
@@ -277,8 +284,8 @@ class Pipeline:
             if total > final:
                 yield from live(total, total)
             return
-        if windows == 0 or total > origin + self.overlap:  # where offline generation plans one more window
-            planned(total)
+        if ran is None or total > ran.stop:  # where offline generation plans one more window, cut at the end
+            planned(Window(upcoming.start, total, upcoming.known, upcoming.fade))
         if total > final:
             yield hand_out(total)
 

@@ -11,6 +11,7 @@ into its own output over the remaining `fade` frames, so nothing jumps where win
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 import numpy as np
@@ -30,21 +31,39 @@ class Window:
         return self.stop - self.start
 
 
-def plan_windows(num_frames: int, window: int = WINDOW, overlap: int = OVERLAP, fade: int = FADE,
-                 align: int = 30) -> list[Window]:
-    """Cover `num_frames` with windows; a clip shorter than one window is one window of its length."""
-    if num_frames < 1:
-        raise ValueError(f"need at least one frame, got {num_frames}")
+def window_plan(window: int = WINDOW, overlap: int = OVERLAP, fade: int = FADE, align: int = 30,
+                grow: bool = False) -> Iterator[Window]:
+    """The windows of a clip of unknown length, in order: each ends `window - overlap` frames after the last and
+    in-paints what the last made but its final `fade` frames, which it crossfades into its own.
+
+    grow: the windows before the first whole one grow from the clip's start by that stride (1 s, 2 s, ... for
+    live streaming's), so that a stream's first motion need not wait for a whole window of audio."""
     if window % align or overlap % align:
         raise ValueError(f"window ({window}) and overlap ({overlap}) must be multiples of the guide stride {align}")
     if not 0 <= fade <= overlap < window:
         raise ValueError(f"need 0 <= fade ({fade}) <= overlap ({overlap}) < window ({window})")
     stride = window - overlap
-    out = [Window(0, min(window, num_frames), 0, 0)]
-    while out[-1].stop < num_frames:
-        start = out[-1].start + stride
-        out.append(Window(start, min(start + window, num_frames), overlap - fade, fade))
-    return out
+    last = Window(0, stride if grow else window, 0, 0)
+    yield last
+    while True:
+        stop = last.stop + stride
+        start = max(0, stop - window)
+        known = max(0, last.stop - fade - start)
+        last = Window(start, stop, known, last.stop - start - known)
+        yield last
+
+
+def plan_windows(num_frames: int, window: int = WINDOW, overlap: int = OVERLAP, fade: int = FADE,
+                 align: int = 30, grow: bool = False) -> list[Window]:
+    """Cover `num_frames` with the windows of window_plan, the last cut at the clip's end; without `grow` a clip
+    shorter than one window is one window of its length."""
+    if num_frames < 1:
+        raise ValueError(f"need at least one frame, got {num_frames}")
+    out = []
+    for win in window_plan(window, overlap, fade, align, grow):
+        out.append(Window(win.start, min(win.stop, num_frames), win.known, win.fade))
+        if win.stop >= num_frames:
+            return out
 
 
 def fade_in(fade: int) -> np.ndarray:
