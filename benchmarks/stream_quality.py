@@ -2,8 +2,8 @@
 
     python benchmarks/stream_quality.py BUNDLE PEOPLE_DIR [--chunks-per-person 4] [--steps 20 4]
                                         [--no-windows] [--window 10] [--stream-steps 8] [--spacing-face 0.6]
-                                        [--crossfade] [--grow] [--distilled-face]
-                                        [--every 0.2 0.3] [--live-steps 4] [--immediate]
+                                        [--[no-]crossfade] [--[no-]grow] [--[no-]distilled-face]
+                                        [--every 0.2 0.3] [--live-steps 4] [--immediate] [--live-distilled-face]
 
 Rows, each chunk generated as its own person with one take (seed = the chunk's index), against the
 ground truth of every person's validation chunks (never the test scenes): offline generation at each
@@ -27,8 +27,7 @@ import numpy as np
 from gesticulate.evaluation import metrics
 from gesticulate.evaluation.beat import audio_onsets
 from gesticulate.evaluation.evaluate import MethodMotion, TestChunk, _behaviour, _lip_table
-from gesticulate.generation.defaults import (LIVE_WINDOW, STREAM_CROSSFADE, STREAM_HOP, STREAM_SPACING_FACE,
-                                             STREAM_STEPS, STREAM_WINDOW)
+from gesticulate.generation.defaults import LIVE_WINDOW, STREAM_HOP, STREAM_PIPELINE, STREAM_SETTINGS, STREAM_WINDOW
 from gesticulate.pipeline import Pipeline
 from gesticulate.timebase import FPS, SAMPLE_RATE
 from settings_sweep import validation_chunks
@@ -62,14 +61,19 @@ def main() -> None:
     parser.add_argument("--no-windows", action="store_true", help="leave out the row of live streaming's windows")
     parser.add_argument("--window", type=float, default=STREAM_WINDOW / FPS,
                         help="seconds of the streamed windows (default live streaming's); they still hop by its hop")
-    parser.add_argument("--stream-steps", type=int, default=STREAM_STEPS, help="solver steps of the streamed windows")
-    parser.add_argument("--spacing-face", type=float, default=STREAM_SPACING_FACE,
+    parser.add_argument("--stream-steps", type=int, default=STREAM_SETTINGS["steps"],
+                        help="solver steps of the streamed windows")
+    parser.add_argument("--spacing-face", type=float, default=STREAM_SETTINGS["spacing_face"],
                         help="the face's timestep spacing in the streamed windows")
-    parser.add_argument("--crossfade", action="store_true", default=STREAM_CROSSFADE,
+    on_off = argparse.BooleanOptionalAction
+    parser.add_argument("--crossfade", action=on_off, default=STREAM_PIPELINE["crossfade"],
                         help="the streamed windows crossfade into the next (offline's join)")
-    parser.add_argument("--grow", action="store_true", help="the streamed windows grow from the start (1 s, 2 s, ...)")
-    parser.add_argument("--distilled-face", action="store_true",
-                        help="the streamed and low-latency rows sample the face with the bundle's distilled face")
+    parser.add_argument("--grow", action=on_off, default=STREAM_PIPELINE["grow"],
+                        help="the streamed windows grow from the start (1 s, 2 s, ...)")
+    parser.add_argument("--distilled-face", action=on_off, default=STREAM_SETTINGS["distilled_face"],
+                        help="the streamed rows sample the face with the bundle's distilled face")
+    parser.add_argument("--live-distilled-face", action="store_true",
+                        help="the low-latency rows sample the face with the bundle's distilled face")
     parser.add_argument("--every", type=float, nargs="*", default=[0.2, 0.3], help="seconds, low-latency rows")
     parser.add_argument("--live-steps", type=int, default=4)
     parser.add_argument("--immediate", action="store_true", help="also the low-latency rows handing frames out at once")
@@ -94,8 +98,9 @@ def main() -> None:
     for every in args.every:
         for immediate in (False, True)[: 1 + args.immediate]:
             rows[f"low latency, every {every:g} s, {args.live_steps} steps{', immediate' * immediate}"
-                 f"{', distilled face' * args.distilled_face}"] = \
-                streamed(live, round(FPS * every), immediate, steps=args.live_steps, distilled_face=args.distilled_face)
+                 f"{', distilled face' * args.live_distilled_face}"] = \
+                streamed(live, round(FPS * every), immediate, steps=args.live_steps,
+                         distilled_face=args.live_distilled_face)
     print(f"{len(chunks)} validation chunks of 20 s, one take each")
     for name, generate in rows.items():
         start = time.perf_counter()

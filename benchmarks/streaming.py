@@ -1,7 +1,7 @@
 """Streaming latency: audio fed at real-time pace in small chunks through Pipeline.stream.
 
     python benchmarks/streaming.py [--audio FILE] [--minutes 5] [--chunk-ms 100] [--window 10] [--hop 1]
-                                   [--every 0.2 [--immediate]] [--steps 8] [--distilled-face] [--threads 2]
+                                   [--every 0.2 [--immediate]] [--steps 8] [--[no-]distilled-face] [--threads 2]
                                    [--paper]
 
 Prints, for the bundled model (and with --paper a paper-preset bundle of random weights: its speed
@@ -26,8 +26,8 @@ import numpy as np
 import torch
 
 from gesticulate.generation.audio_input import conversation
-from gesticulate.generation.defaults import (DEFAULT_MODEL, DEMO_AUDIO, LIVE_WINDOW, STREAM_CROSSFADE, STREAM_HOP,
-                                             STREAM_SPACING_FACE, STREAM_STEPS, STREAM_WINDOW)
+from gesticulate.generation.defaults import (DEFAULT_MODEL, DEMO_AUDIO, LIVE_WINDOW, STREAM_HOP, STREAM_PIPELINE,
+                                             STREAM_SETTINGS, STREAM_STEPS, STREAM_WINDOW)
 from gesticulate.pipeline import Pipeline
 from gesticulate.stream.feed import Feed
 from gesticulate.timebase import FPS, SAMPLE_RATE
@@ -55,19 +55,25 @@ def main() -> None:
     parser.add_argument("--audio", type=Path, default=DEMO_AUDIO)
     parser.add_argument("--minutes", type=float, default=5.0)
     parser.add_argument("--chunk-ms", type=int, default=100)
-    parser.add_argument("--window", type=int, default=None, help="seconds (default 10, with --every the live page's 4)")
+    parser.add_argument("--window", type=int, default=None,
+                        help="seconds (default live streaming's 15, with --every the live page's 4)")
     parser.add_argument("--hop", type=int, default=STREAM_HOP // FPS, help="seconds")
     parser.add_argument("--every", type=float, default=None, help="seconds (low latency)")
     parser.add_argument("--immediate", action="store_true", help="with --every: each window's frames out at once")
     parser.add_argument("--steps", type=int, default=STREAM_STEPS)  # the live page's: --steps 4
     parser.add_argument("--threads", type=int, default=2)
-    parser.add_argument("--distilled-face", action="store_true", help="the face from the bundle's distilled face")
+    parser.add_argument("--distilled-face", action=argparse.BooleanOptionalAction, default=None,
+                        help="the face from the bundle's distilled face (default: as live streaming, or as the live "
+                             "page with --every)")
     parser.add_argument("--paper", action="store_true", help="also a paper-preset bundle (random weights)")
     args = parser.parse_args()
     if args.immediate and args.every is None:
         parser.error("--immediate is for the low-latency stream: give --every too")
     if args.window is None:
         args.window = (STREAM_WINDOW if args.every is None else LIVE_WINDOW) // FPS
+    plain = args.every is None  # live streaming's windows run with its face, joins and growing start (the same work)
+    if args.distilled_face is None:
+        args.distilled_face = STREAM_SETTINGS["distilled_face"] if plain else False
     torch.set_num_threads(args.threads)
     clip = conversation(args.audio)
     audio = np.tile(clip, (int(np.ceil(args.minutes * 60 * SAMPLE_RATE / len(clip))), 1))[: int(args.minutes * 60
@@ -79,18 +85,17 @@ def main() -> None:
 
         bundles.append(("paper preset", write_random_bundle(Path(tmp.name) / "paper", size="paper",
                                                             distilled=args.distilled_face)))
-    plain = args.every is None  # live streaming's windows run with its face spacing and joins (the same work)
     windows = dict(window=FPS * args.window, overlap=FPS * (args.window - args.hop),
-                   crossfade=STREAM_CROSSFADE if plain else True)
+                   crossfade=STREAM_PIPELINE["crossfade"] if plain else True, grow=STREAM_PIPELINE["grow"] and plain)
     live = "" if plain else f", low latency every {args.every:g} s{', immediate' * args.immediate}"
     print(f"{args.minutes:g} min of {args.audio.name} at real-time pace in {args.chunk_ms} ms chunks; windows of "
-          f"{args.window} s every {args.hop} s{live}; "
+          f"{args.window} s every {args.hop} s{', growing' * windows['grow']}{live}; "
           f"{args.steps} diffusion steps{' (the face distilled)' * args.distilled_face}; {args.threads} torch thread(s)")
     for name, bundle in bundles:
         pipe = Pipeline.from_pretrained(bundle, **windows)
         start = time.process_time()
         r = run(pipe, audio, args.chunk_ms, None if plain else round(FPS * args.every), args.immediate,
-                steps=args.steps, spacing_face=STREAM_SPACING_FACE if plain else 1.0,
+                steps=args.steps, spacing_face=STREAM_SETTINGS["spacing_face"] if plain else 1.0,
                 distilled_face=args.distilled_face)
         cpu = time.process_time() - start
         print(f"  {name}: latency p50 {r['p50']:.2f} s, p95 {r['p95']:.2f} s, max {r['max']:.2f} s over {r['frames']} "

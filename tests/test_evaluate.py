@@ -36,7 +36,7 @@ def test_evaluate_writes_the_report(tmp_path: Path) -> None:
         body, face = np.load(corpus / f"{name}_body_pose.npy"), np.load(corpus / f"{name}_face_expression.npy")
         write_take(corpus, name, 1, body + 0.01 * rng.standard_normal(body.shape), face[::-1])
     MANNEQUIN.save(corpus)
-    model = write_random_bundle(tmp_path / "bundle")
+    model = write_random_bundle(tmp_path / "bundle", distilled=True)  # live streaming samples the distilled face
     ablations = write_random_bundle(tmp_path / "ablations", ablations=True, seed=1)
     shutil.rmtree(ablations / "body-uncond")  # an ablation not trained is left out, and the report says so
     out = tmp_path / "report"

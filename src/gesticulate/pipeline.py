@@ -132,7 +132,7 @@ class Pipeline:
         opts = _settings(settings, overrides)
         samples = opts.samples
         index = self.bundle.person_index(opts.person)  # a bad name is refused before any model work
-        self._face_model(opts)
+        self.face_for(opts)
         person = None if index is None else torch.full((samples,), index, dtype=torch.long, device=self.device)
         t_start = time.perf_counter()
         timings: dict[str, float] = defaultdict(float)
@@ -199,7 +199,7 @@ class Pipeline:
         if immediate and every is None:
             raise ValueError("immediate is for the low-latency stream: give `every` too")
         index = self.bundle.person_index(opts.person)  # checked now, not at the first chunk
-        self._face_model(opts)
+        self.face_for(opts)
         person = None if index is None else torch.full((1,), index, dtype=torch.long, device=self.device)
         return self._stream(iter(chunks), StreamAudio(sample_rate), opts, person, every, catch_up, immediate)
 
@@ -352,16 +352,16 @@ class Pipeline:
             report(done)
         if "face" in opts.parts:
             with clock("face"):
-                face = self._face_model(opts).sample(self._input(inputs, "face"), win.frames,
+                face = self.face_for(opts).sample(self._input(inputs, "face"), win.frames,
                                                      guidance_scale=self._face_guidance(opts), **diffusion,
                                                      **_known(clip.face, win, self.device), person=person,
                                                      spacing=opts.spacing_face)
                 blend(clip.face, face.float().cpu().numpy(), win, self.crossfade)
             report(done + 1)
 
-    def _face_model(self, opts: SamplingSettings) -> FaceDiffusion:
+    def face_for(self, settings: SamplingSettings) -> FaceDiffusion:
         """The face model the settings ask for: the bundle's, or its distilled one (a BundleError if it has none)."""
-        if not opts.distilled_face:
+        if not settings.distilled_face:
             return self.bundle.face
         if self.bundle.face_distilled is None:
             face = model_dir(self.bundle.directory, "face")

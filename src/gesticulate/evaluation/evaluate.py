@@ -40,8 +40,8 @@ from gesticulate.evaluation.baselines import SegmentBank
 from gesticulate.evaluation.beat import audio_onsets, beat_consistency, motion_beats
 from gesticulate.evaluation.lip_metrics import lip_errors
 from gesticulate.io import free_cores
-from gesticulate.generation.defaults import (STREAM_CROSSFADE, STREAM_HOP, STREAM_SPACING_FACE, STREAM_STEPS,
-                                             STREAM_WINDOW)
+from gesticulate.generation.defaults import STREAM_PIPELINE, STREAM_SETTINGS
+from gesticulate.generation.settings import SamplingSettings
 from gesticulate.models.kinds import PAPER_ABLATIONS
 from gesticulate.rig import face as face_rig
 from gesticulate.timebase import FPS
@@ -171,8 +171,9 @@ def _load_models(model_dir: Path, ablations_dir: Path, streaming: bool) -> _Mode
     from gesticulate.pipeline import Pipeline
 
     pipe = Pipeline.from_pretrained(model_dir)
-    live = Pipeline.from_pretrained(model_dir, window=STREAM_WINDOW, overlap=STREAM_WINDOW - STREAM_HOP,
-                                    crossfade=STREAM_CROSSFADE) if streaming else None
+    live = Pipeline.from_pretrained(model_dir, **STREAM_PIPELINE) if streaming else None
+    if live is not None:
+        live.face_for(SamplingSettings(**STREAM_SETTINGS))  # a bundle without live streaming's face is refused now
     return _Models(pipe, live, *_ablation_pipelines(model_dir, ablations_dir))
 
 
@@ -186,7 +187,7 @@ def _chunk_motion(models: _Models, person: str | None, audio: np.ndarray, gt_key
     rows = {"Ours": {"body": motion.body, "face": motion.face},
             "VQ-only": {"body": upsample_guide_poses(motion.guide_poses, CHUNK, pipe.stride)}}
     if models.live is not None:
-        live = models.live(audio, **{**common, "steps": STREAM_STEPS, "spacing_face": STREAM_SPACING_FACE})
+        live = models.live(audio, **{**common, **STREAM_SETTINGS})
         rows[STREAMING] = {"body": live.body, "face": live.face}
     rows[ORACLE] = {"body": pipe(audio, parts=("body",), guide_poses=gt_keyframes, **common).body}
     for name, (ablation, kind) in models.ablated.items():

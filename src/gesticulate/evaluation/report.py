@@ -8,8 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from gesticulate.evaluation.evaluate import STREAMING
-from gesticulate.generation.defaults import (STREAM_CROSSFADE, STREAM_HOP, STREAM_SPACING_FACE, STREAM_STEPS,
-                                             STREAM_WINDOW)
+from gesticulate.generation.defaults import STREAM_COMMAND, STREAM_HOP, STREAM_STEPS, STREAM_WINDOW
 from gesticulate.io import atomic_write_text
 from gesticulate.timebase import FPS, SAMPLE_RATE
 
@@ -81,9 +80,8 @@ def write_report(result: dict, out: str | Path, command: str) -> Path:
         "the ceiling of Div_sample. 'Ours (GT guide poses)': the body model driven by the ground truth's own "
         "poses at 1 fps (a perfect guide transformer; not a method, a diagnostic of the guide stage)."
         + (f" 'Ours (streaming)': the full model in live streaming's {STREAM_WINDOW // FPS} s windows every "
-           f"{STREAM_HOP // FPS} s at {STREAM_STEPS} solver steps (`gesticulate stream --window {STREAM_WINDOW // FPS} "
-           f"--hop {STREAM_HOP // FPS} --steps {STREAM_STEPS} --spacing-face {STREAM_SPACING_FACE:g}"
-           f"{' --no-crossfade' * (not STREAM_CROSSFADE)}`), which a stream reproduces exactly."
+           f"{STREAM_HOP // FPS} s at {STREAM_STEPS} solver steps (`{STREAM_COMMAND}`), which a stream reproduces "
+           "exactly."
            if STREAMING in result["table1"]["body"] else ""),
         *([f"Not trained, so not in the tables: {', '.join(result['ablations_missing'])} "
            "(`gesticulate train body|face --ablation ...`)."] if result.get("ablations_missing") else []), "",

@@ -1,6 +1,7 @@
 """Default generation settings, apart from the models so the CLI can show them without importing torch."""
 
 from pathlib import Path
+from types import MappingProxyType
 
 # Guidance scales chosen on the validation scenes (benchmarks/settings_sweep.py): the official
 # README's face 10 exaggerates our face (Div_g 1.5x the data's, FD_g 4x that at 3); the bundled face, trained on
@@ -46,6 +47,19 @@ STREAM_STEPS = 8
 # streaming's joins".
 STREAM_SPACING_FACE = 0.6
 STREAM_CROSSFADE = False
+# beyond those: the face distilled into 4 single passes (at 8 steps the guided face runs 16), and the first windows
+# growing from the stream's start by a second each, so that its first motion waits a second, not 15:
+# docs/models.md, "A face distilled for live streaming" and "Windows that grow"
+STREAM_DISTILLED_FACE = False
+STREAM_GROW = False
+# live streaming put together once: the Pipeline's windows, the settings of its runs, and its command line
+STREAM_PIPELINE = MappingProxyType({"window": STREAM_WINDOW, "overlap": STREAM_WINDOW - STREAM_HOP,
+                                    "crossfade": STREAM_CROSSFADE, "grow": STREAM_GROW})
+STREAM_SETTINGS = MappingProxyType({"steps": STREAM_STEPS, "spacing_face": STREAM_SPACING_FACE,
+                                    "distilled_face": STREAM_DISTILLED_FACE})
+STREAM_COMMAND = (f"gesticulate stream --window {STREAM_WINDOW // 30} --hop {STREAM_HOP // 30} --steps {STREAM_STEPS}"
+                  + (" --distilled-face" if STREAM_DISTILLED_FACE else f" --spacing-face {STREAM_SPACING_FACE:g}")
+                  + " --no-crossfade" * (not STREAM_CROSSFADE) + " --grow" * STREAM_GROW)
 # the web app's live page: a window ending at the newest audio every 0.3 s, 4 solver steps, each window's newest frames
 # crossfading into the next's. Every 0.1 s at 2 steps with the frames out at once brings the 95th percentile of the
 # latency to 0.50 s on 2 cores, but the motion jitters (FD_k 51x offline's): README, benchmarks/streaming.py
