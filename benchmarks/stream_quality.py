@@ -4,6 +4,7 @@
                                         [--no-windows] [--window 10] [--stream-steps 8] [--spacing-face 0.6]
                                         [--[no-]crossfade] [--[no-]grow] [--[no-]distilled-face]
                                         [--every 0.2 0.3] [--live-steps 4] [--immediate] [--live-distilled-face]
+                                        [--lead-in 15]
 
 Rows, each chunk generated as its own person with one take (seed = the chunk's index), against the
 ground truth of every person's validation chunks (never the test scenes): offline generation at each
@@ -12,7 +13,9 @@ of --steps; the stream in live streaming's windows and settings (generation.defa
 hop); and the low-latency stream in the live page's windows (Pipeline.stream's `every`) at each of --every seconds
 and --live-steps (with --immediate, also each of those handing its frames out at once). Figures: body FD_g, FD_k
 and keyframe speed peak, face FD_g, the three lip errors (mm^2), the listener/speaker motion ratio and the mouth's
-correlation with the self's loudness.
+correlation with the self's loudness. --lead-in S streams S seconds of each scene before its chunk (and leaves
+out the chunks with less before them, in every row): streams in their steady state rather than at the start of a
+conversation, where the windows are still short or, without growing, the first one waits.
 """
 
 from __future__ import annotations
@@ -26,7 +29,7 @@ import numpy as np
 
 from gesticulate.evaluation import metrics
 from gesticulate.evaluation.beat import audio_onsets
-from gesticulate.evaluation.evaluate import MethodMotion, TestChunk, _behaviour, _lip_table
+from gesticulate.evaluation.evaluate import CHUNK, MethodMotion, TestChunk, _behaviour, _lip_table
 from gesticulate.generation.defaults import LIVE_WINDOW, STREAM_HOP, STREAM_PIPELINE, STREAM_SETTINGS, STREAM_WINDOW
 from gesticulate.pipeline import Pipeline
 from gesticulate.timebase import FPS, SAMPLE_RATE
@@ -42,13 +45,16 @@ def offline(pipe: Pipeline, steps: int) -> Generate:
     return run
 
 
-def streamed(pipe: Pipeline, every: int | None, immediate: bool = False, **settings) -> Generate:
-    """settings: SamplingSettings fields (steps, spacing_face, distilled_face, ...)."""
+def streamed(pipe: Pipeline, every: int | None, immediate: bool = False, lead_in: int = 0, **settings) -> Generate:
+    """settings: SamplingSettings fields (steps, spacing_face, distilled_face, ...); lead_in: frames of the scene
+    streamed before the chunk (the chunk's own frames are scored)."""
     def run(chunk: TestChunk, audio: np.ndarray, seed: int) -> tuple[np.ndarray, np.ndarray]:
+        if lead_in:
+            audio = chunk.corpus.audio(chunk.scene, chunk.start - lead_in, chunk.start + CHUNK)
         size = SAMPLE_RATE // 10  # 100 ms chunks
         parts = list(pipe.stream((audio[i : i + size] for i in range(0, len(audio), size)), seed=seed,
                                  person=chunk.person, every=every, immediate=immediate, **settings))
-        return np.concatenate([p.body for p in parts]), np.concatenate([p.face for p in parts])
+        return np.concatenate([p.body for p in parts])[lead_in:], np.concatenate([p.face for p in parts])[lead_in:]
     return run
 
 
@@ -77,8 +83,12 @@ def main() -> None:
     parser.add_argument("--every", type=float, nargs="*", default=[0.2, 0.3], help="seconds, low-latency rows")
     parser.add_argument("--live-steps", type=int, default=4)
     parser.add_argument("--immediate", action="store_true", help="also the low-latency rows handing frames out at once")
+    parser.add_argument("--lead-in", type=float, default=0.0,
+                        help="seconds of each scene streamed before its chunk, the chunks without as much before them "
+                             "left out of every row: streams in their steady state, not at a conversation's start")
     args = parser.parse_args()
-    chunks = validation_chunks(args.people, args.chunks_per_person)
+    lead_in = round(args.lead_in * FPS)
+    chunks = [c for c in validation_chunks(args.people, args.chunks_per_person) if c.start >= lead_in]
     audio = [c.audio() for c in chunks]
     gt = MethodMotion(*(np.stack([c.takes()[0][k] for c in chunks]) for k in (0, 1)))
     onsets = [audio_onsets(a) for a in audio]
@@ -93,15 +103,16 @@ def main() -> None:
         face = "distilled face" if args.distilled_face else f"face spacing {args.spacing_face:g}"
         rows[f"stream, windows of {window / FPS:g} s every {STREAM_HOP // FPS} s, {args.stream_steps} steps, "
              f"{face}{', crossfading' * args.crossfade}{', growing' * args.grow}"] = \
-            streamed(windows, None, steps=args.stream_steps, spacing_face=args.spacing_face,
+            streamed(windows, None, lead_in=lead_in, steps=args.stream_steps, spacing_face=args.spacing_face,
                      distilled_face=args.distilled_face)
     for every in args.every:
         for immediate in (False, True)[: 1 + args.immediate]:
             rows[f"low latency, every {every:g} s, {args.live_steps} steps{', immediate' * immediate}"
                  f"{', distilled face' * args.live_distilled_face}"] = \
-                streamed(live, round(FPS * every), immediate, steps=args.live_steps,
+                streamed(live, round(FPS * every), immediate, lead_in, steps=args.live_steps,
                          distilled_face=args.live_distilled_face)
-    print(f"{len(chunks)} validation chunks of 20 s, one take each")
+    print(f"{len(chunks)} validation chunks of 20 s, one take each"
+          + (f"; the streams start {args.lead_in:g} s before each" if lead_in else ""))
     for name, generate in rows.items():
         start = time.perf_counter()
         made = [generate(c, a, i) for i, (c, a) in enumerate(zip(chunks, audio, strict=True))]

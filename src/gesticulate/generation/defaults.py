@@ -34,9 +34,9 @@ WINDOW = 600  # 20 s: the training window
 OVERLAP = 90  # 3 guide keyframes shared by consecutive windows
 FADE = 30  # of which the last second crossfades; the first two are in-painted
 # live streaming's windows: 15 s every second at 8 solver steps, so a frame's motion comes out 1 to 2 s after its
-# audio (plus the time to generate a window; the first window's once its 15 s are in) instead of up to 20 s. Short
-# windows, not few steps, cost the lips: on 36 validation chunks lip vertical 3.41 mm^2 in 10 s windows, 2.63 in 15 s,
-# 2.56 offline, for 1.43 cores of 2 instead of 1.11 (docs/models.md, "Streaming windows", "Live streaming's joins")
+# audio (plus the time to generate a window) instead of up to 20 s. Short windows, not few steps, cost the lips: on
+# 36 validation chunks lip vertical 3.41 mm^2 in 10 s windows, 2.63 in 15 s, 2.56 offline, for 1.43 cores of 2
+# instead of 1.11 (docs/models.md, "Streaming windows", "Live streaming's joins")
 STREAM_WINDOW = 450
 STREAM_HOP = 30
 STREAM_STEPS = 8
@@ -47,11 +47,13 @@ STREAM_STEPS = 8
 # streaming's joins".
 STREAM_SPACING_FACE = 0.6
 STREAM_CROSSFADE = False
-# beyond those: the face distilled into 4 single passes (at 8 steps the guided face runs 16), and the first windows
-# growing from the stream's start by a second each, so that its first motion waits a second, not 15:
-# docs/models.md, "A face distilled for live streaming" and "Windows that grow"
-STREAM_DISTILLED_FACE = False
-STREAM_GROW = False
+# beyond those: the face distilled into 4 single passes (the guided face's 8 steps run 16; on the 36 validation
+# chunks in these windows face FD_g 0.0142 -> 0.0115, the lips the same), and the first windows growing from the
+# stream's start by a second each, so that its first motion waits a second, not 15 (the first minute's latency p95
+# 13.6 -> 2.6 s; the first 20 s's lip vertical 2.63 -> 5.12 mm^2, their windows short): docs/models.md, "A face
+# distilled for live streaming" and "Windows that grow"
+STREAM_DISTILLED_FACE = True
+STREAM_GROW = True
 # live streaming put together once: the Pipeline's windows, the settings of its runs, and its command line
 STREAM_PIPELINE = MappingProxyType({"window": STREAM_WINDOW, "overlap": STREAM_WINDOW - STREAM_HOP,
                                     "crossfade": STREAM_CROSSFADE, "grow": STREAM_GROW})
