@@ -563,8 +563,9 @@ def test_a_face_distils_into_a_few_step_face_the_pipeline_and_a_release_take(bun
     assert result.directory == trained / "face-distilled"
     student, teacher = load_model(result.directory), load_model(trained / "face")
     assert student.config.few_step == few_step and teacher.config.few_step is None
-    assert json.loads((result.directory / "training.json").read_text())["distilled_from"] == {
-        "model": "face", "steps": RECIPE.steps}
+    record = json.loads((result.directory / "training.json").read_text())
+    assert record["distilled_from"] == {"model": "face", "steps": RECIPE.steps}
+    assert set(record["depends_on"]) == {"lip", "teacher"}  # a retrained teacher makes the student stale
     with pytest.raises(TrainingError, match="distils a face"):
         train_model("body", rig_corpus, trained, configs=rig_configs, distil_from=trained / "face", few_step=few_step,
                     **tiny())

@@ -325,6 +325,8 @@ def train_model(
             raise TrainingError(str(err)) from None
     done = finished_steps(directory)
     depends_on = _dependencies(what, config, out_dir)
+    if teacher is not None:  # a retrained teacher makes its student stale, as any dependency does
+        depends_on["teacher"] = fingerprint(teacher)
     if done is not None and done >= r.steps and not force:
         if _recorded_dependencies(directory) == depends_on:
             log.info("%s: finished already (%d steps); skipped (force=True retrains it)", directory, done)
