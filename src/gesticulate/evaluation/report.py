@@ -8,7 +8,8 @@ from pathlib import Path
 import numpy as np
 
 from gesticulate.evaluation.evaluate import STREAMING
-from gesticulate.generation.defaults import STREAM_COMMAND, STREAM_HOP, STREAM_STEPS, STREAM_WINDOW
+from gesticulate.generation.defaults import (STREAM_COMMAND, STREAM_DISTILLED_FACE, STREAM_GROW, STREAM_HOP,
+                                             STREAM_STEPS, STREAM_WINDOW)
 from gesticulate.io import atomic_write_text
 from gesticulate.timebase import FPS, SAMPLE_RATE
 
@@ -79,9 +80,11 @@ def write_report(result: dict, out: str | Path, command: str) -> Path:
         "'GT (other takes)': the ground truth's other takes of the same audio against take 0: the floor of FD and "
         "the ceiling of Div_sample. 'Ours (GT guide poses)': the body model driven by the ground truth's own "
         "poses at 1 fps (a perfect guide transformer; not a method, a diagnostic of the guide stage)."
-        + (f" 'Ours (streaming)': the full model in live streaming's {STREAM_WINDOW // FPS} s windows every "
-           f"{STREAM_HOP // FPS} s at {STREAM_STEPS} solver steps (`{STREAM_COMMAND}`), which a stream reproduces "
-           "exactly."
+        + (f" 'Ours (streaming)': the full model as live streaming runs it, in {STREAM_WINDOW // FPS} s windows every "
+           f"{STREAM_HOP // FPS} s" + (" growing from the chunk's first second (a conversation's start, streamed live)"
+                                       if STREAM_GROW else "")
+           + f", the body at {STREAM_STEPS} solver steps" + (", the face distilled" if STREAM_DISTILLED_FACE else "")
+           + f" (`{STREAM_COMMAND}`), which a stream reproduces exactly."
            if STREAMING in result["table1"]["body"] else ""),
         *([f"Not trained, so not in the tables: {', '.join(result['ablations_missing'])} "
            "(`gesticulate train body|face --ablation ...`)."] if result.get("ablations_missing") else []), "",
