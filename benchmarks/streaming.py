@@ -90,7 +90,8 @@ def main() -> None:
     live = "" if plain else f", low latency every {args.every:g} s{', immediate' * args.immediate}"
     print(f"{args.minutes:g} min of {args.audio.name} at real-time pace in {args.chunk_ms} ms chunks; windows of "
           f"{args.window} s every {args.hop} s{', growing' * windows['grow']}{live}; "
-          f"{args.steps} diffusion steps{' (the face distilled)' * args.distilled_face}; {args.threads} torch thread(s)")
+          f"{args.steps} diffusion steps{' (the face distilled)' * args.distilled_face}; "
+          f"{args.threads} torch thread(s)")
     for name, bundle in bundles:
         pipe = Pipeline.from_pretrained(bundle, **windows)
         start = time.process_time()

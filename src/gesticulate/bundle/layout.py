@@ -41,8 +41,8 @@ RUN_DIR = "run"
 SHARED_FILES = (RIG_FILE, STATS_FILE, FEATURE_STATS_FILE, PEOPLE_FILE)
 
 __all__ = ["CONFIG_FILE", "FEATURE_STATS_FILE", "LIP_STATS_FILE", "PEOPLE_FILE", "RIG_FILE", "RUN_DIR", "SHARED_FILES",
-           "STATS_FILE", "TRAINING_FILE", "WEIGHTS_FILE", "ablation_slug", "distilled_dir", "finished_steps", "fingerprint",
-           "model_dir", "train_command"]
+           "STATS_FILE", "TRAINING_FILE", "WEIGHTS_FILE", "ablation_slug", "distilled_dir", "finished_steps",
+           "fingerprint", "model_dir", "train_command"]
 
 
 def ablation_slug(ablation: str) -> str:

@@ -42,8 +42,8 @@ class SamplingSettings:
                                     "1 = even; below 1 = more of them at high noise, which few steps need (0.6 at 8).",
                                max=1.0)
     distilled_face: bool = knob(False, "Sample the face with the bundle's distilled face (face-distilled/): a single "
-                                       "pass at each of its few timesteps, with the guidance it was distilled at "
-                                       "(the guidance_face/mouth/gaze, steps and spacing_face knobs do not apply to it).")
+                                       "pass at each of its few timesteps, with the guidance it was distilled at (the "
+                                       "guidance_face/mouth/gaze, steps and spacing_face knobs do not apply to it).")
     seed: int = knob(0, "Random seed: the same seed gives the same motion.")
     person: str | None = knob(None, "Which person of a person-conditioned bundle moves (its people.json names them; "
                                     "default: the bundle's default person, else its first). A bundle of one person takes "
