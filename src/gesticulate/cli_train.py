@@ -12,7 +12,6 @@ from rich.console import Console
 from rich.logging import RichHandler
 
 from gesticulate.cli_common import fail, option, with_options
-from gesticulate.generation import defaults
 from gesticulate.models.kinds import KINDS
 
 console = Console()
@@ -130,16 +129,14 @@ def _kind_command(kind: str):
         training: dict,
     ) -> None:
         from gesticulate.data.windows import WindowConfig
-        from gesticulate.models.config import FewStepConfig
+        from gesticulate.generation.settings import default_few_step
         from gesticulate.timebase import FPS
         from gesticulate.training import train_model
 
         window = WindowConfig() if min_window is None else WindowConfig(min_frames=round(min_window * FPS))
-        # distilled at generation's guidance defaults, the scales a face samples at unless told otherwise
-        few_step = FewStepConfig(defaults.GUIDANCE_FACE, defaults.GUIDANCE_MOUTH, defaults.GUIDANCE_GAZE)
         _report([_run(train_model, kind, steps=steps, batch_size=batch_size, lr=lr, warmup_steps=warmup_steps,
                       window=window, ablation=ablation, resume=resume, force=force, start_from=start_from,
-                      distil_from=distil_from, few_step=few_step, **training)])
+                      distil_from=distil_from, few_step=default_few_step(), **training)])
 
     command.__doc__ = f"Train {KINDS[kind].help}."
     return _training_command(command)

@@ -149,9 +149,9 @@ def load_bundle(directory: str | Path, device: torch.device | str = "cpu", *, fa
     stats, rig = _stats(directory, body_dim, face_dim), _rig(directory, body_dim, face_dim)
     fps = {m.config.audio.fps for m in (face_model, body_model, guide) if m is not None}
     _check(fps == {rig.fps}, f"{directory}: the models run at {sorted(fps)} fps but the rig at {rig.fps} fps")
-    distilled = None
-    if face is None and (distilled_dir(model_dir(directory, "face")) / WEIGHTS_FILE).is_file():
-        distilled = _model(directory, "face", device, distilled_dir(model_dir(directory, "face")).name)
+    distilled, student = None, distilled_dir(model_dir(directory, "face"))
+    if face is None and (student / WEIGHTS_FILE).is_file():
+        distilled = _model(directory, "face", device, student.name)
         _check(distilled.config.few_step is not None and distilled.config.face_dim == face_dim,
                f"{directory}: its distilled face is not a distilled {face_dim}-d face model")
     people, default_person = read_people_file(directory)

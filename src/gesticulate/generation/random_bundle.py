@@ -17,8 +17,8 @@ from gesticulate.bundle.layout import STATS_FILE, distilled_dir, model_dir
 from gesticulate.bundle.write import write_people
 from gesticulate.data.stats import Stats
 from gesticulate.models import KINDS, PAPER_ABLATIONS, ModelPreset, preset, save_model
-from gesticulate.generation.defaults import GUIDANCE_FACE, GUIDANCE_GAZE, GUIDANCE_MOUTH
-from gesticulate.models.config import FewStepConfig, with_people
+from gesticulate.generation.settings import default_few_step
+from gesticulate.models.config import with_people
 from gesticulate.rig.metadata import MANNEQUIN, RigMetadata
 
 
@@ -83,9 +83,8 @@ def write_random_bundle(directory: str | Path, *, body_dim: int = MANNEQUIN.body
     for name, model in models.items():
         save_model(directory / name, model)
     if distilled:
-        few_step = FewStepConfig(GUIDANCE_FACE, GUIDANCE_MOUTH, GUIDANCE_GAZE)
         save_model(distilled_dir(directory / "face"), models["face"],
-                   dataclasses.replace(models["face"].config, few_step=few_step))
+                   dataclasses.replace(models["face"].config, few_step=default_few_step()))
     rng = np.random.default_rng(seed)
     Stats(pose_mean=rng.standard_normal(body_dim).astype(np.float32),
           pose_std=(0.5 + rng.random(body_dim)).astype(np.float32),

@@ -12,7 +12,7 @@ from typing import Any
 
 from gesticulate.generation.defaults import (GUIDANCE_BODY, GUIDANCE_FACE, GUIDANCE_GAZE, GUIDANCE_GUIDE,
                                              GUIDANCE_MOUTH, SAMPLER, STEPS, TOP_P)
-from gesticulate.models.config import SAMPLERS
+from gesticulate.models.config import SAMPLERS, FewStepConfig
 
 PARTS = ("body", "face")
 
@@ -63,6 +63,11 @@ class SamplingSettings:
             raise ValueError(f"need 0 <= top_p <= 1 and temperature >= 0, got {self.top_p}, {self.temperature}")
         if self.person is not None and (not isinstance(self.person, str) or not self.person):
             raise ValueError(f"person must be a person's name, got {self.person!r}")
+
+
+def default_few_step() -> FewStepConfig:
+    """How a face is distilled unless told otherwise: at the face's default guidance scales."""
+    return FewStepConfig(GUIDANCE_FACE, GUIDANCE_MOUTH, GUIDANCE_GAZE)
 
 
 def cli_knobs() -> list:

@@ -14,7 +14,7 @@ import torch
 from torch import Tensor, nn
 
 from gesticulate.models.config import DiffusionConfig
-from gesticulate.models.diffusion import NoiseSchedule, sample
+from gesticulate.models.diffusion import Denoiser, NoiseSchedule, sample
 from gesticulate.models.draws import rand, randn
 from gesticulate.models.film_transformer import Conditioning, FiLMTransformer
 from gesticulate.models.guidance import guided_denoiser
@@ -60,6 +60,13 @@ class ConditionalDiffusion(nn.Module):
         finally:
             self.train(was_training)
 
+    def guided(self, encode: Encoder, batch: int, device: torch.device, guidance_scale: float | Tensor,
+               mask: Tensor | None) -> Denoiser:
+        """The guided denoiser of the batch: its conditional and (if conditioned) unconditional passes as one."""
+        cond = encode(None)
+        uncond = encode(torch.ones(batch, dtype=torch.bool, device=device)) if self.is_conditional else None
+        return guided_denoiser(self.denoiser, cond, uncond, guidance_scale, mask)
+
     @torch.no_grad()
     def guided_sample(self, encode: Encoder, batch: int, num_frames: int, device: torch.device, *,
                       guidance_scale: float | Tensor, sampler: str, steps: int, generator: torch.Generator | None,
@@ -68,9 +75,7 @@ class ConditionalDiffusion(nn.Module):
         """Motion (B, T, motion_dim), normalised: the conditional and (if conditioned) unconditional passes as one;
         spacing: of the solver's timesteps (diffusion.solver_timesteps), or `timesteps` themselves. Call it inside
         `eval_mode()`."""
-        cond = encode(None)
-        uncond = encode(torch.ones(batch, dtype=torch.bool, device=device)) if self.is_conditional else None
-        denoise = guided_denoiser(self.denoiser, cond, uncond, guidance_scale, mask)
+        denoise = self.guided(encode, batch, device, guidance_scale, mask)
         return sample(denoise, (batch, num_frames, self.motion_dim), config=self.diffusion, sampler=sampler,
                       steps=steps, generator=generator, known=known, known_mask=known_mask, device=device,
                       spacing=spacing, timesteps=timesteps)

@@ -18,7 +18,7 @@ from gesticulate.models.config import DiffusionConfig
 from gesticulate.models.diffusion import Denoiser, NoiseSchedule, make_scheduler
 from gesticulate.models.draws import randint, randn
 from gesticulate.models.face_diffusion import FaceDiffusion
-from gesticulate.models.guidance import face_scale, guided_denoiser
+from gesticulate.models.guidance import face_scale
 
 
 @torch.no_grad()
@@ -55,10 +55,7 @@ def distillation_loss(student: FaceDiffusion, teacher: FaceDiffusion, face: Tens
     if few is None:
         raise ValueError("the student needs config.few_step: the timesteps and guidance it is distilled for")
     b, frames, dim = face.shape
-    loss_mask = torch.ones(b, frames, dtype=torch.bool, device=face.device) if mask is None else mask.bool()
-    if face_valid is not None:
-        loss_mask = loss_mask & face_valid.bool()
-    face = torch.where(loss_mask[..., None], face, torch.zeros_like(face))
+    face, loss_mask = FaceDiffusion.scored(face, mask, face_valid)
     i = int(randint(len(few.timesteps), (1,), generator, face.device))
     s = few.timesteps[i]
     t = few.timesteps[i + 1] if i + 1 < len(few.timesteps) else None
@@ -66,12 +63,10 @@ def distillation_loss(student: FaceDiffusion, teacher: FaceDiffusion, face: Tens
     x_s = student.schedule.add_noise(face, randn(tuple(face.shape), generator, face.device, face.dtype), s_batch)
     with torch.no_grad(), teacher.eval_mode():
         feats = teacher.condition_features(audio, frames, mask)
-        cond = teacher.denoiser.encode_condition(feats, mask, None, person=person, batch=b)
-        uncond = teacher.denoiser.encode_condition(feats, mask, torch.ones(b, dtype=torch.bool, device=face.device),
-                                                   person=person, batch=b)
         scale = face_scale(dim, few.guidance_face, few.guidance_mouth, few.guidance_gaze, face.device)
-        x_t = teacher_solve(guided_denoiser(teacher.denoiser, cond, uncond, scale, mask), x_s, s, t,
-                            few.teacher_steps, teacher.diffusion)
+        denoise = teacher.guided(lambda drop: teacher.denoiser.encode_condition(feats, mask, drop, person=person,
+                                                                                batch=b), b, face.device, scale, mask)
+        x_t = teacher_solve(denoise, x_s, s, t, few.teacher_steps, teacher.diffusion)
         target = x_t if t is None else ddim_x0(x_s, x_t, s, t, student.schedule)
     pred = student(x_s, s_batch, audio, mask, None, person)
     return student.x0_loss(pred, target, loss_mask, student.config.lambda_vel)

@@ -87,6 +87,14 @@ class FaceDiffusion(ConditionalDiffusion):
         cond = self.encode_condition(audio, x_t.shape[1], mask, cond_drop, person, x_t.shape[0])
         return self.denoiser(x_t, t, cond, mask)
 
+    @staticmethod
+    def scored(face: Tensor, mask: Tensor | None, face_valid: Tensor | None) -> tuple[Tensor, Tensor]:
+        """The frames a loss scores (B, T), inside the window and with a face, and the faces zeroed elsewhere."""
+        loss_mask = torch.ones(face.shape[:2], dtype=torch.bool, device=face.device) if mask is None else mask.bool()
+        if face_valid is not None:
+            loss_mask = loss_mask & face_valid.bool()
+        return torch.where(loss_mask[..., None], face, torch.zeros_like(face)), loss_mask  # missing frames: anything
+
     def training_loss(self, face: Tensor, audio: Tensor | None, mask: Tensor | None = None,
                       face_valid: Tensor | None = None, generator: torch.Generator | None = None,
                       person: Tensor | None = None) -> dict[str, Tensor]:
@@ -97,13 +105,9 @@ class FaceDiffusion(ConditionalDiffusion):
         for a cond_drop_prob share of the samples so the model also learns the unconditional
         x0 used by classifier-free guidance.
         """
-        b, frames, _ = face.shape
-        loss_mask = torch.ones(b, frames, dtype=torch.bool, device=face.device) if mask is None else mask.bool()
-        if face_valid is not None:
-            loss_mask = loss_mask & face_valid.bool()
-        face = torch.where(loss_mask[..., None], face, torch.zeros_like(face))  # missing frames may hold anything
+        face, loss_mask = self.scored(face, mask, face_valid)
         t, x_t = self.noised(face, generator)
-        drop = self.dropped(b, self.config.cond_drop_prob, face.device, generator)
+        drop = self.dropped(face.shape[0], self.config.cond_drop_prob, face.device, generator)
         return self.x0_loss(self(x_t, t, audio, mask, drop, person), face, loss_mask, self.config.lambda_vel)
 
     @torch.no_grad()
