@@ -3,15 +3,17 @@
     python benchmarks/stream_quality.py BUNDLE PEOPLE_DIR [--chunks-per-person 4] [--steps 20 4]
                                         [--no-windows] [--window 10] [--stream-steps 8] [--spacing-face 0.6]
                                         [--[no-]crossfade] [--[no-]grow] [--[no-]distilled-face]
-                                        [--every 0.2 0.3] [--live-steps 4] [--immediate] [--live-distilled-face]
+                                        [--every 0.2 0.3] [--live-window 4] [--live-steps 4] [--immediate]
+                                        [--live-distilled-face]
                                         [--lead-in 15]
 
 Rows, each chunk generated as its own person with one take (seed = the chunk's index), against the
 ground truth of every person's validation chunks (never the test scenes): offline generation at each
 of --steps; the stream in live streaming's windows and settings (generation.defaults.STREAM_*), which is what
 `evaluate --streaming` reports (--window / --stream-steps / --spacing-face / --crossfade: other ones, the same
-hop); and the low-latency stream in the live page's windows (Pipeline.stream's `every`) at each of --every seconds
-and --live-steps (with --immediate, also each of those handing its frames out at once). Figures: body FD_g, FD_k
+hop); and the low-latency stream in the live page's windows (Pipeline.stream's `every`; --live-window: other
+lengths) at each of --every seconds and --live-steps (with --immediate, also each of those handing its frames out
+at once). Figures: body FD_g, FD_k
 and keyframe speed peak, face FD_g, the three lip errors (mm^2), the listener/speaker motion ratio and the mouth's
 correlation with the self's loudness. --lead-in S streams S seconds of each scene before its chunk (and leaves
 out the chunks with less before them, in every row): streams in their steady state rather than at the start of a
@@ -81,6 +83,8 @@ def main() -> None:
     parser.add_argument("--live-distilled-face", action="store_true",
                         help="the low-latency rows sample the face with the bundle's distilled face")
     parser.add_argument("--every", type=float, nargs="*", default=[0.2, 0.3], help="seconds, low-latency rows")
+    parser.add_argument("--live-window", type=float, default=LIVE_WINDOW / FPS,
+                        help="seconds of the low-latency rows' windows (default the live page's)")
     parser.add_argument("--live-steps", type=int, default=4)
     parser.add_argument("--immediate", action="store_true", help="also the low-latency rows handing frames out at once")
     parser.add_argument("--lead-in", type=float, default=0.0,
@@ -97,7 +101,8 @@ def main() -> None:
     # one bundle loaded, three window plans over it
     windows = Pipeline(whole.bundle, whole.device, window=window, overlap=window - STREAM_HOP, crossfade=args.crossfade,
                        grow=args.grow)
-    live = Pipeline(whole.bundle, whole.device, window=LIVE_WINDOW, overlap=LIVE_WINDOW - STREAM_HOP)
+    live_window = round(args.live_window * FPS)
+    live = Pipeline(whole.bundle, whole.device, window=live_window, overlap=live_window - STREAM_HOP)
     rows = {f"offline, {s} steps": offline(whole, s) for s in args.steps}
     if not args.no_windows:
         face = "distilled face" if args.distilled_face else f"face spacing {args.spacing_face:g}"
@@ -107,7 +112,8 @@ def main() -> None:
                      distilled_face=args.distilled_face)
     for every in args.every:
         for immediate in (False, True)[: 1 + args.immediate]:
-            rows[f"low latency, every {every:g} s, {args.live_steps} steps{', immediate' * immediate}"
+            rows[f"low latency, {live_window / FPS:g} s every {every:g} s, {args.live_steps} steps"
+                 f"{', immediate' * immediate}"
                  f"{', distilled face' * args.live_distilled_face}"] = \
                 streamed(live, round(FPS * every), immediate, lead_in, steps=args.live_steps,
                          distilled_face=args.live_distilled_face)

@@ -79,8 +79,9 @@ if [ "$stage" = all ] || [ "$stage" = ablations ]; then
   $g train release --out "$continued" --to models/default-ablations --ablations  # the continued face w/o L
 fi
 if [ "$stage" = all ] || [ "$stage" = distil ]; then
-  # the continued face distilled into 4 single passes (docs/models.md, "A face distilled for live streaming"), alone
-  # on both cores; released into the bundle beside the face it came from
+  # the continued face distilled into 4 single passes, from windows' prefixes as well as whole ones (docs/models.md,
+  # "A face distilled for live streaming", "A distilled face for a stream's short windows"), alone on both cores;
+  # released into the bundle beside the face it came from
   $g train face --data "$corpus" --out "$continued" --steps 1000 --lr 1e-4 --warmup-steps 50 --threads 2 \
     --distil-from "$continued/face"
   $g train release --out "$continued" --to src/gesticulate/assets/default-model --person bram

@@ -796,6 +796,40 @@ def test_a_student_equal_to_its_unguided_one_step_teacher_has_nothing_to_learn()
     assert all(p.grad is None for p in other.lip_regressor.parameters())
 
 
+def test_a_student_of_prefixes_sees_a_window_s_first_frames_against_the_teacher_s_whole_window():
+    """With shortest_prefix the student sees the first c frames of each window (c from it to the whole window, in
+    guide strides) and learns the teacher's targets there from the whole window: a student with the teacher's own
+    weights then has something to learn (the teacher reads frames and audio after the cut), none when c is the whole
+    window."""
+    from gesticulate.models.config import FewStepConfig
+    from gesticulate.models.distillation import distillation_loss
+
+    unguided = dict(timesteps=(999,), teacher_steps=1, guidance_face=1.0, guidance_mouth=1.0, guidance_gaze=1.0)
+    torch.manual_seed(0)
+    teacher = FaceDiffusion(face_cfg()).eval()
+    with torch.no_grad():
+        for p in teacher.parameters():
+            p.add_(0.1 * torch.randn_like(p))
+    face, audio = torch.randn(2, 90, teacher.config.face_dim), feats(2, 90)
+    for shortest, seen in ((30, {30, 60, 90}), (90, {90})):
+        student = FaceDiffusion(dataclasses.replace(face_cfg(), few_step=FewStepConfig(**unguided,
+                                                                                      shortest_prefix=shortest)))
+        student.load_state_dict(teacher.state_dict())
+        student.eval()
+        lengths, losses = [], {}
+        forward = student.denoiser.forward
+        student.denoiser.forward = lambda x, *a, **k: (lengths.append(x.shape[1]), forward(x, *a, **k))[1]
+        gen = torch.Generator().manual_seed(1)
+        with torch.no_grad():
+            for _ in range(24):
+                loss = float(distillation_loss(student, teacher, face, audio, generator=gen)["loss"])
+                losses[lengths[-1]] = loss
+        assert set(lengths) == seen
+        assert losses[90] < 1e-10 and all(v > 1e-6 for c, v in losses.items() if c < 90)
+    with pytest.raises(ValueError, match="multiple of 30"):
+        FewStepConfig(**unguided, shortest_prefix=45)
+
+
 def test_a_distilled_face_samples_in_one_conditional_pass_a_timestep():
     from gesticulate.models.config import FewStepConfig
 

@@ -28,7 +28,7 @@ SECONDS = 3.0
 
 @pytest.fixture(scope="module")
 def web_bundle(tmp_path_factory) -> Path:
-    return write_random_bundle(tmp_path_factory.mktemp("web") / "bundle", people=("ada", "bram"))
+    return write_random_bundle(tmp_path_factory.mktemp("web") / "bundle", people=("ada", "bram"), distilled=True)
 
 
 @pytest.fixture(scope="module")
@@ -199,7 +199,7 @@ def test_the_live_stream_hands_out_every_frame_once_in_order_in_the_avatars_term
     url, _ = server
     start = {"rate": 16_000, "every": 0.3, "steps": 2, "immediate": True, "person": "bram"}
     replies = _live(url, start, _speech(2.5, 16_000))
-    ready = {"fps": 30, "every": 0.3, "steps": 2, "immediate": True, "person": "bram"}
+    ready = {"fps": 30, "every": 0.3, "steps": 2, "immediate": True, "person": "bram", "distilled_face": True}
     assert replies[0] == {"ready": ready}, replies[0]
     chunks, end = replies[1:-1], replies[-1]
     assert end == {"end": 75}, end

@@ -50,8 +50,9 @@ STREAM_CROSSFADE = False
 # beyond those: the face distilled into 4 single passes (the guided face's 8 steps run 16; on the 36 validation
 # chunks in these windows face FD_g 0.0142 -> 0.0115, the lips the same), and the first windows growing from the
 # stream's start by a second each, so that its first motion waits a second, not 15 (the first minute's latency p95
-# 13.6 -> 2.6 s; the first 20 s's lip vertical 2.63 -> 5.12 mm^2, their windows short): docs/models.md, "A face
-# distilled for live streaming" and "Windows that grow"
+# 13.6 -> 2.6 s; the first 20 s's lip vertical 2.63 -> 5.12 mm^2, their windows short, and 2.85 with the face
+# distilled from windows' prefixes; offline 2.56): docs/models.md, "A face distilled for live streaming", "Windows
+# that grow" and "A distilled face for a stream's short windows"
 STREAM_DISTILLED_FACE = True
 STREAM_GROW = True
 # live streaming put together once: the Pipeline's windows, the settings of its runs, and its command line
@@ -69,6 +70,10 @@ LIVE_WINDOW = 120  # 4 s: a window runs every `every`, so its length is the page
 LIVE_EVERY = 9
 LIVE_STEPS = 4
 LIVE_IMMEDIATE = False
+# and the face distilled from windows' prefixes, where the bundle has it: at the page's setting on 16 validation
+# chunks lips 4.47 / 4.76 / 3.94 mm^2 against the full face's 5.52 / 13.77 / 7.45 (offline 4.27 / 2.91 / 3.38), face
+# FD_g 0.0288 against 0.0764, for half the face's work (docs/models.md, "A distilled face for a stream's short windows")
+LIVE_DISTILLED_FACE = True
 
 # shipped with the package: the default model (trained on the synthetic corpus, docs/models.md)
 # and a demo conversation (the start of a held-out test scene of that corpus)

@@ -11,7 +11,7 @@ from dataclasses import dataclass, field, fields
 from typing import Any
 
 from gesticulate.generation.defaults import (GUIDANCE_BODY, GUIDANCE_FACE, GUIDANCE_GAZE, GUIDANCE_GUIDE,
-                                             GUIDANCE_MOUTH, SAMPLER, STEPS, TOP_P)
+                                             GUIDANCE_MOUTH, SAMPLER, STEPS, STREAM_HOP, TOP_P)
 from gesticulate.models.config import SAMPLERS, FewStepConfig
 
 PARTS = ("body", "face")
@@ -66,8 +66,9 @@ class SamplingSettings:
 
 
 def default_few_step() -> FewStepConfig:
-    """How a face is distilled unless told otherwise: at the face's default guidance scales."""
-    return FewStepConfig(GUIDANCE_FACE, GUIDANCE_MOUTH, GUIDANCE_GAZE)
+    """How a face is distilled unless told otherwise: at the face's default guidance scales, for live streaming's
+    windows (from its growing windows' first, a hop long)."""
+    return FewStepConfig(GUIDANCE_FACE, GUIDANCE_MOUTH, GUIDANCE_GAZE, shortest_prefix=STREAM_HOP)
 
 
 def cli_knobs() -> list:

@@ -68,5 +68,12 @@ def distillation_loss(student: FaceDiffusion, teacher: FaceDiffusion, face: Tens
                                                                                 batch=b), b, face.device, scale, mask)
         x_t = teacher_solve(denoise, x_s, s, t, few.teacher_steps, teacher.diffusion)
         target = x_t if t is None else ddim_x0(x_s, x_t, s, t, student.schedule)
+    if few.shortest_prefix:  # the student sees the window's first c frames alone (FewStepConfig.shortest_prefix)
+        c = min(frames, 30 * int(randint(frames // 30 - few.shortest_prefix // 30 + 1, (1,), generator, face.device))
+                + few.shortest_prefix)
+        x_s, target, loss_mask = x_s[:, :c], target[:, :c], loss_mask[:, :c]
+        mask = None if mask is None else mask[:, :c]
+        if audio is not None:
+            audio = audio[:, : c * (audio.shape[1] // frames)]
     pred = student(x_s, s_batch, audio, mask, None, person)
     return student.x0_loss(pred, target, loss_mask, student.config.lambda_vel)

@@ -134,6 +134,8 @@ class LiveServer:
         # crossfading
         self.pipe = Pipeline(pipe.bundle, pipe.device, window=defaults.LIVE_WINDOW,
                              overlap=defaults.LIVE_WINDOW - defaults.STREAM_HOP, fade=FPS)
+        # and its distilled face where the bundle has one (a bundle without still serves the page, with its face)
+        self.distilled_face = defaults.LIVE_DISTILLED_FACE and pipe.bundle.face_distilled is not None
         pose = pipe.bundle.stats.pose_mean  # the avatar stands as the data does on average
         self.avatar = avatar_glb(pose)
         self.camera = camera_of(pose)
@@ -173,7 +175,7 @@ class LiveServer:
                 chunks = (np.concatenate(got) for got in audio)
                 for chunk in self.pipe.stream(chunks, settings.rate, steps=settings.steps, person=settings.person,
                                               every=round(settings.every * FPS), catch_up=True,
-                                              immediate=settings.immediate):
+                                              immediate=settings.immediate, distilled_face=self.distilled_face):
                     if stop.is_set():
                         break
                     loop.call_soon_threadsafe(out.put_nowait, pose_message(chunk.start, chunk.face, chunk.body))
@@ -185,7 +187,8 @@ class LiveServer:
 
         worker = threading.Thread(target=generate, name="live-stream", daemon=True)
         await ws.send_json({"ready": {"fps": FPS, "every": settings.every, "steps": settings.steps,
-                                      "immediate": settings.immediate, "person": settings.person}})
+                                      "immediate": settings.immediate, "person": settings.person,
+                                      "distilled_face": self.distilled_face}})
         worker.start()
 
         async def receive() -> None:
