@@ -84,6 +84,9 @@ class DiffusionConfig:
     prediction_type: str = "sample"  # the network predicts x0
 
 
+PREFIX_STRIDE = 30  # frames: a distilled face's prefixes grow as a stream's windows do, by a guide keyframe
+
+
 @dataclass
 class FewStepConfig:
     """A face distilled to sample in one conditional pass at each of `timesteps` (beyond the paper): trained to land,
@@ -94,7 +97,7 @@ class FewStepConfig:
     guidance_gaze: float
     timesteps: tuple[int, ...] = (999, 749, 500, 250)
     teacher_steps: int = 5
-    # above 0: the student learns from the first c frames of each training window alone (c a multiple of 30 from
+    # above 0: the student learns from the first c frames of each training window alone (c in PREFIX_STRIDEs from
     # this to the whole window), against the teacher's targets from the whole window: a stream's windows end at its
     # newest audio, and those of its first seconds are short, so it learns what the teacher makes of more audio
     shortest_prefix: int = 0
@@ -103,8 +106,9 @@ class FewStepConfig:
         self.timesteps = tuple(int(t) for t in self.timesteps)  # JSON gives a list
         if list(self.timesteps) != sorted(set(self.timesteps), reverse=True) or not 0 < self.timesteps[-1]:
             raise ValueError(f"few_step timesteps must fall, each above 0, got {self.timesteps}")
-        if self.shortest_prefix < 0 or self.shortest_prefix % 30:
-            raise ValueError(f"few_step shortest_prefix must be a multiple of 30 frames, got {self.shortest_prefix}")
+        if self.shortest_prefix < 0 or self.shortest_prefix % PREFIX_STRIDE:
+            raise ValueError(f"few_step shortest_prefix must be a multiple of {PREFIX_STRIDE} frames, got "
+                             f"{self.shortest_prefix}")
 
 
 @dataclass

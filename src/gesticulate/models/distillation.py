@@ -6,7 +6,9 @@ to the clean face, each from one conditional pass. It learns, from the training 
 s, the x0 whose DDIM step from s lands where the teacher lands from the same x_s in `teacher_steps` guided
 DPM-Solver++ steps: x0* = (x_t - sigma_t / sigma_s x_s) / (alpha_t - sigma_t / sigma_s alpha_s) at the next
 timestep t, and the teacher's own clean face for the last step. A student step then costs one pass where the
-teacher's cost `teacher_steps` of two (the conditional and the unconditional pass).
+teacher's cost `teacher_steps` of two (the conditional and the unconditional pass). With `shortest_prefix` the
+student sees only a prefix of each window and learns the teacher's targets there from the whole window, as a
+stream's windows end at its newest audio.
 """
 
 from __future__ import annotations
@@ -14,7 +16,7 @@ from __future__ import annotations
 import torch
 from torch import Tensor
 
-from gesticulate.models.config import DiffusionConfig
+from gesticulate.models.config import PREFIX_STRIDE, DiffusionConfig
 from gesticulate.models.diffusion import Denoiser, NoiseSchedule, make_scheduler
 from gesticulate.models.draws import randint, randn
 from gesticulate.models.face_diffusion import FaceDiffusion
@@ -69,8 +71,8 @@ def distillation_loss(student: FaceDiffusion, teacher: FaceDiffusion, face: Tens
         x_t = teacher_solve(denoise, x_s, s, t, few.teacher_steps, teacher.diffusion)
         target = x_t if t is None else ddim_x0(x_s, x_t, s, t, student.schedule)
     if few.shortest_prefix:  # the student sees the window's first c frames alone (FewStepConfig.shortest_prefix)
-        c = min(frames, 30 * int(randint(frames // 30 - few.shortest_prefix // 30 + 1, (1,), generator, face.device))
-                + few.shortest_prefix)
+        lengths = max(1, (frames - few.shortest_prefix) // PREFIX_STRIDE + 1)
+        c = min(frames, few.shortest_prefix + PREFIX_STRIDE * int(randint(lengths, (1,), generator, face.device)))
         x_s, target, loss_mask = x_s[:, :c], target[:, :c], loss_mask[:, :c]
         mask = None if mask is None else mask[:, :c]
         if audio is not None:
