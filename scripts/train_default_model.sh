@@ -6,9 +6,9 @@
 #   bash scripts/train_default_model.sh [WORKDIR] [all|model|ablations|distil]   (default: out/default-model all)
 #
 # Three stages, each under 2.5 hours on 2 cores: "model" (the corpus, the five models, the bundle's release),
-# "ablations" (the paper's four ablations and their release) and "distil" (the face distilled into live streaming's
-# few-step face, after "model", and its release); "all" runs all three. The first two run two chains side by side
-# with one torch thread each (faster than one run on two threads on a 2-core machine). Every
+# "ablations" (the paper's four ablations and their release) and "distil" (the face trained on again and distilled
+# into live streaming's few-step face, after "model", and their release); "all" runs all three. The first two run
+# two chains side by side with one torch thread each (faster than one run on two threads on a 2-core machine). Every
 # step resumes from its last checkpoint and a finished model is skipped, so the same command continues an
 # interrupted run.
 set -euo pipefail
@@ -18,6 +18,8 @@ case $stage in all|model|ablations|distil) ;; *) echo "unknown stage '$stage': c
   exit 2;; esac
 corpus=$work/people bundle=$work/bundle
 continued=$work/continued  # the faces trained on gently; released over the bundle's 3000-step ones
+again=$work/continued-again  # and 600 steps more the same way, released over those
+continued_body=$work/continued-body  # the body trained on gently, released over the bundle's
 bash scripts/setup.sh all
 g=.venv/bin/gesticulate
 mkdir -p "$work"
@@ -32,28 +34,34 @@ side_by_side() {  # two chains (shell functions), each logged to WORKDIR/NAME.lo
   return $status
 }
 
-# 600 more steps from the bundle's 3000-step face $1 (face or face-wo-L), from a lower peak lr: the eyes'
-# events (blinks, gaze) come nearer the data's (docs/models.md, "Where the face's FD_g comes from: its eyes")
-continue_face() {
-  mkdir -p "$continued/lip"  # the face with the lip regressor trains on the bundle's, frozen
-  find "$bundle/lip" -maxdepth 1 -type f -exec cp {} "$continued/lip/" \;
-  $g train face --data "$corpus" --out "$continued" --steps 600 --lr 1e-4 --warmup-steps 50 --threads 1 \
-    --start-from "$bundle/$1" "${@:2}"
+# $4 more steps of the model $3 (face, face-wo-L or body) in directory $1, into directory $2, from a lower peak lr,
+# beside a copy of the bundle's model it trains on (the face's lip regressor, frozen; the body's VQ-VAE): the faces'
+# eyes (blinks, gaze) come nearer the data's (docs/models.md, "Where the face's FD_g comes from: its eyes"), and twice
+# the faces and once the body nearer still ("Trained on again: the faces and the body")
+continue_model() {
+  local kind=${3%%-*} on=lip
+  [ "$kind" = face ] || on=vq
+  mkdir -p "$2/$on"
+  find "$bundle/$on" -maxdepth 1 -type f -exec cp {} "$2/$on/" \;
+  $g train "$kind" --data "$corpus" --out "$2" --steps "$4" --lr 1e-4 --warmup-steps 50 --threads 1 \
+    --start-from "$1/$3" "${@:5}"
 }
 
 face_models() {  # about 2 h 15 min
   train lip 700
   train face 3000
-  continue_face face
+  continue_model "$bundle" "$continued" face 600
 }
-body_models() {  # about 1 h 30 min (the body needs the VQ-VAE: half its guide poses pass through it)
+body_models() {  # about 1 h 55 min (the body needs the VQ-VAE: half its guide poses pass through it)
   train vq 15000
   train body 2000
   train guide 2400
+  continue_model "$bundle" "$continued_body" body 1000
 }
-face_ablation() {  # about 1 h 35 min
+face_ablation() {  # about 1 h 55 min
   train face 3000 --ablation "w/o L"
-  continue_face face-wo-L --ablation "w/o L"
+  continue_model "$bundle" "$continued" face-wo-L 600 --ablation "w/o L"
+  continue_model "$continued" "$again" face-wo-L 600 --ablation "w/o L"
 }
 body_ablations() {  # about 1 h 15 min
   train body 1300 --ablation "w/o P"
@@ -71,18 +79,20 @@ if [ "$stage" = all ] || [ "$stage" = model ]; then
   # the demo conversation's self speaks with bram's voice (piper/joe), so bram is whom generate moves by default
   $g train release --out "$bundle" --to src/gesticulate/assets/default-model --person bram
   $g train release --out "$continued" --to src/gesticulate/assets/default-model --person bram  # the continued face
+  $g train release --out "$continued_body" --to src/gesticulate/assets/default-model --person bram  # and body
 fi
 if [ "$stage" = all ] || [ "$stage" = ablations ]; then
   side_by_side face_ablation body_ablations
   # beside the bundle, for `gesticulate evaluate --ablations models/default-ablations`
   $g train release --out "$bundle" --to models/default-ablations --ablations
-  $g train release --out "$continued" --to models/default-ablations --ablations  # the continued face w/o L
+  $g train release --out "$again" --to models/default-ablations --ablations  # the face w/o L trained on twice
 fi
 if [ "$stage" = all ] || [ "$stage" = distil ]; then
-  # the continued face distilled into 4 single passes, from windows' prefixes as well as whole ones (docs/models.md,
-  # "A face distilled for live streaming", "A distilled face for a stream's short windows"), alone on both cores;
-  # released into the bundle beside the face it came from
-  $g train face --data "$corpus" --out "$continued" --steps 1000 --lr 1e-4 --warmup-steps 50 --threads 2 \
-    --distil-from "$continued/face"
-  $g train release --out "$continued" --to src/gesticulate/assets/default-model --person bram
+  # the continued face trained on again (as its w/o L ablation was), then distilled into 4 single passes, from
+  # windows' prefixes as well as whole ones (docs/models.md, "A face distilled for live streaming", "A distilled face
+  # for a stream's short windows"), alone on both cores; both released into the bundle
+  continue_model "$continued" "$again" face 600 --threads 2
+  $g train face --data "$corpus" --out "$again" --steps 1000 --lr 1e-4 --warmup-steps 50 --threads 2 \
+    --distil-from "$again/face"
+  $g train release --out "$again" --to src/gesticulate/assets/default-model --person bram
 fi
