@@ -91,7 +91,7 @@ if [ "$stage" = all ] || [ "$stage" = distil ]; then
   # the continued face trained on again (as its w/o L ablation was), then distilled into 4 single passes, from
   # windows' prefixes as well as whole ones (docs/models.md, "A face distilled for live streaming", "A distilled face
   # for a stream's short windows"), alone on both cores; both released into the bundle
-  continue_model "$continued" "$again" face 600 --threads 2
+  continue_model "$continued" "$again" face 600 --threads 2  # the later --threads wins over the function's 1
   $g train face --data "$corpus" --out "$again" --steps 1000 --lr 1e-4 --warmup-steps 50 --threads 2 \
     --distil-from "$again/face"
   $g train release --out "$again" --to src/gesticulate/assets/default-model --person bram

@@ -72,7 +72,8 @@ LIVE_STEPS = 4
 LIVE_IMMEDIATE = False
 # and the face distilled from windows' prefixes, where the bundle has it: at the page's setting on 16 validation
 # chunks lips 4.47 / 4.76 / 3.94 mm^2 against the full face's 5.52 / 13.77 / 7.45 (offline 4.27 / 2.91 / 3.38), face
-# FD_g 0.0288 against 0.0764, for half the face's work (docs/models.md, "A distilled face for a stream's short windows")
+# FD_g 0.0288 against 0.0764, for half the face's work (the face distilled before the bundle's faces were trained on
+# again; docs/models.md, "A distilled face for a stream's short windows")
 LIVE_DISTILLED_FACE = True
 
 # shipped with the package: the default model (trained on the synthetic corpus, docs/models.md)
