@@ -3,8 +3,8 @@
     python benchmarks/stream_quality.py BUNDLE PEOPLE_DIR [--chunks-per-person 4] [--steps 20 4]
                                         [--no-windows] [--window 10] [--stream-steps 8] [--spacing-face 0.6]
                                         [--[no-]crossfade] [--[no-]grow] [--[no-]distilled-face]
-                                        [--every 0.2 0.3] [--live-window 4] [--live-steps 4] [--immediate]
-                                        [--live-distilled-face]
+                                        [--distilled-body] [--every 0.2 0.3] [--live-window 4] [--live-steps 4]
+                                        [--immediate] [--live-distilled-face] [--live-distilled-body]
                                         [--lead-in 15]
 
 Rows, each chunk generated as its own person with one take (seed = the chunk's index), against the
@@ -80,8 +80,12 @@ def main() -> None:
                         help="the streamed windows grow from the start (1 s, 2 s, ...)")
     parser.add_argument("--distilled-face", action=on_off, default=STREAM_SETTINGS["distilled_face"],
                         help="the streamed rows sample the face with the bundle's distilled face")
+    parser.add_argument("--distilled-body", action="store_true",
+                        help="the streamed rows sample the body with the bundle's distilled body")
     parser.add_argument("--live-distilled-face", action="store_true",
                         help="the low-latency rows sample the face with the bundle's distilled face")
+    parser.add_argument("--live-distilled-body", action="store_true",
+                        help="the low-latency rows sample the body with the bundle's distilled body")
     parser.add_argument("--every", type=float, nargs="*", default=[0.2, 0.3], help="seconds, low-latency rows")
     parser.add_argument("--live-window", type=float, default=LIVE_WINDOW / FPS,
                         help="seconds of the low-latency rows' windows (default the live page's)")
@@ -107,16 +111,17 @@ def main() -> None:
     if not args.no_windows:
         face = "distilled face" if args.distilled_face else f"face spacing {args.spacing_face:g}"
         rows[f"stream, windows of {window / FPS:g} s every {STREAM_HOP // FPS} s, {args.stream_steps} steps, "
-             f"{face}{', crossfading' * args.crossfade}{', growing' * args.grow}"] = \
+             f"{face}{', distilled body' * args.distilled_body}{', crossfading' * args.crossfade}"
+             f"{', growing' * args.grow}"] = \
             streamed(windows, None, lead_in=lead_in, steps=args.stream_steps, spacing_face=args.spacing_face,
-                     distilled_face=args.distilled_face)
+                     distilled_face=args.distilled_face, distilled_body=args.distilled_body)
     for every in args.every:
         for immediate in (False, True)[: 1 + args.immediate]:
             rows[f"low latency, {live_window / FPS:g} s every {every:g} s, {args.live_steps} steps"
                  f"{', immediate' * immediate}"
-                 f"{', distilled face' * args.live_distilled_face}"] = \
+                 f"{', distilled face' * args.live_distilled_face}{', distilled body' * args.live_distilled_body}"] = \
                 streamed(live, round(FPS * every), immediate, lead_in, steps=args.live_steps,
-                         distilled_face=args.live_distilled_face)
+                         distilled_face=args.live_distilled_face, distilled_body=args.live_distilled_body)
     print(f"{len(chunks)} validation chunks of 20 s, one take each"
           + (f"; the streams start {args.lead_in:g} s before each" if lead_in else ""))
     for name, generate in rows.items():

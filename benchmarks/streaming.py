@@ -1,7 +1,8 @@
 """Streaming latency: audio fed at real-time pace in small chunks through Pipeline.stream.
 
     python benchmarks/streaming.py [--audio FILE] [--minutes 5] [--chunk-ms 100] [--window 10] [--hop 1]
-                                   [--every 0.2 [--immediate]] [--steps 8] [--[no-]distilled-face] [--threads 2]
+                                   [--every 0.2 [--immediate]] [--steps 8] [--[no-]distilled-face] [--distilled-body]
+                                   [--threads 2]
                                    [--paper]
 
 Prints, for the bundled model (and with --paper a paper-preset bundle of random weights: its speed
@@ -65,6 +66,8 @@ def main() -> None:
     parser.add_argument("--distilled-face", action=argparse.BooleanOptionalAction, default=None,
                         help="the face from the bundle's distilled face (default: as live streaming, or as the live "
                              "page with --every)")
+    parser.add_argument("--distilled-body", action="store_true",
+                        help="the body from the bundle's distilled body (4 single passes a window)")
     parser.add_argument("--paper", action="store_true", help="also a paper-preset bundle (random weights)")
     args = parser.parse_args()
     if args.immediate and args.every is None:
@@ -84,20 +87,22 @@ def main() -> None:
         from gesticulate.generation.random_bundle import write_random_bundle
 
         bundles.append(("paper preset", write_random_bundle(Path(tmp.name) / "paper", size="paper",
-                                                            distilled=args.distilled_face)))
+                                                            distilled=args.distilled_face
+                                                            or args.distilled_body)))
     windows = dict(window=FPS * args.window, overlap=FPS * (args.window - args.hop),
                    crossfade=STREAM_PIPELINE["crossfade"] if plain else True, grow=STREAM_PIPELINE["grow"] and plain)
     live = "" if plain else f", low latency every {args.every:g} s{', immediate' * args.immediate}"
     print(f"{args.minutes:g} min of {args.audio.name} at real-time pace in {args.chunk_ms} ms chunks; windows of "
           f"{args.window} s every {args.hop} s{', growing' * windows['grow']}{live}; "
-          f"{args.steps} diffusion steps{' (the face distilled)' * args.distilled_face}; "
+          f"{args.steps} diffusion steps{' (the face distilled)' * args.distilled_face}"
+          f"{' (the body distilled)' * args.distilled_body}; "
           f"{args.threads} torch thread(s)")
     for name, bundle in bundles:
         pipe = Pipeline.from_pretrained(bundle, **windows)
         start = time.process_time()
         r = run(pipe, audio, args.chunk_ms, None if plain else round(FPS * args.every), args.immediate,
                 steps=args.steps, spacing_face=STREAM_SETTINGS["spacing_face"] if plain else 1.0,
-                distilled_face=args.distilled_face)
+                distilled_face=args.distilled_face, distilled_body=args.distilled_body)
         cpu = time.process_time() - start
         print(f"  {name}: latency p50 {r['p50']:.2f} s, p95 {r['p95']:.2f} s, max {r['max']:.2f} s over {r['frames']} "
               f"frames; p95 per minute {', '.join(f'{v:.2f}' for v in r['per_minute_p95'])} s; "

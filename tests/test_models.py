@@ -772,7 +772,7 @@ def test_a_student_equal_to_its_unguided_one_step_teacher_has_nothing_to_learn()
     target is the teacher's own x0, so a student with the teacher's weights scores a loss of 0; any other student
     does not, and its loss reaches every trainable parameter but the frozen lip regressor's."""
     from gesticulate.models.config import FewStepConfig
-    from gesticulate.models.distillation import distillation_loss
+    from gesticulate.models.distillation import face_distillation_loss
 
     config = dataclasses.replace(face_cfg(), few_step=FewStepConfig(timesteps=(999,), teacher_steps=1,
                                                                              guidance_face=1.0, guidance_mouth=1.0,
@@ -786,9 +786,9 @@ def test_a_student_equal_to_its_unguided_one_step_teacher_has_nothing_to_learn()
     student.load_state_dict(teacher.state_dict())
     face, audio = torch.randn(2, 30, config.face_dim), feats(2, 30)
     with torch.no_grad():
-        assert float(distillation_loss(student, teacher, face, audio)["loss"]) < 1e-10
+        assert float(face_distillation_loss(student, teacher, face, audio)["loss"]) < 1e-10
     other = FaceDiffusion(config).train()
-    loss = distillation_loss(other, teacher, face, audio)["loss"]
+    loss = face_distillation_loss(other, teacher, face, audio)["loss"]
     loss.backward()
     assert float(loss.detach()) > 1e-3
     trainable = [p for p in other.parameters() if p.requires_grad]
@@ -802,7 +802,7 @@ def test_a_student_of_prefixes_sees_a_window_s_first_frames_against_the_teacher_
     weights then has something to learn (the teacher reads frames and audio after the cut), none when c is the whole
     window."""
     from gesticulate.models.config import FewStepConfig
-    from gesticulate.models.distillation import distillation_loss
+    from gesticulate.models.distillation import face_distillation_loss
 
     unguided = dict(timesteps=(999,), teacher_steps=1, guidance_face=1.0, guidance_mouth=1.0, guidance_gaze=1.0)
     torch.manual_seed(0)
@@ -822,7 +822,7 @@ def test_a_student_of_prefixes_sees_a_window_s_first_frames_against_the_teacher_
         gen = torch.Generator().manual_seed(1)
         with torch.no_grad():
             for _ in range(24):
-                loss = float(distillation_loss(student, teacher, face, audio, generator=gen)["loss"])
+                loss = float(face_distillation_loss(student, teacher, face, audio, generator=gen)["loss"])
                 losses[lengths[-1]] = loss
         assert set(lengths) == seen
         assert losses[90] < 1e-10 and all(v > 1e-6 for c, v in losses.items() if c < 90)
@@ -841,3 +841,55 @@ def test_a_distilled_face_samples_in_one_conditional_pass_a_timestep():
     out = face.sample(feats(3, 30), 30, guidance_scale=2.5, steps=20)
     assert out.shape == (3, 30, face.config.face_dim) and torch.isfinite(out).all()
     assert batches == [3] * len(few.timesteps)  # no unconditional pass, its own steps
+
+
+def _perturbed(model: torch.nn.Module) -> torch.nn.Module:
+    with torch.no_grad():  # a fresh network's zero output layer would make every prediction 0
+        for p in model.parameters():
+            p.add_(0.1 * torch.randn_like(p))
+    return model.eval()
+
+
+def test_a_body_student_of_prefixes_learns_the_teacher_s_whole_window_on_its_own_track():
+    """The body distilled alike: a residual student with its unguided one-step teacher's weights has nothing to learn
+    from the whole window, and something from a prefix (its guide poses end there, its track is held after the last
+    one), for prefixes that end at any frame; its loss reaches every parameter."""
+    from gesticulate.models.config import BodyFewStepConfig
+    from gesticulate.models.distillation import body_distillation_loss
+
+    config = body_cfg(guide_track=True, guide_residual=True)
+    torch.manual_seed(0)
+    teacher = _perturbed(BodyDiffusion(config))
+    body, audio = torch.randn(2, 75, BODY), feats(2, 75)
+    for shortest, seen in ((30, set(range(30, 76))), (0, {75})):
+        few = BodyFewStepConfig(1.0, timesteps=(999,), teacher_steps=1, shortest_prefix=shortest)
+        student = BodyDiffusion(dataclasses.replace(config, few_step=few))
+        student.load_state_dict(teacher.state_dict())
+        student.eval()
+        lengths, losses = [], {}
+        forward = student.denoiser.forward
+        student.denoiser.forward = lambda x, *a, **k: (lengths.append(x.shape[1]), forward(x, *a, **k))[1]
+        gen = torch.Generator().manual_seed(1)
+        with torch.no_grad():
+            for _ in range(40 if shortest else 3):
+                loss = float(body_distillation_loss(student, teacher, body, audio, generator=gen)["loss"])
+                losses[lengths[-1]] = loss
+        assert set(lengths) <= seen and len(set(lengths)) > (10 if shortest else 0)
+        assert all(v > 1e-6 if c < 75 else v < 1e-10 for c, v in losses.items())
+    other = BodyDiffusion(dataclasses.replace(config, few_step=few)).train()
+    loss = body_distillation_loss(other, teacher, body, audio)["loss"]
+    loss.backward()
+    assert float(loss.detach()) > 1e-3 and all(p.grad is not None for p in other.parameters() if p.requires_grad)
+
+
+def test_a_distilled_body_samples_in_one_conditional_pass_a_timestep():
+    from gesticulate.models.config import BodyFewStepConfig
+
+    few = BodyFewStepConfig(2.0)
+    body = BodyDiffusion(body_cfg(few_step=few)).eval()
+    batches = []
+    forward = body.denoiser.forward
+    body.denoiser.forward = lambda x, *a, **k: (batches.append(x.shape[0]), forward(x, *a, **k))[1]
+    out = body.sample(feats(3, 30), 30, torch.randn(3, 1, BODY), guidance_scale=2.0, steps=20)
+    assert out.shape == (3, 30, BODY) and torch.isfinite(out).all()
+    assert batches == [3] * len(few.timesteps)

@@ -92,19 +92,22 @@ def test_a_stream_of_growing_windows_is_its_offline_motion_and_starts_a_stride_i
         assert [c.stop for c in chunks[:4]] == [30, 60, 90, 120]
 
 
-def test_a_stream_with_the_distilled_face_is_its_offline_motion(pipe: Pipeline) -> None:
-    """Live streaming's face: the distilled one in-paints and joins its windows as the full face does; the body
+@pytest.mark.parametrize("part", ["face", "body"])
+def test_a_stream_with_a_distilled_part_is_its_offline_motion(pipe: Pipeline, part: str) -> None:
+    """Live streaming's distilled face (body) in-paints and joins its windows as the full one does; the other part
     stays the same."""
     rng = np.random.default_rng(5)
     audio = (0.1 * rng.standard_normal((7 * 48_000, 2))).astype(np.float32)
-    offline = pipe(audio, steps=STEPS, seed=4, distilled_face=True)
-    face, body, _ = joined(pipe.stream(chunked(audio, rng), steps=STEPS, seed=4, distilled_face=True))
+    knob = {f"distilled_{part}": True}
+    offline = pipe(audio, steps=STEPS, seed=4, **knob)
+    face, body, _ = joined(pipe.stream(chunked(audio, rng), steps=STEPS, seed=4, **knob))
     np.testing.assert_array_equal(body, offline.body[0])
     np.testing.assert_array_equal(face, offline.face[0])
     full = pipe(audio, steps=STEPS, seed=4)
-    np.testing.assert_array_equal(full.body, offline.body)
-    assert not np.allclose(full.face, offline.face)
-    assert offline.settings["distilled_face"] is True
+    other = "body" if part == "face" else "face"
+    np.testing.assert_array_equal(getattr(full, other), getattr(offline, other))
+    assert not np.allclose(getattr(full, part), getattr(offline, part))
+    assert offline.settings[f"distilled_{part}"] is True
 
 
 def test_a_stream_at_another_rate_and_a_generator_of_chunks(pipe: Pipeline) -> None:

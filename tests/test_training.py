@@ -430,7 +430,7 @@ def test_cli(rig_corpus, official_corpus, tmp_path):
     assert face.exit_code == 2 and "gesticulate train lip" in face.output
     vq_distilled = runner.invoke(train_app, ["vq", "--data", str(rig_corpus), "--out", str(out), "--distil-from",
                                              str(out / "vq")])
-    assert vq_distilled.exit_code == 2 and "distils a face model" in vq_distilled.output
+    assert vq_distilled.exit_code == 2 and "distils a face or body model" in vq_distilled.output
     lip = runner.invoke(train_app, ["lip", "--data", str(official_corpus), "--out", str(tmp_path / "o")])
     assert lip.exit_code == 2 and "w/o L" in lip.output
     assert "DDP" in runner.invoke(train_app, ["--help"]).output
@@ -548,33 +548,38 @@ def test_a_run_recorded_before_a_config_field_existed_resumes(tmp_path):
         _check_run_config(tmp_path, model, {})
 
 
-def test_a_face_distils_into_a_few_step_face_the_pipeline_and_a_release_take(bundle, rig_corpus, rig_configs,
-                                                                            tmp_path):
+@pytest.mark.parametrize("part", ["face", "body"])
+def test_a_face_or_body_distils_into_a_few_step_one_the_pipeline_and_a_release_take(bundle, rig_corpus, rig_configs,
+                                                                                    tmp_path, part):
     from gesticulate.bundle import BundleError, release_bundle
-    from gesticulate.models.config import FewStepConfig
+    from gesticulate.models.config import BodyFewStepConfig, FewStepConfig
     from gesticulate.pipeline import Pipeline
 
     out, _ = bundle
     trained = tmp_path / "bundle"
     shutil.copytree(out, trained, ignore=shutil.ignore_patterns("run"))
-    few_step = FewStepConfig(2.5, 1.5, 3.0)
-    result = train_model("face", rig_corpus, trained, configs=rig_configs, distil_from=trained / "face",
+    few_step = FewStepConfig(2.5, 1.5, 3.0) if part == "face" else BodyFewStepConfig(1.0, shortest_prefix=30)
+    result = train_model(part, rig_corpus, trained, configs=rig_configs, distil_from=trained / part,
                          few_step=few_step, **tiny())
-    assert result.directory == trained / "face-distilled"
-    student, teacher = load_model(result.directory), load_model(trained / "face")
+    assert result.directory == trained / f"{part}-distilled"
+    student, teacher = load_model(result.directory), load_model(trained / part)
     assert student.config.few_step == few_step and teacher.config.few_step is None
     record = json.loads((result.directory / "training.json").read_text())
-    assert record["distilled_from"] == {"model": "face", "steps": RECIPE.steps}
-    assert set(record["depends_on"]) == {"lip", "teacher"}  # a retrained teacher makes the student stale
-    with pytest.raises(TrainingError, match="distils a face"):
-        train_model("body", rig_corpus, trained, configs=rig_configs, distil_from=trained / "face", few_step=few_step,
+    assert record["distilled_from"] == {"model": part, "steps": RECIPE.steps}
+    # a retrained teacher makes the student stale
+    assert set(record["depends_on"]) == ({"lip", "teacher"} if part == "face" else {"vq", "teacher"})
+    other = "body" if part == "face" else "face"
+    with pytest.raises(TrainingError, match="distils a face or body"):  # a few-step config of the other part
+        train_model(other, rig_corpus, trained, configs=rig_configs, distil_from=trained / other, few_step=few_step,
                     **tiny())
     release = release_bundle(trained, tmp_path / "release")
-    assert (release / "face-distilled" / "model.safetensors").is_file()
+    assert (release / f"{part}-distilled" / "model.safetensors").is_file()
     pipe = Pipeline.from_pretrained(release)
     audio = np.random.default_rng(0).normal(0, 0.1, (48000 * 2, 2)).astype(np.float32)
-    fast, full = pipe(audio, distilled_face=True, parts=("face",)), pipe(audio, parts=("face",))
-    assert fast.face.shape == full.face.shape and not np.allclose(fast.face, full.face)
-    (release / "face-distilled" / "model.safetensors").unlink()
-    with pytest.raises(BundleError, match="no distilled face"):
-        Pipeline.from_pretrained(release)(audio, distilled_face=True)
+    knob = {f"distilled_{part}": True}
+    fast, full = pipe(audio, **knob, parts=(part,)), pipe(audio, parts=(part,))
+    assert getattr(fast, part).shape == getattr(full, part).shape
+    assert not np.allclose(getattr(fast, part), getattr(full, part))
+    (release / f"{part}-distilled" / "model.safetensors").unlink()
+    with pytest.raises(BundleError, match=f"no distilled {part}"):
+        Pipeline.from_pretrained(release)(audio, **knob)

@@ -122,9 +122,10 @@ def _kind_command(kind: str):
         start_from: Optional[Path] = typer.Option(None, "--start-from", help="A trained model directory of this "
                                                   "kind and config (a release's too) to start from instead of random "
                                                   "weights: --steps more steps of its recipe."),
-        distil_from: Optional[Path] = typer.Option(None, "--distil-from", help="A trained face model directory to "
-                                                   "distil into a few-step sampler (live streaming's face), into "
-                                                   "OUT/face-distilled; it starts from its weights."),
+        distil_from: Optional[Path] = typer.Option(None, "--distil-from", help="A trained face (body) model directory "
+                                                   "to distil into a few-step sampler (live streaming's), into "
+                                                   "OUT/face-distilled (OUT/body-distilled); it starts from its "
+                                                   "weights."),
         *,
         training: dict,
     ) -> None:
@@ -136,7 +137,7 @@ def _kind_command(kind: str):
         window = WindowConfig() if min_window is None else WindowConfig(min_frames=round(min_window * FPS))
         _report([_run(train_model, kind, steps=steps, batch_size=batch_size, lr=lr, warmup_steps=warmup_steps,
                       window=window, ablation=ablation, resume=resume, force=force, start_from=start_from,
-                      distil_from=distil_from, few_step=default_few_step(), **training)])
+                      distil_from=distil_from, few_step=KINDS[kind].few_step and default_few_step(kind), **training)])
 
     command.__doc__ = f"Train {KINDS[kind].help}."
     return _training_command(command)

@@ -37,7 +37,7 @@ from gesticulate.generation.guide_track import GuideTrack
 from gesticulate.generation.settings import PARTS, SamplingSettings
 from gesticulate.generation.streaming import MotionChunk, StreamAudio
 from gesticulate.generation.windows import Window, blend, known_frames, plan_windows, window_plan
-from gesticulate.models import FaceDiffusion, num_guide_poses
+from gesticulate.models import BodyDiffusion, FaceDiffusion, num_guide_poses
 from gesticulate.models.guidance import face_scale
 from gesticulate.motion import Motion
 from gesticulate.progress import ProgressFn
@@ -133,6 +133,7 @@ class Pipeline:
         samples = opts.samples
         index = self.bundle.person_index(opts.person)  # a bad name is refused before any model work
         self.face_for(opts)
+        self.body_for(opts)
         person = None if index is None else torch.full((samples,), index, dtype=torch.long, device=self.device)
         t_start = time.perf_counter()
         timings: dict[str, float] = defaultdict(float)
@@ -200,6 +201,7 @@ class Pipeline:
             raise ValueError("immediate is for the low-latency stream: give `every` too")
         index = self.bundle.person_index(opts.person)  # checked now, not at the first chunk
         self.face_for(opts)
+        self.body_for(opts)
         person = None if index is None else torch.full((1,), index, dtype=torch.long, device=self.device)
         return self._stream(iter(chunks), StreamAudio(sample_rate), opts, person, every, catch_up, immediate)
 
@@ -324,7 +326,7 @@ class Pipeline:
         """Guide poses, then body, then face for one window, joined into the clip's buffers; person (S,): who moves
         (a person-conditioned bundle), None otherwise. `win` is in the buffers' frames, whose first is frame
         `origin` of the clip (a stream keeps only its recent frames; a multiple of the guide stride)."""
-        b, done = self.bundle, 0
+        done = 0
         diffusion = dict(sampler=opts.sampler, steps=opts.steps, generator=gen, batch_size=opts.samples)
         used = {"guide": clip.track is not None, "body": "body" in opts.parts, "face": "face" in opts.parts}
         with clock("features"):  # the inputs of the models this call runs
@@ -344,7 +346,7 @@ class Pipeline:
             guide_poses = guide_poses.to(self.device)
         if "body" in opts.parts:
             with clock("body"):
-                body = b.body.sample(self._input(inputs, "body"), win.frames, guide_poses,
+                body = self.body_for(opts).sample(self._input(inputs, "body"), win.frames, guide_poses,
                                      guidance_scale=opts.guidance_body, **diffusion,
                                      **_known(clip.body, win, self.device), person=person)
                 blend(clip.body, body.float().cpu().numpy(), win, self.crossfade)
@@ -361,14 +363,22 @@ class Pipeline:
 
     def face_for(self, settings: SamplingSettings) -> FaceDiffusion:
         """The face model the settings ask for: the bundle's, or its distilled one (a BundleError if it has none)."""
-        if not settings.distilled_face:
-            return self.bundle.face
-        if self.bundle.face_distilled is None:
-            face = model_dir(self.bundle.directory, "face")
-            raise BundleError(f"{self.bundle.directory} has no distilled face ({distilled_dir(face).name}/) for "
-                              f"distilled_face; make one with `gesticulate train face --data CORPUS --out "
-                              f"{self.bundle.directory} --distil-from {face}`")
-        return self.bundle.face_distilled
+        return self._model_for("face", settings.distilled_face)
+
+    def body_for(self, settings: SamplingSettings) -> BodyDiffusion:
+        """The body model the settings ask for: the bundle's, or its distilled one (a BundleError if it has none)."""
+        return self._model_for("body", settings.distilled_body)
+
+    def _model_for(self, part: str, distilled: bool) -> FaceDiffusion | BodyDiffusion:
+        if not distilled:
+            return getattr(self.bundle, part)
+        model = getattr(self.bundle, f"{part}_distilled")
+        if model is None:
+            teacher = model_dir(self.bundle.directory, part)
+            raise BundleError(f"{self.bundle.directory} has no distilled {part} ({distilled_dir(teacher).name}/) for "
+                              f"distilled_{part}; make one with `gesticulate train {part} --data CORPUS --out "
+                              f"{self.bundle.directory} --distil-from {teacher}`")
+        return model
 
     def _face_guidance(self, opts: SamplingSettings) -> float | torch.Tensor:
         return face_scale(self.bundle.face_dim, opts.guidance_face, opts.guidance_mouth, opts.guidance_gaze,

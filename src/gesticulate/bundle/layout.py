@@ -11,6 +11,7 @@
     DIR/lip/lip_keypoint_stats.npz   the lip regressor's target statistics
     DIR/<kind>-<ablation>/    ablation models beside the full ones, e.g. DIR/body-wo-P
     DIR/face-distilled/       the face distilled into a few-step sampler (optional; live streaming's face)
+    DIR/body-distilled/       the body distilled alike (optional)
 
 The pipeline loads face/, vq/, guide/ and body/; the lip regressor is read from inside the face model.
 """

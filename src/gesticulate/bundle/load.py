@@ -46,6 +46,7 @@ class Bundle:
     people: tuple[str, ...] = ()  # who a person-conditioned bundle can move, in index order; () when it is not
     default_person: str | None = None  # whom it moves when a generation names nobody (None: the first)
     face_distilled: FaceDiffusion | None = None  # the face distilled into a few-step sampler (face-distilled/), if any
+    body_distilled: BodyDiffusion | None = None  # the body distilled alike (body-distilled/), if any
 
     def person_index(self, name: str | None) -> int | None:
         """The index of person `name` (None: the bundle's default person; a bundle without people: None), or a
@@ -134,7 +135,7 @@ def load_bundle(directory: str | Path, device: torch.device | str = "cpu", *, fa
     """Load and cross-check every part of a bundle (models in eval mode on `device`).
 
     face / body: other sub-directories (or model directories) to take those models from than the
-    bundle's own, e.g. "body-wo-P" for an ablation. The bundle's own face brings its distilled face when there is one.
+    bundle's own, e.g. "body-wo-P" for an ablation. The bundle's own face and body bring their distilled students when there are some.
     """
     directory = Path(directory)
     if not directory.is_dir():
@@ -149,12 +150,23 @@ def load_bundle(directory: str | Path, device: torch.device | str = "cpu", *, fa
     stats, rig = _stats(directory, body_dim, face_dim), _rig(directory, body_dim, face_dim)
     fps = {m.config.audio.fps for m in (face_model, body_model, guide) if m is not None}
     _check(fps == {rig.fps}, f"{directory}: the models run at {sorted(fps)} fps but the rig at {rig.fps} fps")
-    distilled, student = None, distilled_dir(model_dir(directory, "face"))
-    if face is None and (student / WEIGHTS_FILE).is_file():
-        distilled = _model(directory, "face", device, student.name)
-        _check(distilled.config.few_step is not None and distilled.config.face_dim == face_dim,
-               f"{directory}: its distilled face is not a distilled {face_dim}-d face model")
+    distilled = _distilled(directory, "face", device, face, face_dim)
+    body_distilled = _distilled(directory, "body", device, body, body_dim)
     people, default_person = read_people_file(directory)
     _check_people(directory, people, {k: m for k, m in (("face", face_model), ("body", body_model), ("guide", guide),
-                                                        ("distilled face", distilled)) if m is not None})
-    return Bundle(directory, face_model, body_model, vq, guide, stats, rig, people, default_person, distilled)
+                                                        ("distilled face", distilled),
+                                                        ("distilled body", body_distilled)) if m is not None})
+    return Bundle(directory, face_model, body_model, vq, guide, stats, rig, people, default_person, distilled,
+                  body_distilled)
+
+
+def _distilled(directory: Path, kind: str, device: torch.device | str, other: str | None,
+               dim: int) -> FaceDiffusion | BodyDiffusion | None:
+    """The bundle's own face (body) brings its distilled student when there is one; another face (body) none."""
+    student = distilled_dir(model_dir(directory, kind))
+    if other is not None or not (student / WEIGHTS_FILE).is_file():
+        return None
+    model = _model(directory, kind, device, student.name)
+    _check(model.config.few_step is not None and getattr(model.config, f"{kind}_dim") == dim,
+           f"{directory}: its distilled {kind} is not a distilled {dim}-d {kind} model")
+    return model

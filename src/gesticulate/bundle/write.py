@@ -133,7 +133,7 @@ def release_bundle(out_dir: str | Path, release_dir: str | Path, dtype: torch.dt
     if default_person is not None:
         write_people(release_dir, people, default_person)
     wanted = ({model_dir(out_dir, kind, ablation).name for kind, ablation in PAPER_ABLATIONS} if ablations
-              else {*KINDS, distilled_dir(model_dir(out_dir, "face")).name})
+              else {*KINDS, *(distilled_dir(model_dir(out_dir, k)).name for k in ("face", "body"))})
     models = sorted(p.parent for p in out_dir.glob(f"*/{WEIGHTS_FILE}") if p.parent.name in wanted)
     if not models:
         raise BundleError(f"{out_dir}: no trained {'ablation ' if ablations else ''}model in it "

@@ -52,7 +52,8 @@ def write_random_bundle(directory: str | Path, *, body_dim: int = MANNEQUIN.body
 
     size "tiny": tiny_configs(dim, depth); or a preset name ("small", "paper") at its full size;
     ablations: also the paper's ablation models (DIR/face-wo-L, body-uncond, body-wo-P, body-wo-A);
-    distilled: also DIR/face-distilled, the face's weights sampled as a distilled face is (its cost);
+    distilled: also DIR/face-distilled and body-distilled, the face's and body's weights sampled as distilled ones are
+    (their cost);
     people: names of the people of a person-conditioned bundle (its people.json), e.g. ("ada", "bram").
     """
     directory = Path(directory)
@@ -83,8 +84,9 @@ def write_random_bundle(directory: str | Path, *, body_dim: int = MANNEQUIN.body
     for name, model in models.items():
         save_model(directory / name, model)
     if distilled:
-        save_model(distilled_dir(directory / "face"), models["face"],
-                   dataclasses.replace(models["face"].config, few_step=default_few_step()))
+        for part in ("face", "body"):
+            save_model(distilled_dir(directory / part), models[part],
+                       dataclasses.replace(models[part].config, few_step=default_few_step(part)))
     rng = np.random.default_rng(seed)
     Stats(pose_mean=rng.standard_normal(body_dim).astype(np.float32),
           pose_std=(0.5 + rng.random(body_dim)).astype(np.float32),

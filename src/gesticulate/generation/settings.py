@@ -12,7 +12,8 @@ from typing import Any
 
 from gesticulate.generation.defaults import (GUIDANCE_BODY, GUIDANCE_FACE, GUIDANCE_GAZE, GUIDANCE_GUIDE,
                                              GUIDANCE_MOUTH, SAMPLER, STEPS, STREAM_HOP, TOP_P)
-from gesticulate.models.config import SAMPLERS, FewStepConfig
+from gesticulate.models.config import SAMPLERS, BodyFewStepConfig, FewStepConfig
+from gesticulate.models.kinds import KINDS
 
 PARTS = ("body", "face")
 
@@ -44,6 +45,8 @@ class SamplingSettings:
     distilled_face: bool = knob(False, "Sample the face with the bundle's distilled face (face-distilled/): a single "
                                        "pass at each of its few timesteps, with the guidance it was distilled at (the "
                                        "guidance_face/mouth/gaze, steps and spacing_face knobs do not apply to it).")
+    distilled_body: bool = knob(False, "Sample the body with the bundle's distilled body (body-distilled/): a single "
+                                       "pass at each of its few timesteps (guidance_body and steps do not apply).")
     seed: int = knob(0, "Random seed: the same seed gives the same motion.")
     person: str | None = knob(None, "Which person of a person-conditioned bundle moves (its people.json names them; "
                                     "default: the bundle's default person, else its first). A bundle of one person takes "
@@ -65,10 +68,12 @@ class SamplingSettings:
             raise ValueError(f"person must be a person's name, got {self.person!r}")
 
 
-def default_few_step() -> FewStepConfig:
-    """How a face is distilled unless told otherwise: at the face's default guidance scales, for live streaming's
-    windows (from its growing windows' first, a hop long)."""
-    return FewStepConfig(GUIDANCE_FACE, GUIDANCE_MOUTH, GUIDANCE_GAZE, shortest_prefix=STREAM_HOP)
+def default_few_step(kind: str = "face") -> FewStepConfig | BodyFewStepConfig:
+    """How a face (or body) is distilled unless told otherwise: at its default guidance scales, for live streaming's
+    windows (from its growing windows' first, a hop long; the body's prefixes end at any frame after it)."""
+    config = KINDS[kind].few_step
+    guidance = {FewStepConfig: (GUIDANCE_FACE, GUIDANCE_MOUTH, GUIDANCE_GAZE), BodyFewStepConfig: (GUIDANCE_BODY,)}
+    return config(*guidance[config], shortest_prefix=STREAM_HOP)
 
 
 def cli_knobs() -> list:

@@ -180,7 +180,12 @@ class BodyDiffusion(ConditionalDiffusion):
                steps: int = 50, generator: torch.Generator | None = None, known: Tensor | None = None,
                known_mask: Tensor | None = None, mask: Tensor | None = None, person: Tensor | None = None) -> Tensor:
         """Body (B, T, body_dim), normalised. Guidance drops audio and guide poses together (README s = 2), never
-        the person (B,) of a person-conditioned model: both passes are that person."""
+        the person (B,) of a person-conditioned model: both passes are that person. A distilled body
+        (config.few_step) samples as it was distilled to, in one conditional pass a step: guidance_scale, sampler and
+        steps do not apply."""
+        few, timesteps = self.config.few_step, None
+        if few is not None:
+            guidance_scale, sampler, timesteps = 1.0, "ddim", list(few.timesteps)
         ref = audio if audio is not None else guide_poses
         b = ref.shape[0] if ref is not None else (batch_size or 1)
         device = ref.device if ref is not None else self.denoiser.input_proj.weight.device
@@ -193,5 +198,6 @@ class BodyDiffusion(ConditionalDiffusion):
             if track is not None and known is not None:
                 known = known - track
             out = self.guided_sample(encode, b, num_frames, device, guidance_scale=guidance_scale, sampler=sampler,
-                                     steps=steps, generator=generator, known=known, known_mask=known_mask, mask=mask)
+                                     steps=steps, generator=generator, known=known, known_mask=known_mask, mask=mask,
+                                     timesteps=timesteps)
             return out if track is None else out + track

@@ -87,8 +87,27 @@ class DiffusionConfig:
 PREFIX_STRIDE = 30  # frames: a distilled face's prefixes grow as a stream's windows do, by a guide keyframe
 
 
+class _FewStep:
+    """What the face's and the body's few-step configs share: `timesteps`, `teacher_steps`, and `shortest_prefix`
+    above 0: the student learns from the first c frames of each training window alone (c in `prefix_stride`s from
+    it to the whole window), against the teacher's targets from the whole window. A stream's windows end at its
+    newest audio, and those of its first seconds are short, so it learns what the teacher makes of more audio."""
+
+    timesteps: tuple[int, ...]
+    shortest_prefix: int
+    prefix_stride: int
+
+    def __post_init__(self) -> None:
+        self.timesteps = tuple(int(t) for t in self.timesteps)  # JSON gives a list
+        if list(self.timesteps) != sorted(set(self.timesteps), reverse=True) or not 0 < self.timesteps[-1]:
+            raise ValueError(f"few_step timesteps must fall, each above 0, got {self.timesteps}")
+        if self.prefix_stride < 1 or self.shortest_prefix < 0 or self.shortest_prefix % self.prefix_stride:
+            raise ValueError(f"few_step shortest_prefix must be a multiple of {self.prefix_stride} frames, got "
+                             f"{self.shortest_prefix}")
+
+
 @dataclass
-class FewStepConfig:
+class FewStepConfig(_FewStep):
     """A face distilled to sample in one conditional pass at each of `timesteps` (beyond the paper): trained to land,
     in a DDIM step from each timestep to the next (the last to the clean face), where the face it was distilled from
     lands in `teacher_steps` guided DPM-Solver++ steps at these guidance scales (models/distillation.py)."""
@@ -97,18 +116,19 @@ class FewStepConfig:
     guidance_gaze: float
     timesteps: tuple[int, ...] = (999, 749, 500, 250)
     teacher_steps: int = 5
-    # above 0: the student learns from the first c frames of each training window alone (c in PREFIX_STRIDEs from
-    # this to the whole window), against the teacher's targets from the whole window: a stream's windows end at its
-    # newest audio, and those of its first seconds are short, so it learns what the teacher makes of more audio
     shortest_prefix: int = 0
+    prefix_stride: int = PREFIX_STRIDE  # live streaming's windows grow and hop by a keyframe
 
-    def __post_init__(self) -> None:
-        self.timesteps = tuple(int(t) for t in self.timesteps)  # JSON gives a list
-        if list(self.timesteps) != sorted(set(self.timesteps), reverse=True) or not 0 < self.timesteps[-1]:
-            raise ValueError(f"few_step timesteps must fall, each above 0, got {self.timesteps}")
-        if self.shortest_prefix < 0 or self.shortest_prefix % PREFIX_STRIDE:
-            raise ValueError(f"few_step shortest_prefix must be a multiple of {PREFIX_STRIDE} frames, got "
-                             f"{self.shortest_prefix}")
+
+@dataclass
+class BodyFewStepConfig(_FewStep):
+    """The body distilled alike (models/distillation.py), the teacher guided at `guidance_body`; its prefixes end at
+    any frame, as the low-latency stream's windows do, the newest guide keyframe up to a keyframe period before."""
+    guidance_body: float
+    timesteps: tuple[int, ...] = (999, 749, 500, 250)
+    teacher_steps: int = 5
+    shortest_prefix: int = 0
+    prefix_stride: int = 1
 
 
 @dataclass
@@ -156,6 +176,7 @@ class BodyDiffusionConfig:
     # Beyond the paper: the diffusion runs on the motion minus that track (x0 = track + a predicted residual),
     # so the body follows the guide poses between keyframes instead of re-drawing the poses near them.
     guide_residual: bool = False
+    few_step: BodyFewStepConfig | None = None  # set: a distilled body, sampled as it says (guidance and steps fixed)
 
     @property
     def augments_guide_poses(self) -> bool:

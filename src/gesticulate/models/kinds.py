@@ -16,7 +16,9 @@ from typing import TYPE_CHECKING, Any, TypeVar
 
 from gesticulate.models.config import (
     BodyDiffusionConfig,
+    BodyFewStepConfig,
     FaceDiffusionConfig,
+    FewStepConfig,
     GuideTransformerConfig,
     LipRegressorConfig,
     ModelPreset,
@@ -47,7 +49,7 @@ class ModelKind:
     ablation_help: str = "Only 'full' here."
     whole_windows: bool = False  # trained on always-full windows (1 fps keyframes), not 400-600 frames padded
     learns_lip_keypoints: bool = False  # trains on the rig's lip keypoints: needs a corpus of our avatar
-    distils: bool = False  # distils into a few-step sampler (models/distillation.py)
+    few_step: type | None = None  # the config of a few-step sampler it distils into (models/distillation.py)
     build: Builder | None = None  # default network(config)
 
     @property
@@ -100,7 +102,7 @@ _KINDS = (
               paper_ablations=("w/o L",),
               ablation_help="'full', 'w/o L' (no lip regressor), 'w/o A' (no audio encoder) or 'uncond'; "
                             "ablations go to OUT/face-<slug>, e.g. face-wo-L.",
-              distils=True, build=_face),
+              few_step=FewStepConfig, build=_face),
     ModelKind("vq", "gesticulate.models.rvq:GuidePoseVQ", RVQConfig, "rvq", "the residual VQ-VAE over 1 fps guide poses",
               whole_windows=True),
     ModelKind("guide", "gesticulate.models.guide_transformer:GuideTransformer", GuideTransformerConfig, "guide", "the guide-pose transformer; needs OUT/vq",
@@ -113,7 +115,8 @@ _KINDS = (
                          "uncond": {"use_audio": False, "use_guide_poses": False}},
               paper_ablations=("uncond", "w/o P", "w/o A"),
               ablation_help="'full', 'w/o P' (no guide poses), 'w/o A' (no audio) or 'uncond'; "
-                            "ablations go to OUT/body-<slug>, e.g. body-wo-P."),
+                            "ablations go to OUT/body-<slug>, e.g. body-wo-P.",
+              few_step=BodyFewStepConfig),
 )
 # in training order: each kind needs only kinds before it
 KINDS: Mapping[str, ModelKind] = MappingProxyType({k.name: k for k in _KINDS})

@@ -12,7 +12,7 @@ import torch
 from torch import Tensor, nn
 
 from gesticulate.models import BodyDiffusion, FaceDiffusion, GuidePoseVQ, GuideTransformer, LipRegressor, ModelKind
-from gesticulate.models.distillation import distillation_loss
+from gesticulate.models.distillation import body_distillation_loss, face_distillation_loss
 from gesticulate.training.recipes import Recipe, lr_factor
 
 Batch = dict[str, Tensor]
@@ -109,7 +109,7 @@ class FaceDistilModule(FaceModule):
     face in `frozen["teacher"]`; picked by train_model's `distil_from`, not by module_class."""
 
     def losses(self, batch: Batch) -> dict[str, Tensor]:
-        return distillation_loss(self.model, self.frozen["teacher"], batch["face"], self.audio(batch), batch["mask"],
+        return face_distillation_loss(self.model, self.frozen["teacher"], batch["face"], self.audio(batch), batch["mask"],
                                  batch["face_valid"], person=self.person(batch))
 
 
@@ -130,6 +130,15 @@ class BodyModule(TrainingModule):
         return self.model.training_loss(batch["body"], self.audio(batch), batch["mask"], guide,
                                         vq=self._reconstruct if "vq" in self.frozen else None,
                                         person=self.person(batch))
+
+
+class BodyDistilModule(BodyModule):
+    """The body distilled alike, from the frozen teacher body in `frozen["teacher"]`; picked by `distil_from`."""
+
+    def losses(self, batch: Batch) -> dict[str, Tensor]:
+        return body_distillation_loss(self.model, self.frozen["teacher"], batch["body"], self.audio(batch),
+                                      batch["mask"], person=self.person(batch),
+                                      vq=self._reconstruct if "vq" in self.frozen else None)
 
 
 class VQModule(TrainingModule):
@@ -160,3 +169,8 @@ def module_class(kind: ModelKind) -> type[TrainingModule]:
         if cls.network is kind.network:
             return cls
     raise TypeError(f"no training module for the {kind.name} model ({kind.network.__name__})")
+
+
+def distil_module_class(kind: ModelKind) -> type[TrainingModule]:
+    """The module that distils a model of this kind into a few-step sampler (train_model's `distil_from`)."""
+    return {FaceDiffusion: FaceDistilModule, BodyDiffusion: BodyDistilModule}[kind.network]

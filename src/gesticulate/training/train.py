@@ -47,7 +47,7 @@ from gesticulate.models import (
     save_model,
     set_feature_stats,
 )
-from gesticulate.models.config import FewStepConfig, config_from_dict, config_to_dict, with_people
+from gesticulate.models.config import BodyFewStepConfig, FewStepConfig, config_from_dict, config_to_dict, with_people
 from gesticulate.models.kinds import FULL
 from gesticulate.training.data import TrainingData, check_fits_memory, open_training_data
 from gesticulate.training.datasets import ModelWindows, PeopleWindows, WindowInputs, train_loader, val_loader
@@ -59,7 +59,7 @@ from gesticulate.training.lip_targets import (
     num_lip_keypoints,
     scene_lip_keypoints,
 )
-from gesticulate.training.modules import FaceDistilModule, TrainingModule, audio_input, module_class
+from gesticulate.training.modules import TrainingModule, audio_input, distil_module_class, module_class
 from gesticulate.training.recipes import Recipe, recipe as default_recipe
 from gesticulate.training.trainer import TrainSettings, fit
 
@@ -277,7 +277,7 @@ def train_model(
     window: WindowConfig = WindowConfig(),
     start_from: str | Path | None = None,
     distil_from: str | Path | None = None,
-    few_step: FewStepConfig | None = None,
+    few_step: FewStepConfig | BodyFewStepConfig | None = None,
 ) -> TrainResult:
     """Train `kind` (a name of models.KINDS: "lip", "face", "vq", "guide", "body") on the corpus in `data_dir` into `out_dir`.
 
@@ -289,9 +289,10 @@ def train_model(
     the training window lengths (the paper's: 400-600 frames, keyframes every 30). `data_dir` may be a people
     directory: one person-conditioned model of all its people (num_people set from it). `start_from`: a finished
     model directory of this kind and config (a release's too) whose weights a new run starts from instead of
-    random ones (its steps come on top; a resumed run's checkpoint wins). `distil_from`: a finished face model of
-    this config to distil into the few-step sampler `few_step` says (its timesteps and the teacher's guidance;
-    models/distillation.py), which starts from its weights, into OUT/face-distilled (OUT/face-wo-L-distilled).
+    random ones (its steps come on top; a resumed run's checkpoint wins). `distil_from`: a finished face or body model
+    of this config to distil into the few-step sampler `few_step` says (its timesteps and the teacher's guidance;
+    models/distillation.py), which starts from its weights, into OUT/face-distilled (OUT/face-wo-L-distilled) or
+    OUT/body-distilled.
     """
     try:
         default = default_recipe(kind, preset)  # checks both names
@@ -309,8 +310,9 @@ def train_model(
     if data.people:
         config = with_people(config, len(data.people))
     r = _recipe(recipe or default, steps, steps_scale, batch_size, lr, warmup_steps)
-    if distil_from is not None and (not what.distils or start_from is not None or few_step is None):
-        raise TrainingError("--distil-from distils a face model into a few-step sampler (and starts from it: no "
+    if distil_from is not None and (what.few_step is None or start_from is not None
+                                    or not isinstance(few_step, what.few_step)):
+        raise TrainingError("--distil-from distils a face or body model into a few-step sampler (and starts from it: no "
                             "--start-from)")
     teacher = None if distil_from is None else Path(distil_from)
     start = _start_weights(Path(start_from or teacher), what, config) if (start_from or teacher) else None
@@ -361,7 +363,7 @@ def train_model(
     if teacher is None:
         module: TrainingModule = module_class(what)(model, r, frozen)
     else:
-        module = FaceDistilModule(model, r, {**frozen, "teacher": load_model(teacher)})
+        module = distil_module_class(what)(model, r, {**frozen, "teacher": load_model(teacher)})
     log.info("training %s (%s, %s): %s parameters, %d steps of batch %d%s", kind, preset, ablation,
              f"{count_parameters(model):,}", r.steps, r.batch_size,
              f", {len(data.people)} people ({', '.join(data.people)})" if data.people else "")
