@@ -123,9 +123,10 @@ class FewStepConfig(_FewStep):
 @dataclass
 class BodyFewStepConfig(_FewStep):
     """The body distilled alike (models/distillation.py), the teacher guided at `guidance_body`; its prefixes end at
-    any frame, as the low-latency stream's windows do, the newest guide keyframe up to a keyframe period before."""
+    any frame, as the low-latency stream's windows do, the newest guide keyframe up to a keyframe period before. Two
+    passes: the low-latency stream's 2 solver steps' work (docs/models.md, "A distilled body")."""
     guidance_body: float
-    timesteps: tuple[int, ...] = (999, 749, 500, 250)
+    timesteps: tuple[int, ...] = (999, 500)
     teacher_steps: int = 5
     shortest_prefix: int = 0
     prefix_stride: int = 1
