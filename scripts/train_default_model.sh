@@ -7,7 +7,8 @@
 #
 # Three stages, each under 2.5 hours on 2 cores: "model" (the corpus, the five models, the bundle's release),
 # "ablations" (the paper's four ablations and their release) and "distil" (the face trained on again and distilled
-# into live streaming's few-step face, after "model", and their release); "all" runs all three. The first two run
+# into live streaming's few-step face, the body distilled into the low-latency stream's, after "model", and their
+# release); "all" runs all three. The first two run
 # two chains side by side with one torch thread each (faster than one run on two threads on a 2-core machine). Every
 # step resumes from its last checkpoint and a finished model is skipped, so the same command continues an
 # interrupted run.
@@ -95,4 +96,9 @@ if [ "$stage" = all ] || [ "$stage" = distil ]; then
   $g train face --data "$corpus" --out "$again" --steps 1000 --lr 1e-4 --warmup-steps 50 --threads 2 \
     --distil-from "$again/face"
   $g train release --out "$again" --to src/gesticulate/assets/default-model --person bram
+  # the continued body distilled into 2 single passes, from prefixes that end at any frame, for the low-latency
+  # stream (docs/models.md, "A distilled body"), and released into the bundle
+  $g train body --data "$corpus" --out "$continued_body" --steps 1000 --lr 1e-4 --warmup-steps 50 --threads 2 \
+    --distil-from "$continued_body/body"
+  $g train release --out "$continued_body" --to src/gesticulate/assets/default-model --person bram
 fi

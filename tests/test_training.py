@@ -551,6 +551,8 @@ def test_a_run_recorded_before_a_config_field_existed_resumes(tmp_path):
 @pytest.mark.parametrize("part", ["face", "body"])
 def test_a_face_or_body_distils_into_a_few_step_one_the_pipeline_and_a_release_take(bundle, rig_corpus, rig_configs,
                                                                                     tmp_path, part):
+    from safetensors.torch import load_file
+
     from gesticulate.bundle import BundleError, release_bundle
     from gesticulate.models.config import BodyFewStepConfig, FewStepConfig
     from gesticulate.pipeline import Pipeline
@@ -573,9 +575,13 @@ def test_a_face_or_body_distils_into_a_few_step_one_the_pipeline_and_a_release_t
         train_model(other, rig_corpus, trained, configs=rig_configs, distil_from=trained / other, few_step=few_step,
                     **tiny())
     release = release_bundle(trained, tmp_path / "release")
-    assert (release / f"{part}-distilled" / "model.safetensors").is_file()
+    released = load_file(str(release / f"{part}-distilled" / "model.safetensors"))
+    # the face's frozen lip regressor is kept once, in the face; loading takes it from there
+    assert not any(k.startswith("lip_regressor.") for k in released) and len(released) < len(student.state_dict())
     pipe = Pipeline.from_pretrained(release)
     audio = np.random.default_rng(0).normal(0, 0.1, (48000 * 2, 2)).astype(np.float32)
+    loaded = getattr(pipe.bundle, f"{part}_distilled").state_dict()
+    assert all(torch.allclose(v, loaded[k], atol=1e-2) for k, v in student.state_dict().items())
     knob = {f"distilled_{part}": True}
     fast, full = pipe(audio, **knob, parts=(part,)), pipe(audio, parts=(part,))
     assert getattr(fast, part).shape == getattr(full, part).shape

@@ -62,7 +62,8 @@ class Bundle:
         return self.face.config.face_dim
 
 
-def _model(directory: Path, kind: str, device: torch.device | str, sub_dir: str | None = None) -> torch.nn.Module:
+def _model(directory: Path, kind: str, device: torch.device | str, sub_dir: str | None = None,
+           shared: torch.nn.Module | None = None) -> torch.nn.Module:
     network = KINDS[kind].network
     sub = directory / sub_dir if sub_dir is not None else model_dir(directory, kind)
     for file in (CONFIG_FILE, WEIGHTS_FILE):
@@ -70,7 +71,7 @@ def _model(directory: Path, kind: str, device: torch.device | str, sub_dir: str 
             raise BundleError(f"{sub / file} is missing: the bundle has no {kind} model; "
                               f"make it with `{train_command(kind, directory)}`")
     try:
-        model = load_model(sub, device)
+        model = load_model(sub, device, shared=shared)
     except Exception as err:  # noqa: BLE001 - a broken config or weights file is one user error
         raise BundleError(f"{sub}: not a loadable {kind} model ({err})") from None
     if not isinstance(model, network):
@@ -150,8 +151,8 @@ def load_bundle(directory: str | Path, device: torch.device | str = "cpu", *, fa
     stats, rig = _stats(directory, body_dim, face_dim), _rig(directory, body_dim, face_dim)
     fps = {m.config.audio.fps for m in (face_model, body_model, guide) if m is not None}
     _check(fps == {rig.fps}, f"{directory}: the models run at {sorted(fps)} fps but the rig at {rig.fps} fps")
-    distilled = _distilled(directory, "face", device, face, face_dim)
-    body_distilled = _distilled(directory, "body", device, body, body_dim)
+    distilled = _distilled(directory, "face", face_model, device, face)
+    body_distilled = _distilled(directory, "body", body_model, device, body)
     people, default_person = read_people_file(directory)
     _check_people(directory, people, {k: m for k, m in (("face", face_model), ("body", body_model), ("guide", guide),
                                                         ("distilled face", distilled),
@@ -160,13 +161,15 @@ def load_bundle(directory: str | Path, device: torch.device | str = "cpu", *, fa
                   body_distilled)
 
 
-def _distilled(directory: Path, kind: str, device: torch.device | str, other: str | None,
-               dim: int) -> FaceDiffusion | BodyDiffusion | None:
-    """The bundle's own face (body) brings its distilled student when there is one; another face (body) none."""
+def _distilled(directory: Path, kind: str, teacher: FaceDiffusion | BodyDiffusion, device: torch.device | str,
+               other: str | None) -> FaceDiffusion | BodyDiffusion | None:
+    """The bundle's own face (body) brings its distilled student when there is one; another face (body) none. A
+    release keeps the student's tensors that equal the teacher's (the face's frozen lip regressor) in the teacher."""
     student = distilled_dir(model_dir(directory, kind))
     if other is not None or not (student / WEIGHTS_FILE).is_file():
         return None
-    model = _model(directory, kind, device, student.name)
+    model = _model(directory, kind, device, student.name, shared=teacher)
+    dim = getattr(teacher.config, f"{kind}_dim")
     _check(model.config.few_step is not None and getattr(model.config, f"{kind}_dim") == dim,
            f"{directory}: its distilled {kind} is not a distilled {dim}-d {kind} model")
     return model

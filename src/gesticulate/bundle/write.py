@@ -115,7 +115,9 @@ def release_bundle(out_dir: str | Path, release_dir: str | Path, dtype: torch.dt
     `evaluate --ablations` reads beside a release.
 
     Half precision halves the size (what lets the default model live in the repository); models
-    load it into their float32 parameters as usual.
+    load it into their float32 parameters as usual. A distilled student (face-distilled/, body-distilled/) leaves
+    out the tensors that equal its teacher's in the release (the face's frozen lip regressor), which loading takes
+    from the teacher: the teacher goes into the release first, or is there from an earlier one.
     """
     from safetensors.torch import load_file, save_file
 
@@ -132,8 +134,9 @@ def release_bundle(out_dir: str | Path, release_dir: str | Path, dtype: torch.dt
             shutil.copyfile(out_dir / shared, release_dir / shared)
     if default_person is not None:
         write_people(release_dir, people, default_person)
+    teachers = {distilled_dir(kind).name: kind for kind in ("face", "body")}  # a distilled student: its teacher
     wanted = ({model_dir(out_dir, kind, ablation).name for kind, ablation in PAPER_ABLATIONS} if ablations
-              else {*KINDS, *(distilled_dir(model_dir(out_dir, k)).name for k in ("face", "body"))})
+              else {*KINDS, *teachers})
     models = sorted(p.parent for p in out_dir.glob(f"*/{WEIGHTS_FILE}") if p.parent.name in wanted)
     if not models:
         raise BundleError(f"{out_dir}: no trained {'ablation ' if ablations else ''}model in it "
@@ -149,5 +152,9 @@ def release_bundle(out_dir: str | Path, release_dir: str | Path, dtype: torch.dt
             elif f.is_file() and f.name != WEIGHTS_FILE:
                 shutil.copyfile(f, dst / f.name)
         state = {k: v.to(dtype) if v.is_floating_point() else v for k, v in load_file(src / WEIGHTS_FILE).items()}
+        teacher = release_dir / teachers.get(src.name, "") / WEIGHTS_FILE
+        if src.name in teachers and teacher.is_file():  # a student's tensors equal to its teacher's, kept there once
+            kept = load_file(teacher)
+            state = {k: v for k, v in state.items() if not (k in kept and torch.equal(kept[k], v))}
         atomic_write(dst / WEIGHTS_FILE, lambda p, s=state: save_file(s, str(p), metadata={"dtype": str(dtype)}))
     return release_dir
