@@ -136,7 +136,8 @@ def load_bundle(directory: str | Path, device: torch.device | str = "cpu", *, fa
     """Load and cross-check every part of a bundle (models in eval mode on `device`).
 
     face / body: other sub-directories (or model directories) to take those models from than the
-    bundle's own, e.g. "body-wo-P" for an ablation. The bundle's own face and body bring their distilled students when there are some.
+    bundle's own, e.g. "body-wo-P" for an ablation. The bundle's own face and body bring their distilled students
+    when it has them.
     """
     directory = Path(directory)
     if not directory.is_dir():

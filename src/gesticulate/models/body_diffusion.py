@@ -153,6 +153,16 @@ class BodyDiffusion(ConditionalDiffusion):
             valid = valid & (rand(tuple(valid.shape), generator, body.device) >= c.guide_keyframe_drop)
         return guide, valid if (mask is not None or c.guide_keyframe_drop) else None
 
+    def training_guides(self, body: Tensor, mask: Tensor | None = None, vq: Reconstruct | None = None,
+                        generator: torch.Generator | None = None) -> tuple[Tensor | None, Tensor | None]:
+        """The guide poses a training window gives the model (none without config.use_guide_poses): its exact
+        keyframes, or made like sampling's (config.guide_*: `training_guide_poses`), and which of them count."""
+        if not self.config.use_guide_poses:
+            return None, None
+        if self.config.augments_guide_poses:
+            return self.training_guide_poses(body, mask, vq, generator)
+        return extract_guide_poses(body, self.config.guide_stride)[0], None
+
     def training_loss(self, body: Tensor, audio: Tensor | None, mask: Tensor | None = None,
                       guide_poses: Tensor | None = None, generator: torch.Generator | None = None,
                       vq: Reconstruct | None = None, person: Tensor | None = None) -> dict[str, Tensor]:
@@ -161,11 +171,8 @@ class BodyDiffusion(ConditionalDiffusion):
         who moves (person-conditioned models; kept when audio and guide poses are dropped)."""
         b = body.shape[0]
         guide_mask = None
-        if guide_poses is None and self.config.use_guide_poses:
-            if self.config.augments_guide_poses:
-                guide_poses, guide_mask = self.training_guide_poses(body, mask, vq, generator)
-            else:
-                guide_poses, _ = extract_guide_poses(body, self.config.guide_stride)
+        if guide_poses is None:
+            guide_poses, guide_mask = self.training_guides(body, mask, vq, generator)
         if self.is_residual:  # the same losses on motion and residual: the track cancels in both
             body = body - self._guides(guide_poses, body.shape[1], mask, guide_mask)[2]
         t, x_t = self.noised(body, generator)

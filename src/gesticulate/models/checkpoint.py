@@ -55,9 +55,10 @@ def load_config(directory: str | Path) -> tuple[str, Any]:
     return meta["model"], config_from_dict(registry[meta["model"]][1], meta["config"])
 
 
-def load_model(directory: str | Path, device: str | torch.device = "cpu", *, shared: nn.Module | None = None) -> nn.Module:
-    """Rebuild a model saved by save_model, in eval mode; shared: a model of the same network whose weights fill those
-    the file leaves out (a release keeps a distilled student's tensors that equal its teacher's once, in the teacher)."""
+def load_model(directory: str | Path, device: str | torch.device = "cpu", *,
+               shared: nn.Module | None = None) -> nn.Module:
+    """Rebuild a model saved by save_model, in eval mode; shared: a model of the same network whose weights fill
+    those the file leaves out (a release keeps a distilled student's tensors that equal its teacher's in the teacher)."""
     name, config = load_config(directory)
     model = _registry()[name][0](config)
     state = load_file(str(Path(directory) / WEIGHTS_FILE), device=str(device))

@@ -4,9 +4,9 @@ distillation, Salimans & Ho 2022, in one round, with the guidance folded into th
 The student (a FaceDiffusion or BodyDiffusion whose config has `few_step`) samples by DDIM steps between its
 timesteps, the last one to the clean motion, each from one conditional pass. It learns, from the training motion
 noised to one of its timesteps s, the x0 whose DDIM step from s lands where the teacher lands from the same x_s in
-`teacher_steps` guided DPM-Solver++ steps: x0* = (x_t - sigma_t / sigma_s x_s) / (alpha_t - sigma_t / sigma_s alpha_s) at the next
-timestep t, and the teacher's own clean motion for the last step. A student step then costs one pass where the
-teacher's cost `teacher_steps` of two (the conditional and the unconditional pass). With `shortest_prefix` the
+`teacher_steps` guided DPM-Solver++ steps: x0* = (x_t - sigma_t / sigma_s x_s) / (alpha_t - sigma_t / sigma_s
+alpha_s) at the next timestep t, and the teacher's own clean motion for the last step. A student step then costs one
+pass where the teacher's cost `teacher_steps` of two (the conditional and the unconditional pass). With `shortest_prefix` the
 student sees only a prefix of each window and learns the teacher's targets there from the whole window, as a
 stream's windows end at its newest audio.
 """
@@ -16,7 +16,7 @@ from __future__ import annotations
 import torch
 from torch import Tensor
 
-from gesticulate.models.body_diffusion import BodyDiffusion, Reconstruct, extract_guide_poses, num_guide_poses
+from gesticulate.models.body_diffusion import BodyDiffusion, Reconstruct, num_guide_poses
 from gesticulate.models.conditional_diffusion import ConditionalDiffusion
 from gesticulate.models.config import BodyFewStepConfig, DiffusionConfig, FewStepConfig
 from gesticulate.models.diffusion import Denoiser, NoiseSchedule, make_scheduler
@@ -104,18 +104,15 @@ def face_distillation_loss(student: FaceDiffusion, teacher: FaceDiffusion, face:
 
 def body_distillation_loss(student: BodyDiffusion, teacher: BodyDiffusion, body: Tensor, audio: Tensor | None,
                            mask: Tensor | None = None, person: Tensor | None = None,
-                           generator: torch.Generator | None = None, vq: Reconstruct | None = None) -> dict[str, Tensor]:
+                           generator: torch.Generator | None = None,
+                           vq: Reconstruct | None = None) -> dict[str, Tensor]:
     """The same for a batch of training bodies (B, T, body_dim), normalised, with guide poses made from them as the
-    teacher was trained on (BodyDiffusion.training_guide_poses; vq as there). On a prefix the student sees only the
+    teacher was trained on (BodyDiffusion.training_guides; vq as there). On a prefix the student sees only the
     guide poses inside it, and the track after its last one held: the teacher's targets, on residuals of the whole
     window's track, are moved onto the student's (a noised residual is x_s - alpha_s x the track)."""
     few = _few_step(student)
     b, frames, _ = body.shape
-    guide = guide_mask = None
-    if teacher.config.use_guide_poses:
-        guide, guide_mask = (teacher.training_guide_poses(body, mask, vq, generator)
-                             if teacher.config.augments_guide_poses else (extract_guide_poses(body,
-                                                                          teacher.config.guide_stride)[0], None))
+    guide, guide_mask = teacher.training_guides(body, mask, vq, generator)
     s, t = _student_step(few.timesteps, generator, body.device)
     s_batch = torch.full((b,), s, dtype=torch.long, device=body.device)
     track = teacher._guides(guide, frames, mask, guide_mask)[2] if teacher.is_residual else None

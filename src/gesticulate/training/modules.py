@@ -109,8 +109,8 @@ class FaceDistilModule(FaceModule):
     face in `frozen["teacher"]`; picked by train_model's `distil_from`, not by module_class."""
 
     def losses(self, batch: Batch) -> dict[str, Tensor]:
-        return face_distillation_loss(self.model, self.frozen["teacher"], batch["face"], self.audio(batch), batch["mask"],
-                                 batch["face_valid"], person=self.person(batch))
+        return face_distillation_loss(self.model, self.frozen["teacher"], batch["face"], self.audio(batch),
+                                      batch["mask"], batch["face_valid"], person=self.person(batch))
 
 
 class BodyModule(TrainingModule):

@@ -312,8 +312,8 @@ def train_model(
     r = _recipe(recipe or default, steps, steps_scale, batch_size, lr, warmup_steps)
     if distil_from is not None and (what.few_step is None or start_from is not None
                                     or not isinstance(few_step, what.few_step)):
-        raise TrainingError("--distil-from distils a face or body model into a few-step sampler (and starts from it: no "
-                            "--start-from)")
+        raise TrainingError("--distil-from distils a face or body model into a few-step sampler (and starts from it: "
+                            "no --start-from)")
     teacher = None if distil_from is None else Path(distil_from)
     start = _start_weights(Path(start_from or teacher), what, config) if (start_from or teacher) else None
     directory = model_dir(out_dir, kind, requested)  # a forced "w/o L" face is still this bundle's face
