@@ -58,7 +58,7 @@ def load_config(directory: str | Path) -> tuple[str, Any]:
 def load_model(directory: str | Path, device: str | torch.device = "cpu", *,
                shared: nn.Module | None = None) -> nn.Module:
     """Rebuild a model saved by save_model, in eval mode; shared: a model of the same network whose weights fill
-    those the file leaves out (a release keeps a distilled student's tensors that equal its teacher's in the teacher)."""
+    those the file leaves out (a release keeps a distilled student's tensors equal to its teacher's in the teacher)."""
     name, config = load_config(directory)
     model = _registry()[name][0](config)
     state = load_file(str(Path(directory) / WEIGHTS_FILE), device=str(device))

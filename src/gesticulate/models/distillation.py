@@ -6,9 +6,9 @@ timesteps, the last one to the clean motion, each from one conditional pass. It 
 noised to one of its timesteps s, the x0 whose DDIM step from s lands where the teacher lands from the same x_s in
 `teacher_steps` guided DPM-Solver++ steps: x0* = (x_t - sigma_t / sigma_s x_s) / (alpha_t - sigma_t / sigma_s
 alpha_s) at the next timestep t, and the teacher's own clean motion for the last step. A student step then costs one
-pass where the teacher's cost `teacher_steps` of two (the conditional and the unconditional pass). With `shortest_prefix` the
-student sees only a prefix of each window and learns the teacher's targets there from the whole window, as a
-stream's windows end at its newest audio.
+pass where the teacher's cost `teacher_steps` of two (the conditional and the unconditional pass). With
+`shortest_prefix` the student sees only a prefix of each window and learns the teacher's targets there from the
+whole window, as a stream's windows end at its newest audio.
 """
 
 from __future__ import annotations
