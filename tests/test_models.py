@@ -753,6 +753,26 @@ def test_a_person_conditioned_model_round_trips(tmp_path):
 # --- distillation -------------------------------------------------------------------------------
 
 
+def _perturbed(model: torch.nn.Module) -> torch.nn.Module:
+    with torch.no_grad():  # a fresh network's zero output layer would make every prediction 0
+        for p in model.parameters():
+            p.add_(0.1 * torch.randn_like(p))
+    return model.eval()
+
+
+def _student_losses(student: torch.nn.Module, loss, draws: int) -> tuple[list[int], dict[int, float]]:
+    """`draws` losses of a student (its generator seeded 1): the frames each of its passes saw, and the loss by that."""
+    lengths, losses = [], {}
+    forward = student.denoiser.forward
+    student.denoiser.forward = lambda x, *a, **k: (lengths.append(x.shape[1]), forward(x, *a, **k))[1]
+    gen = torch.Generator().manual_seed(1)
+    with torch.no_grad():
+        for _ in range(draws):
+            value = float(loss(student, gen)["loss"])
+            losses[lengths[-1]] = value
+    return lengths, losses
+
+
 def test_a_teacher_solve_and_its_ddim_x0_are_exact_for_a_denoiser_of_one_clean_motion():
     """A denoiser that always predicts the same x0 makes every solver step a DDIM step to it: the teacher's landing
     point at the next timestep must give that x0 back, and a solve to the end must be it."""
@@ -778,10 +798,7 @@ def test_a_student_equal_to_its_unguided_one_step_teacher_has_nothing_to_learn()
                                                                              guidance_face=1.0, guidance_mouth=1.0,
                                                                              guidance_gaze=1.0))
     torch.manual_seed(0)
-    teacher = FaceDiffusion(dataclasses.replace(config, few_step=None)).eval()
-    with torch.no_grad():  # a fresh network's zero output layer would make every prediction 0
-        for p in teacher.parameters():
-            p.add_(0.1 * torch.randn_like(p))
+    teacher = _perturbed(FaceDiffusion(dataclasses.replace(config, few_step=None)))
     student = FaceDiffusion(config).eval()
     student.load_state_dict(teacher.state_dict())
     face, audio = torch.randn(2, 30, config.face_dim), feats(2, 30)
@@ -806,24 +823,15 @@ def test_a_student_of_prefixes_sees_a_window_s_first_frames_against_the_teacher_
 
     unguided = dict(timesteps=(999,), teacher_steps=1, guidance_face=1.0, guidance_mouth=1.0, guidance_gaze=1.0)
     torch.manual_seed(0)
-    teacher = FaceDiffusion(face_cfg()).eval()
-    with torch.no_grad():
-        for p in teacher.parameters():
-            p.add_(0.1 * torch.randn_like(p))
+    teacher = _perturbed(FaceDiffusion(face_cfg()))
     face, audio = torch.randn(2, 90, teacher.config.face_dim), feats(2, 90)
     for shortest, seen in ((30, {30, 60, 90}), (90, {90})):
         student = FaceDiffusion(dataclasses.replace(face_cfg(), few_step=FewStepConfig(**unguided,
                                                                                       shortest_prefix=shortest)))
         student.load_state_dict(teacher.state_dict())
         student.eval()
-        lengths, losses = [], {}
-        forward = student.denoiser.forward
-        student.denoiser.forward = lambda x, *a, **k: (lengths.append(x.shape[1]), forward(x, *a, **k))[1]
-        gen = torch.Generator().manual_seed(1)
-        with torch.no_grad():
-            for _ in range(24):
-                loss = float(face_distillation_loss(student, teacher, face, audio, generator=gen)["loss"])
-                losses[lengths[-1]] = loss
+        lengths, losses = _student_losses(
+            student, lambda m, gen: face_distillation_loss(m, teacher, face, audio, generator=gen), 24)
         assert set(lengths) == seen
         assert losses[90] < 1e-10 and all(v > 1e-6 for c, v in losses.items() if c < 90)
     with pytest.raises(ValueError, match="multiple of 30"):
@@ -843,13 +851,6 @@ def test_a_distilled_face_samples_in_one_conditional_pass_a_timestep():
     assert batches == [3] * len(few.timesteps)  # no unconditional pass, its own steps
 
 
-def _perturbed(model: torch.nn.Module) -> torch.nn.Module:
-    with torch.no_grad():  # a fresh network's zero output layer would make every prediction 0
-        for p in model.parameters():
-            p.add_(0.1 * torch.randn_like(p))
-    return model.eval()
-
-
 def test_a_body_student_of_prefixes_learns_the_teacher_s_whole_window_on_its_own_track():
     """The body distilled alike: a residual student with its unguided one-step teacher's weights has nothing to learn
     from the whole window, and something from a prefix (its guide poses end there, its track is held after the last
@@ -866,14 +867,8 @@ def test_a_body_student_of_prefixes_learns_the_teacher_s_whole_window_on_its_own
         student = BodyDiffusion(dataclasses.replace(config, few_step=few))
         student.load_state_dict(teacher.state_dict())
         student.eval()
-        lengths, losses = [], {}
-        forward = student.denoiser.forward
-        student.denoiser.forward = lambda x, *a, **k: (lengths.append(x.shape[1]), forward(x, *a, **k))[1]
-        gen = torch.Generator().manual_seed(1)
-        with torch.no_grad():
-            for _ in range(40 if shortest else 3):
-                loss = float(body_distillation_loss(student, teacher, body, audio, generator=gen)["loss"])
-                losses[lengths[-1]] = loss
+        draw = lambda m, gen: body_distillation_loss(m, teacher, body, audio, generator=gen)  # noqa: E731
+        lengths, losses = _student_losses(student, draw, 40 if shortest else 3)
         assert set(lengths) <= seen and len(set(lengths)) > (10 if shortest else 0)
         assert all(v > 1e-6 if c < 75 else v < 1e-10 for c, v in losses.items())
     other = BodyDiffusion(dataclasses.replace(config, few_step=few)).train()

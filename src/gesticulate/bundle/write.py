@@ -152,8 +152,8 @@ def release_bundle(out_dir: str | Path, release_dir: str | Path, dtype: torch.dt
             elif f.is_file() and f.name != WEIGHTS_FILE:
                 shutil.copyfile(f, dst / f.name)
         state = {k: v.to(dtype) if v.is_floating_point() else v for k, v in load_file(src / WEIGHTS_FILE).items()}
-        teacher = release_dir / teachers.get(src.name, "") / WEIGHTS_FILE
-        if src.name in teachers and teacher.is_file():  # a student's tensors equal to its teacher's, kept there once
+        teacher = release_dir / teachers[src.name] / WEIGHTS_FILE if src.name in teachers else None
+        if teacher is not None and teacher.is_file():  # a student's tensors equal to its teacher's, kept there once
             kept = load_file(teacher)
             state = {k: v for k, v in state.items() if not (k in kept and torch.equal(kept[k], v))}
         atomic_write(dst / WEIGHTS_FILE, lambda p, s=state: save_file(s, str(p), metadata={"dtype": str(dtype)}))
