@@ -5,15 +5,16 @@
                                         [--[no-]crossfade] [--[no-]grow] [--[no-]distilled-face]
                                         [--distilled-body] [--every 0.2 0.3] [--live-window 4] [--live-steps 4]
                                         [--immediate] [--live-distilled-face] [--live-distilled-body]
-                                        [--lead-in 15]
+                                        [--lead 30] [--lead-in 15] [--takes 1]
 
-Rows, each chunk generated as its own person with one take (seed = the chunk's index), against the
+Rows, each chunk generated as its own person with --takes takes (seeds: the chunk's index, then on by the number
+of chunks; FD pools them as samples), against the
 ground truth of every person's validation chunks (never the test scenes): offline generation at each
 of --steps; the stream in live streaming's windows and settings (generation.defaults.STREAM_*), which is what
 `evaluate --streaming` reports (--window / --stream-steps / --spacing-face / --crossfade: other ones, the same
 hop); and the low-latency stream in the live page's windows (Pipeline.stream's `every`; --live-window: other
 lengths) at each of --every seconds and --live-steps (with --immediate, also each of those handing its frames out
-at once). Figures: body FD_g, FD_k
+at once). --lead: both streams sample their guide keyframes that many frames early (Pipeline's lead). Figures: body FD_g, FD_k
 and keyframe speed peak, face FD_g, the three lip errors (mm^2), the listener/speaker motion ratio and the mouth's
 correlation with the self's loudness. --lead-in S streams S seconds of each scene before its chunk (and leaves
 out the chunks with less before them, in every row): streams in their steady state rather than at the start of a
@@ -91,6 +92,9 @@ def main() -> None:
                         help="seconds of the low-latency rows' windows (default the live page's)")
     parser.add_argument("--live-steps", type=int, default=4)
     parser.add_argument("--immediate", action="store_true", help="also the low-latency rows handing frames out at once")
+    parser.add_argument("--lead", type=int, default=0,
+                        help="frames before its frame that the streamed rows sample each guide keyframe")
+    parser.add_argument("--takes", type=int, default=1, help="takes of each chunk in every row (one seed each)")
     parser.add_argument("--lead-in", type=float, default=0.0,
                         help="seconds of each scene streamed before its chunk, the chunks without as much before them "
                              "left out of every row: streams in their steady state, not at a conversation's start")
@@ -104,30 +108,33 @@ def main() -> None:
     window = round(args.window * FPS)
     # one bundle loaded, three window plans over it
     windows = Pipeline(whole.bundle, whole.device, window=window, overlap=window - STREAM_HOP, crossfade=args.crossfade,
-                       grow=args.grow)
+                       grow=args.grow, lead=args.lead)
     live_window = round(args.live_window * FPS)
-    live = Pipeline(whole.bundle, whole.device, window=live_window, overlap=live_window - STREAM_HOP)
+    live = Pipeline(whole.bundle, whole.device, window=live_window, overlap=live_window - STREAM_HOP, lead=args.lead)
+    early = f", keyframes {args.lead} frames early" * bool(args.lead)
     rows = {f"offline, {s} steps": offline(whole, s) for s in args.steps}
     if not args.no_windows:
         face = "distilled face" if args.distilled_face else f"face spacing {args.spacing_face:g}"
         rows[f"stream, windows of {window / FPS:g} s every {STREAM_HOP // FPS} s, {args.stream_steps} steps, "
              f"{face}{', distilled body' * args.distilled_body}{', crossfading' * args.crossfade}"
-             f"{', growing' * args.grow}"] = \
+             f"{', growing' * args.grow}{early}"] = \
             streamed(windows, None, lead_in=lead_in, steps=args.stream_steps, spacing_face=args.spacing_face,
                      distilled_face=args.distilled_face, distilled_body=args.distilled_body)
     for every in args.every:
         for immediate in (False, True)[: 1 + args.immediate]:
             rows[f"low latency, {live_window / FPS:g} s every {every:g} s, {args.live_steps} steps"
                  f"{', immediate' * immediate}"
-                 f"{', distilled face' * args.live_distilled_face}{', distilled body' * args.live_distilled_body}"] = \
+                 f"{', distilled face' * args.live_distilled_face}{', distilled body' * args.live_distilled_body}"
+                 f"{early}"] = \
                 streamed(live, round(FPS * every), immediate, lead_in, steps=args.live_steps,
                          distilled_face=args.live_distilled_face, distilled_body=args.live_distilled_body)
-    print(f"{len(chunks)} validation chunks of 20 s, one take each"
+    print(f"{len(chunks)} validation chunks of 20 s, {args.takes} take(s) each"
           + (f"; the streams start {args.lead_in:g} s before each" if lead_in else ""))
     for name, generate in rows.items():
         start = time.perf_counter()
-        made = [generate(c, a, i) for i, (c, a) in enumerate(zip(chunks, audio, strict=True))]
-        body, face = (np.stack(x)[None] for x in zip(*made))
+        made = [generate(c, a, i + k * len(chunks)) for k in range(args.takes)
+                for i, (c, a) in enumerate(zip(chunks, audio, strict=True))]
+        body, face = (np.stack(x).reshape(args.takes, len(chunks), *x[0].shape) for x in zip(*made))
         lips = _lip_table(gt.face, face)
         behaviour = _behaviour(audio, onsets, MethodMotion(body, face))
         print(f"{name:48s} FD_g {metrics.fd_g(gt.body, body):.4f}  FD_k {metrics.fd_k(gt.body, body):.5f}  keyframe "

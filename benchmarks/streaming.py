@@ -1,7 +1,8 @@
 """Streaming latency: audio fed at real-time pace in small chunks through Pipeline.stream.
 
     python benchmarks/streaming.py [--audio FILE] [--minutes 5] [--chunk-ms 100] [--window 10] [--hop 1]
-                                   [--every 0.2 [--immediate]] [--steps 8] [--[no-]distilled-face] [--distilled-body]
+                                   [--every 0.2 [--immediate]] [--lead 1] [--steps 8] [--[no-]distilled-face]
+                                   [--distilled-body]
                                    [--threads 2]
                                    [--paper]
 
@@ -27,8 +28,8 @@ import numpy as np
 import torch
 
 from gesticulate.generation.audio_input import conversation
-from gesticulate.generation.defaults import (DEFAULT_MODEL, DEMO_AUDIO, LIVE_WINDOW, STREAM_HOP, STREAM_PIPELINE,
-                                             STREAM_SETTINGS, STREAM_STEPS, STREAM_WINDOW)
+from gesticulate.generation.defaults import (DEFAULT_MODEL, DEMO_AUDIO, LIVE_LEAD, LIVE_WINDOW, STREAM_HOP,
+                                             STREAM_PIPELINE, STREAM_SETTINGS, STREAM_STEPS, STREAM_WINDOW)
 from gesticulate.pipeline import Pipeline
 from gesticulate.stream.feed import Feed
 from gesticulate.timebase import FPS, SAMPLE_RATE
@@ -68,6 +69,9 @@ def main() -> None:
                              "page with --every)")
     parser.add_argument("--distilled-body", action="store_true",
                         help="the body from the bundle's distilled body (4 single passes a window)")
+    parser.add_argument("--lead", type=float, default=0.0,
+                        help="seconds before its frame that each guide keyframe is sampled (the live page: "
+                             f"{LIVE_LEAD / FPS:g})")
     parser.add_argument("--paper", action="store_true", help="also a paper-preset bundle (random weights)")
     args = parser.parse_args()
     if args.immediate and args.every is None:
@@ -90,10 +94,12 @@ def main() -> None:
                                                             distilled=args.distilled_face
                                                             or args.distilled_body)))
     windows = dict(window=FPS * args.window, overlap=FPS * (args.window - args.hop),
-                   crossfade=STREAM_PIPELINE["crossfade"] if plain else True, grow=STREAM_PIPELINE["grow"] and plain)
+                   crossfade=STREAM_PIPELINE["crossfade"] if plain else True, grow=STREAM_PIPELINE["grow"] and plain,
+                   lead=round(FPS * args.lead))
     live = "" if plain else f", low latency every {args.every:g} s{', immediate' * args.immediate}"
     print(f"{args.minutes:g} min of {args.audio.name} at real-time pace in {args.chunk_ms} ms chunks; windows of "
-          f"{args.window} s every {args.hop} s{', growing' * windows['grow']}{live}; "
+          f"{args.window} s every {args.hop} s{', growing' * windows['grow']}{live}"
+          f"{f', keyframes {args.lead:g} s ahead' * bool(args.lead)}; "
           f"{args.steps} diffusion steps{' (the face distilled)' * args.distilled_face}"
           f"{' (the body distilled)' * args.distilled_body}; "
           f"{args.threads} torch thread(s)")

@@ -92,6 +92,38 @@ def test_a_stream_of_growing_windows_is_its_offline_motion_and_starts_a_stride_i
         assert [c.stop for c in chunks[:4]] == [30, 60, 90, 120]
 
 
+def test_windows_that_sample_their_keyframes_ahead_give_the_body_the_next_one(pipe: Pipeline, monkeypatch) -> None:
+    """lead: each window also samples the keyframes of the frames just after it, and its body is given them; a stream
+    is still its offline motion, and a low-latency one hands each frame out once."""
+    ahead = Pipeline(pipe.bundle, pipe.device, window=150, overlap=120, fade=30, crossfade=False, grow=True, lead=12)
+    given = []  # (frames, guide keyframes) of every window's body
+    sample = pipe.bundle.body.sample
+
+    def spy(audio, num_frames, guide_poses=None, **kwargs):
+        given.append((num_frames, guide_poses.shape[1]))
+        return sample(audio, num_frames, guide_poses, **kwargs)
+
+    monkeypatch.setattr(pipe.bundle.body, "sample", spy)
+    rng = np.random.default_rng(8)
+    audio = (0.1 * rng.standard_normal((int(6.5 * 48_000), 2))).astype(np.float32)
+    offline = ahead(audio, steps=STEPS, seed=4)
+    assert given and all(k == -(-(frames + 12) // 30) for frames, k in given)  # ceil((frames + lead) / 30)
+    assert (30, 2) in given  # the first 1 s window is given its own keyframe and the one at its end
+    face, body, _ = joined(ahead.stream(chunked(audio, rng), steps=STEPS, seed=4))
+    np.testing.assert_array_equal(body, offline.body[0])
+    np.testing.assert_array_equal(face, offline.face[0])
+    assert offline.settings["lead"] == 12 and offline.guide_poses.shape[1] == -(-len(body) // 30)  # the clip's own
+    plain = Pipeline(pipe.bundle, pipe.device, window=150, overlap=120, fade=30, crossfade=False, grow=True)
+    assert not np.allclose(plain(audio, steps=STEPS, seed=4).body, offline.body)
+    given.clear()
+    face, body, _ = joined(ahead.stream(chunked(audio, rng), steps=STEPS, seed=4, every=10, immediate=True))
+    assert len(body) == len(offline.body[0]) and np.isfinite(body).all()
+    assert all(k == -(-(frames + 12) // 30) for frames, k in given)
+    for lead in (-1, 31, 2.5):
+        with pytest.raises(ValueError, match=r"lead=.*0 to 30"):
+            Pipeline(pipe.bundle, pipe.device, window=150, overlap=120, fade=30, lead=lead)
+
+
 @pytest.mark.parametrize("part", ["face", "body"])
 def test_a_stream_with_a_distilled_part_is_its_offline_motion(pipe: Pipeline, part: str) -> None:
     """Live streaming's distilled face (body) in-paints and joins its windows as the full one does; the other part

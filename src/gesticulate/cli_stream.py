@@ -50,6 +50,9 @@ def stream_motion(
     grow: bool = typer.Option(False, "--grow", help="Let the windows before the first whole one grow by --hop from "
                                                     "the start, so the first motion comes out after --hop instead "
                                                     "of after --window."),
+    lead: float = typer.Option(0.0, "--lead", help="Seconds (0 to 1) before its frame that each guide keyframe is "
+                                                   "sampled, from the audio so far: the newest motion heads for its "
+                                                   "next keyframe instead of holding the last one."),
     livelink: Optional[str] = typer.Option(None, "--livelink", help="HOST:PORT: send the face as Live Link Face "
                                                                     "packets (Unreal / MetaHuman)."),
     model: Path = typer.Option(defaults.DEFAULT_MODEL, "--model", show_default="the bundled default model",
@@ -79,6 +82,8 @@ def stream_motion(
             raise ValueError("--immediate is for the low-latency stream: give --every too")
         if grow and every is not None:
             raise ValueError("--grow is for windows every --hop: the low-latency stream (--every) grows its own")
+        if not 0 <= lead <= 1:
+            raise ValueError(f"--lead {lead:g}: give 0 to 1 second (one guide keyframe period)")
         if settings.samples != 1:
             raise ValueError("a stream makes one take: leave --samples at 1")
         address = parse_address(livelink) if livelink else None
@@ -102,7 +107,8 @@ def stream_motion(
     faces, bodies, latencies = [], [], []
     try:
         pipe = Pipeline.from_pretrained(model, device=device, window=30 * window, overlap=30 * overlap,
-                                        fade=30, crossfade=crossfade, grow=grow)  # fade: the overlap's last second
+                                        fade=30, crossfade=crossfade, grow=grow, lead=round(30 * lead))
+        # fade: the overlap's last second
         for chunk in pipe.stream(feed, source_rate, settings, every=every_frames, catch_up=catch_up,
                                  immediate=immediate):
             lag = feed.latencies(chunk.start, chunk.stop)
@@ -121,13 +127,13 @@ def stream_motion(
     lag = np.concatenate(latencies)
     motion = Motion(face=np.concatenate(faces)[None], body=np.concatenate(bodies)[None], fps=pipe.fps, rig=pipe.rig,
                     settings={**asdict(settings), "parts": list(settings.parts), "stream": True, "window": window,
-                              "hop": hop, "crossfade": crossfade, "grow": grow, "every": every, "immediate": immediate,
-                              "realtime": realtime,
+                              "hop": hop, "crossfade": crossfade, "grow": grow, "lead": lead, "every": every,
+                              "immediate": immediate, "realtime": realtime,
                               "audio": "stdin" if stdin else str(audio)})
     npz = motion.save(out / f"{name}.npz")
     p50, p95 = np.percentile(lag, [50, 95])
     figures = {"frames": len(lag), "seconds": len(lag) / pipe.fps, "realtime": realtime, "window_s": window,
-               "hop_s": hop, "every_s": every, "immediate": immediate, "chunk_ms": chunk_ms,
+               "hop_s": hop, "lead_s": lead, "every_s": every, "immediate": immediate, "chunk_ms": chunk_ms,
                "latency_p50_s": float(p50), "latency_p95_s": float(p95), "latency_max_s": float(lag.max())}
     from gesticulate.io import atomic_write_text
 

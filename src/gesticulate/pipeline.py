@@ -69,11 +69,15 @@ class Pipeline:
     """The five trained models of a bundle, composed; call it on audio to get a Motion."""
 
     def __init__(self, bundle: Bundle, device: torch.device | str = "cpu", *, window: int = WINDOW,
-                 overlap: int = OVERLAP, fade: int = FADE, crossfade: bool = True, grow: bool = False):
+                 overlap: int = OVERLAP, fade: int = FADE, crossfade: bool = True, grow: bool = False,
+                 lead: int = 0):
         self.bundle, self.device = bundle, torch.device(device)
         self.window, self.overlap, self.fade, self.crossfade, self.grow = window, overlap, fade, crossfade, grow
         self.stride = bundle.body.config.guide_stride
         plan_windows(1, window, overlap, fade, self.stride)  # validate the window settings now
+        if not (isinstance(lead, int) and 0 <= lead <= self.stride):
+            raise ValueError(f"lead={lead!r}: give a whole number of frames from 0 to {self.stride}")
+        self.lead = lead
         self.specs = {
             "guide": InputSpec.of(bundle.guide.config.audio) if bundle.guide is not None else None,
             "body": InputSpec.of(bundle.body.config.audio) if bundle.body.audio_encoder is not None else None,
@@ -92,7 +96,10 @@ class Pipeline:
         a second of audio past them: live streaming's windows, one every second, join better without the
         crossfade (docs/models.md, "Live streaming's joins"). grow: the windows before the first whole one grow from
         the clip's start by the windows' stride (generation.windows.window_plan): a stream's first frames then come
-        out a stride after their audio instead of once a whole window is in.
+        out a stride after their audio instead of once a whole window is in. lead (frames, 0 to the guide stride):
+        each window also samples the guide keyframes of the `lead` frames after it, from its audio alone, and its
+        body moves towards them. A stream's newest frames then head for their next keyframe instead of holding the
+        last one and jumping when it comes (docs/models.md, "Keyframes ahead of the stream").
         """
         return cls(load_bundle(directory, device, face=face, body=body), device, **kwargs)
 
@@ -157,7 +164,8 @@ class Pipeline:
         timings["total"] = time.perf_counter() - t_start
         settings = {**asdict(opts), "parts": list(opts.parts), "person": None if index is None else self.people[index],
                     "window": self.window, "overlap": self.overlap,
-                    "fade": self.fade, "crossfade": self.crossfade, "grow": self.grow, "windows": len(windows),
+                    "fade": self.fade, "crossfade": self.crossfade, "grow": self.grow, "lead": self.lead,
+                    "windows": len(windows),
                     "frames": frames,
                     "bundle": str(self.bundle.directory),
                     "guide_poses_given": guide_poses is not None,
@@ -336,8 +344,8 @@ class Pipeline:
         if clip.track is not None:
             with clock("guide"):
                 guide_poses = self._guide_poses(clip.track, inputs, win, opts, gen, person, origin)
-                first = win.start // self.stride
-                clip.guide[:, first : first + guide_poses.shape[1]] = guide_poses.cpu().numpy()
+                first, inside = win.start // self.stride, num_guide_poses(win.frames, self.stride)
+                clip.guide[:, first : first + inside] = guide_poses[:, :inside].cpu().numpy()  # not the lead's
             done += 1
             report(done)
         elif clip.guide is not None:  # the caller's guide poses
@@ -390,11 +398,16 @@ class Pipeline:
 
     def _guide_poses(self, track: GuideTrack, inputs: WindowInputs, win: Window, opts: SamplingSettings,
                      gen: torch.Generator, person: torch.Tensor | None = None, origin: int = 0) -> torch.Tensor:
-        """Sample this window's guide tokens, continuing the overlap's, and decode them to guide poses."""
-        first, count = (origin + win.start) // self.stride, num_guide_poses(win.frames, self.stride)
+        """Sample this window's guide tokens (and those of the `lead` frames after it), continuing the overlap's, and
+        decode them to guide poses."""
+        first, count = (origin + win.start) // self.stride, num_guide_poses(win.frames + self.lead, self.stride)
         if track.filled >= first + count:  # a low-latency stream's window that reached no new keyframe
             return track.poses(self.bundle.vq, first, count)
-        tokens = self.bundle.guide.sample(self._input(inputs, "guide"), count, num_frames=win.frames, top_p=opts.top_p,
+        audio, frames = self._input(inputs, "guide"), win.frames
+        if self.lead:  # the lead's audio is not in yet: the conversation as it is now (its last frame's input) held
+            last = audio[:, -(audio.shape[1] // frames) :]
+            audio, frames = torch.cat([audio, last.repeat(1, self.lead, *[1] * (last.dim() - 2))], 1), frames + self.lead
+        tokens = self.bundle.guide.sample(audio, count, num_frames=frames, top_p=opts.top_p,
                                           temperature=opts.temperature, generator=gen,
                                           prefix=track.prefix(first, count), guidance_scale=opts.guidance_guide,
                                           person=person)

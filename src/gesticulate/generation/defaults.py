@@ -75,6 +75,11 @@ LIVE_IMMEDIATE = False
 # FD_g 0.0288 against 0.0764, for half the face's work (the face distilled before the bundle's faces were trained on
 # again; docs/models.md, "A distilled face for a stream's short windows")
 LIVE_DISTILLED_FACE = True
+# and each guide keyframe sampled a second before its frame, from the audio so far (its own held over the second it
+# has not heard), so the body heads for it instead of holding the last one and jumping when it comes: at the page's
+# setting on 8 validation chunks the keyframe speed peak 6.37 -> 1.63 (offline 1.75), FD_k 0.00313 -> 0.00274, but
+# listener/speaker 0.243 -> 0.357 (offline 0.276): docs/models.md, "Keyframes ahead of the stream"
+LIVE_LEAD = 30
 
 # shipped with the package: the default model (trained on the synthetic corpus, docs/models.md)
 # and a demo conversation (the start of a held-out test scene of that corpus)

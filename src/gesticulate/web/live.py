@@ -130,10 +130,10 @@ class LiveServer:
     def __init__(self, pipe) -> None:
         from gesticulate.pipeline import Pipeline
 
-        # the low-latency windows of `gesticulate stream --window 4 --hop 1 --every`: the last second of each overlap
-        # crossfading
+        # the low-latency windows of `gesticulate stream --window 4 --hop 1 --every --lead 1`: the last second of each
+        # overlap crossfading, each guide keyframe sampled a second ahead
         self.pipe = Pipeline(pipe.bundle, pipe.device, window=defaults.LIVE_WINDOW,
-                             overlap=defaults.LIVE_WINDOW - defaults.STREAM_HOP, fade=FPS)
+                             overlap=defaults.LIVE_WINDOW - defaults.STREAM_HOP, fade=FPS, lead=defaults.LIVE_LEAD)
         # and its distilled face where the bundle has one (a bundle without still serves the page, with its face)
         self.distilled_face = defaults.LIVE_DISTILLED_FACE and pipe.bundle.face_distilled is not None
         pose = pipe.bundle.stats.pose_mean  # the avatar stands as the data does on average
