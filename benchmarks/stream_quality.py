@@ -7,18 +7,18 @@
                                         [--immediate] [--live-distilled-face] [--live-distilled-body]
                                         [--lead 30] [--lead-in 15] [--takes 1]
 
-Rows, each chunk generated as its own person with --takes takes (seeds: the chunk's index, then on by the number
-of chunks; FD pools them as samples), against the
-ground truth of every person's validation chunks (never the test scenes): offline generation at each
-of --steps; the stream in live streaming's windows and settings (generation.defaults.STREAM_*), which is what
-`evaluate --streaming` reports (--window / --stream-steps / --spacing-face / --crossfade: other ones, the same
-hop); and the low-latency stream in the live page's windows (Pipeline.stream's `every`; --live-window: other
-lengths) at each of --every seconds and --live-steps (with --immediate, also each of those handing its frames out
-at once). --lead: both streams sample their guide keyframes that many frames early (Pipeline's lead). Figures: body FD_g, FD_k
-and keyframe speed peak, face FD_g, the three lip errors (mm^2), the listener/speaker motion ratio and the mouth's
-correlation with the self's loudness. --lead-in S streams S seconds of each scene before its chunk (and leaves
-out the chunks with less before them, in every row): streams in their steady state rather than at the start of a
-conversation, where the windows are still short or, without growing, the first one waits.
+Rows, each chunk generated as its own person with --takes takes (seeds: the chunk's index, then on by the number of
+chunks; FD pools them as samples), against the ground truth of every person's validation chunks (never the test
+scenes): offline generation at each of --steps; the stream in live streaming's windows and settings
+(generation.defaults.STREAM_*), which is what `evaluate --streaming` reports (--window / --stream-steps /
+--spacing-face / --crossfade: other ones, the same hop); and the low-latency stream in the live page's windows
+(Pipeline.stream's `every`; --live-window: other lengths) at each of --every seconds and --live-steps (with
+--immediate, also each of those handing its frames out at once). --lead: both streams sample their guide keyframes
+that many frames early (Pipeline's lead). Figures: body FD_g, FD_k and keyframe speed peak, face FD_g, the three
+lip errors (mm^2), the listener/speaker motion ratio and the mouth's correlation with the self's loudness.
+--lead-in S streams S seconds of each scene before its chunk (and leaves out the chunks with less before them, in
+every row): streams in their steady state rather than at the start of a conversation, where the windows are still
+short or, without growing, the first one waits.
 """
 
 from __future__ import annotations

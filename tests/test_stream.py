@@ -302,14 +302,14 @@ def test_the_stream_command_from_a_file_and_from_stdin_with_live_link(bundle_dir
 
     pcm = (np.clip(audio[:, 0], -1, 1) * 32767).astype("<i2").tobytes()  # 16-bit mono, as a TTS engine writes it
     result = runner.invoke(app, ["stream", "--stdin", "--rate", "16000", "--channels", "1", *common, "--every", "0.2",
-                                  "--immediate"], input=pcm)  # and low latency: out every 6 frames
+                                  "--immediate", "--lead", "1"], input=pcm)  # and low latency: out every 6 frames
     assert result.exit_code == 0, result.output
     assert Motion.load(tmp_path / "o" / "stdin.npz").body.shape == (1, 90, 315)
     spans = [(int(a), int(b)) for a, b in re.findall(r"frames (\d+)-(\d+) ", result.output)]
     assert spans[0][0] == 0 and all(b + 1 == c for (_, b), (c, _) in zip(spans, spans[1:])), spans
     assert all((b + 1 - a) % 6 == 0 for a, b in spans[:-1]), spans  # whole `every`s: the pipe's backlog caught up
     assert {k: v for k, v in json.loads((tmp_path / "o" / "stdin.latency.json").read_text()).items()
-            if k in ("every_s", "immediate")} == {"every_s": 0.2, "immediate": True}
+            if k in ("every_s", "immediate", "lead_s")} == {"every_s": 0.2, "immediate": True, "lead_s": 1.0}
 
 
 @pytest.mark.parametrize("args, message", [
@@ -322,6 +322,7 @@ def test_the_stream_command_from_a_file_and_from_stdin_with_live_link(bundle_dir
     (["X.wav", "--window", "4", "--hop", "1", "--every", "2"],
      "--every 2: give 1/30 s (one frame) to half of --window minus --hop (1.5 s)"),
     (["X.wav", "--immediate"], "--immediate is for the low-latency stream: give --every too"),
+    (["X.wav", "--lead", "1.5"], "--lead 1.5: give 0 to 1 second (one guide keyframe period)"),
     (["X.wav", "--window", "4", "--hop", "1", "--every", "0.5", "--grow"], "--grow is for windows every --hop"),
     (["X.wav", "--livelink", "host:99999"], "HOST:PORT"),
     (["X.wav", "--samples", "2"], "one take"),

@@ -106,9 +106,9 @@ def stream_motion(
     sender = LiveLinkSender(*address) if address else None
     faces, bodies, latencies = [], [], []
     try:
+        # fade: the overlap's last second
         pipe = Pipeline.from_pretrained(model, device=device, window=30 * window, overlap=30 * overlap,
                                         fade=30, crossfade=crossfade, grow=grow, lead=round(30 * lead))
-        # fade: the overlap's last second
         for chunk in pipe.stream(feed, source_rate, settings, every=every_frames, catch_up=catch_up,
                                  immediate=immediate):
             lag = feed.latencies(chunk.start, chunk.stop)

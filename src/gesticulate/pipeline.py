@@ -97,9 +97,10 @@ class Pipeline:
         crossfade (docs/models.md, "Live streaming's joins"). grow: the windows before the first whole one grow from
         the clip's start by the windows' stride (generation.windows.window_plan): a stream's first frames then come
         out a stride after their audio instead of once a whole window is in. lead (frames, 0 to the guide stride):
-        each window also samples the guide keyframes of the `lead` frames after it, from its audio alone, and its
-        body moves towards them. A stream's newest frames then head for their next keyframe instead of holding the
-        last one and jumping when it comes (docs/models.md, "Keyframes ahead of the stream").
+        each window also samples the guide keyframes of the `lead` frames after it, its audio's last frame held over
+        them (the audio so far is all a stream has), and its body moves towards them. A stream's newest frames then
+        head for their next keyframe instead of holding the last one and jumping when it comes (docs/models.md,
+        "Keyframes ahead of the stream").
         """
         return cls(load_bundle(directory, device, face=face, body=body), device, **kwargs)
 
@@ -406,7 +407,8 @@ class Pipeline:
         audio, frames = self._input(inputs, "guide"), win.frames
         if self.lead:  # the lead's audio is not in yet: the conversation as it is now (its last frame's input) held
             last = audio[:, -(audio.shape[1] // frames) :]
-            audio, frames = torch.cat([audio, last.repeat(1, self.lead, *[1] * (last.dim() - 2))], 1), frames + self.lead
+            audio = torch.cat([audio, last.repeat(1, self.lead, *[1] * (last.dim() - 2))], 1)
+            frames += self.lead
         tokens = self.bundle.guide.sample(audio, count, num_frames=frames, top_p=opts.top_p,
                                           temperature=opts.temperature, generator=gen,
                                           prefix=track.prefix(first, count), guidance_scale=opts.guidance_guide,
