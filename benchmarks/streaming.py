@@ -68,7 +68,7 @@ def main() -> None:
                         help="the face from the bundle's distilled face (default: as live streaming, or as the live "
                              "page with --every)")
     parser.add_argument("--distilled-body", action="store_true",
-                        help="the body from the bundle's distilled body (4 single passes a window)")
+                        help="the body from the bundle's distilled body (2 single passes a window)")
     parser.add_argument("--lead", type=float, default=0.0,
                         help="seconds before its frame that each guide keyframe is sampled (the live page: "
                              f"{LIVE_LEAD / FPS:g})")
