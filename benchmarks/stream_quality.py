@@ -48,7 +48,8 @@ def offline(pipe: Pipeline, steps: int) -> Generate:
     return run
 
 
-def streamed(pipe: Pipeline, every: int | None, immediate: bool = False, lead_in: int = 0, **settings) -> Generate:
+def streamed(pipe: Pipeline, every: int | None, immediate: bool = False, lead_in: int = 0, delay: int = 0,
+             **settings) -> Generate:
     """settings: SamplingSettings fields (steps, spacing_face, distilled_face, ...); lead_in: frames of the scene
     streamed before the chunk (the chunk's own frames are scored)."""
     def run(chunk: TestChunk, audio: np.ndarray, seed: int) -> tuple[np.ndarray, np.ndarray]:
@@ -56,7 +57,8 @@ def streamed(pipe: Pipeline, every: int | None, immediate: bool = False, lead_in
             audio = chunk.corpus.audio(chunk.scene, chunk.start - lead_in, chunk.start + CHUNK)
         size = SAMPLE_RATE // 10  # 100 ms chunks
         parts = list(pipe.stream((audio[i : i + size] for i in range(0, len(audio), size)), seed=seed,
-                                 person=chunk.person, every=every, immediate=immediate, **settings))
+                                 person=chunk.person, every=every, immediate=immediate, delay=delay,
+                                 **settings))
         return np.concatenate([p.body for p in parts])[lead_in:], np.concatenate([p.face for p in parts])[lead_in:]
     return run
 
@@ -92,6 +94,8 @@ def main() -> None:
                         help="seconds of the low-latency rows' windows (default the live page's)")
     parser.add_argument("--live-steps", type=int, default=4)
     parser.add_argument("--immediate", action="store_true", help="also the low-latency rows handing frames out at once")
+    parser.add_argument("--delay", type=int, nargs="*", default=[0],
+                        help="frames the immediate rows hold back (one row each; Pipeline.stream's delay)")
     parser.add_argument("--lead", type=int, default=0,
                         help="frames before its frame that the streamed rows sample each guide keyframe")
     parser.add_argument("--takes", type=int, default=1, help="takes of each chunk in every row (one seed each)")
@@ -121,12 +125,12 @@ def main() -> None:
             streamed(windows, None, lead_in=lead_in, steps=args.stream_steps, spacing_face=args.spacing_face,
                      distilled_face=args.distilled_face, distilled_body=args.distilled_body)
     for every in args.every:
-        for immediate in (False, True)[: 1 + args.immediate]:
+        for immediate, delay in [(False, 0)] + [(True, d) for d in args.delay] * args.immediate:
             rows[f"low latency, {live_window / FPS:g} s every {every:g} s, {args.live_steps} steps"
-                 f"{', immediate' * immediate}"
+                 f"{', immediate' * immediate}{f', {delay} frames held back' * bool(delay)}"
                  f"{', distilled face' * args.live_distilled_face}{', distilled body' * args.live_distilled_body}"
                  f"{early}"] = \
-                streamed(live, round(FPS * every), immediate, lead_in, steps=args.live_steps,
+                streamed(live, round(FPS * every), immediate, lead_in, delay, steps=args.live_steps,
                          distilled_face=args.live_distilled_face, distilled_body=args.live_distilled_body)
     print(f"{len(chunks)} validation chunks of 20 s, {args.takes} take(s) each"
           + (f"; the streams start {args.lead_in:g} s before each" if lead_in else ""))

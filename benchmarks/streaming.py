@@ -1,8 +1,8 @@
 """Streaming latency: audio fed at real-time pace in small chunks through Pipeline.stream.
 
     python benchmarks/streaming.py [--audio FILE] [--minutes 5] [--chunk-ms 100] [--window 10] [--hop 1]
-                                   [--every 0.2 [--immediate]] [--lead 1] [--steps 8] [--[no-]distilled-face]
-                                   [--distilled-body]
+                                   [--every 0.2 [--immediate [--delay 0.067]]] [--lead 1] [--steps 8]
+                                   [--[no-]distilled-face] [--distilled-body]
                                    [--threads 2]
                                    [--paper]
 
@@ -12,7 +12,8 @@ max, the p95 of each minute (a lag that grows shows there), the wall time and th
 of audio (above 1 core-second per second on 1 core, or 2 on 2, the stream falls behind) and the peak
 memory. --every runs the low-latency stream (a window ending at the newest audio every that many
 seconds, Pipeline.stream's `every`), catching up as the CLI and the live page do (one window takes
-all the audio that waits), and --immediate hands each window's frames out at once. The audio is the
+all the audio that waits), and --immediate hands each window's frames out at once (--delay: all but its newest
+frames of that many seconds, Pipeline.stream's `delay`). The audio is the
 bundled demo conversation repeated to --minutes, or --audio.
 """
 
@@ -35,7 +36,7 @@ from gesticulate.stream.feed import Feed
 from gesticulate.timebase import FPS, SAMPLE_RATE
 
 
-def run(pipe: Pipeline, audio: np.ndarray, chunk_ms: int, every: int | None, immediate: bool,
+def run(pipe: Pipeline, audio: np.ndarray, chunk_ms: int, every: int | None, immediate: bool, delay: int = 0,
         **settings) -> dict[str, object]:
     """settings: SamplingSettings fields (steps, spacing_face, distilled_face, ...)."""
     size = SAMPLE_RATE * chunk_ms // 1000
@@ -43,7 +44,8 @@ def run(pipe: Pipeline, audio: np.ndarray, chunk_ms: int, every: int | None, imm
     feed = Feed((audio[i : i + size] for i in range(0, len(audio), size)), SAMPLE_RATE, realtime=True, catch_up=live)
     lags = []
     pulled = time.perf_counter()
-    for chunk in pipe.stream(feed, SAMPLE_RATE, every=every, catch_up=live, immediate=immediate, **settings):
+    for chunk in pipe.stream(feed, SAMPLE_RATE, every=every, catch_up=live, immediate=immediate, delay=delay,
+                             **settings):
         lags.append(feed.latencies(chunk.start, chunk.stop))
         pulled = time.perf_counter()
     lag = np.concatenate(lags)
@@ -62,6 +64,8 @@ def main() -> None:
     parser.add_argument("--hop", type=int, default=STREAM_HOP // FPS, help="seconds")
     parser.add_argument("--every", type=float, default=None, help="seconds (low latency)")
     parser.add_argument("--immediate", action="store_true", help="with --every: each window's frames out at once")
+    parser.add_argument("--delay", type=float, default=0.0,
+                        help="with --immediate: seconds of each window's newest frames held back for the next")
     parser.add_argument("--steps", type=int, default=STREAM_STEPS)  # the live page's: --steps 4
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--distilled-face", action=argparse.BooleanOptionalAction, default=None,
@@ -76,6 +80,8 @@ def main() -> None:
     args = parser.parse_args()
     if args.immediate and args.every is None:
         parser.error("--immediate is for the low-latency stream: give --every too")
+    if args.delay and not args.immediate:
+        parser.error("--delay is for the immediate stream: give --immediate too")
     if args.window is None:
         args.window = (STREAM_WINDOW if args.every is None else LIVE_WINDOW) // FPS
     plain = args.every is None  # live streaming's windows run with its face, joins and growing start (the same work)
@@ -96,7 +102,8 @@ def main() -> None:
     windows = dict(window=FPS * args.window, overlap=FPS * (args.window - args.hop),
                    crossfade=STREAM_PIPELINE["crossfade"] if plain else True, grow=STREAM_PIPELINE["grow"] and plain,
                    lead=round(FPS * args.lead))
-    live = "" if plain else f", low latency every {args.every:g} s{', immediate' * args.immediate}"
+    live = "" if plain else (f", low latency every {args.every:g} s{', immediate' * args.immediate}"
+                             f"{f', {args.delay:g} s held back' * bool(args.delay)}")
     print(f"{args.minutes:g} min of {args.audio.name} at real-time pace in {args.chunk_ms} ms chunks; windows of "
           f"{args.window} s every {args.hop} s{', growing' * windows['grow']}{live}"
           f"{f', keyframes {args.lead:g} s ahead' * bool(args.lead)}; "
@@ -107,8 +114,8 @@ def main() -> None:
         pipe = Pipeline.from_pretrained(bundle, **windows)
         start = time.process_time()
         r = run(pipe, audio, args.chunk_ms, None if plain else round(FPS * args.every), args.immediate,
-                steps=args.steps, spacing_face=STREAM_SETTINGS["spacing_face"] if plain else 1.0,
-                distilled_face=args.distilled_face, distilled_body=args.distilled_body)
+                round(FPS * args.delay), steps=args.steps,
+                spacing_face=STREAM_SETTINGS["spacing_face"] if plain else 1.0, distilled_face=args.distilled_face, distilled_body=args.distilled_body)
         cpu = time.process_time() - start
         print(f"  {name}: latency p50 {r['p50']:.2f} s, p95 {r['p95']:.2f} s, max {r['max']:.2f} s over {r['frames']} "
               f"frames; p95 per minute {', '.join(f'{v:.2f}' for v in r['per_minute_p95'])} s; "

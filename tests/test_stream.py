@@ -212,8 +212,18 @@ def test_an_immediate_stream_hands_each_window_out_an_every_sooner(pipe: Pipelin
     assert starts[: len(plain[2])] == plain[2] and when[:-1] == [start + 11 for start in starts[:-1]]
     assert [a - b for a, b in zip(plain_when[:-1], when)] == [10] * (len(plain_when) - 1)
     assert not np.array_equal(body, plain[1])  # nothing crossfades: other motion than the plain stream's
+    (held, held_body, held_starts), held_when = heard(pipe.stream(frames(), steps=STEPS, seed=4, every=10,
+                                                                  immediate=True, delay=4))
+    # all but each window's newest 4 frames out once it has run; the next window crossfades from those 4
+    assert held_starts == [0] + [start + 6 for start in range(0, held_starts[-1] - 6 + 1, 10)]
+    assert held_when[:-1] == [stop + 4 + 1 for stop in held_starts[1:]]  # 4 frames later than without
+    assert len(held_body) == len(body) and np.isfinite(held_body).all() and np.isfinite(held).all()
+    assert not np.array_equal(held_body, body)
     with pytest.raises(ValueError, match="immediate is for the low-latency stream"):
         pipe.stream([audio], immediate=True)
+    for delay, immediate in ((10, True), (-1, True), (2, False)):
+        with pytest.raises(ValueError, match=r"delay=-?\d+: give a whole number of frames below `every` \(10\)"):
+            pipe.stream([audio], every=10, immediate=immediate, delay=delay)
 
 
 def test_a_paced_feed_counts_the_time_a_late_reader_let_the_audio_wait() -> None:
@@ -302,14 +312,16 @@ def test_the_stream_command_from_a_file_and_from_stdin_with_live_link(bundle_dir
 
     pcm = (np.clip(audio[:, 0], -1, 1) * 32767).astype("<i2").tobytes()  # 16-bit mono, as a TTS engine writes it
     result = runner.invoke(app, ["stream", "--stdin", "--rate", "16000", "--channels", "1", *common, "--every", "0.2",
-                                  "--immediate", "--lead", "1"], input=pcm)  # and low latency: out every 6 frames
+                                  "--immediate", "--delay", "0.1", "--lead", "1"], input=pcm)  # low latency
     assert result.exit_code == 0, result.output
     assert Motion.load(tmp_path / "o" / "stdin.npz").body.shape == (1, 90, 315)
     spans = [(int(a), int(b)) for a, b in re.findall(r"frames (\d+)-(\d+) ", result.output)]
     assert spans[0][0] == 0 and all(b + 1 == c for (_, b), (c, _) in zip(spans, spans[1:])), spans
-    assert all((b + 1 - a) % 6 == 0 for a, b in spans[:-1]), spans  # whole `every`s: the pipe's backlog caught up
+    # out every 6 frames but the newest 3 (whole `every`s: the pipe's backlog caught up)
+    assert (spans[0][1] + 1 + 3) % 6 == 0 and all((b + 1 - a) % 6 == 0 for a, b in spans[1:-1]), spans
     assert {k: v for k, v in json.loads((tmp_path / "o" / "stdin.latency.json").read_text()).items()
-            if k in ("every_s", "immediate", "lead_s")} == {"every_s": 0.2, "immediate": True, "lead_s": 1.0}
+            if k in ("every_s", "immediate", "delay_s", "lead_s")} == {"every_s": 0.2, "immediate": True,
+                                                                       "delay_s": 0.1, "lead_s": 1.0}
 
 
 @pytest.mark.parametrize("args, message", [
@@ -323,6 +335,8 @@ def test_the_stream_command_from_a_file_and_from_stdin_with_live_link(bundle_dir
      "--every 2: give 1/30 s (one frame) to half of --window minus --hop (1.5 s)"),
     (["X.wav", "--immediate"], "--immediate is for the low-latency stream: give --every too"),
     (["X.wav", "--lead", "1.5"], "--lead 1.5: give 0 to 1 second (one guide keyframe period)"),
+    (["X.wav", "--every", "0.2", "--delay", "0.1"], "--delay 0.1: give it with --immediate, from 1/30 s"),
+    (["X.wav", "--every", "0.2", "--immediate", "--delay", "0.2"], "to less than --every"),
     (["X.wav", "--window", "4", "--hop", "1", "--every", "0.5", "--grow"], "--grow is for windows every --hop"),
     (["X.wav", "--livelink", "host:99999"], "HOST:PORT"),
     (["X.wav", "--samples", "2"], "one take"),

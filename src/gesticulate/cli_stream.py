@@ -43,6 +43,9 @@ def stream_motion(
     immediate: bool = typer.Option(False, "--immediate", help="With --every: hand each window's frames out as soon as "
                                                               "it has run, --every sooner (the joins then rest on "
                                                               "in-painting alone)."),
+    delay: float = typer.Option(0.0, "--delay", help="With --immediate: seconds (below --every) of each window's "
+                                                     "newest frames held back for the next window, which crossfades "
+                                                     "from them: the mouth then hears that far past each frame."),
     crossfade: bool = typer.Option(True, "--crossfade/--no-crossfade", help="Crossfade each window's last second "
                                                                            "into the next window's (as offline), or "
                                                                            "take the next window's alone (better for "
@@ -80,6 +83,10 @@ def stream_motion(
                              f"({(window - hop) / 2:g} s)")
         if immediate and every is None:
             raise ValueError("--immediate is for the low-latency stream: give --every too")
+        delay_frames = round(30 * delay)
+        if delay and not (immediate and 0 < delay_frames < every_frames):
+            raise ValueError(f"--delay {delay:g}: give it with --immediate, from 1/30 s (one frame) to less than "
+                             f"--every")
         if grow and every is not None:
             raise ValueError("--grow is for windows every --hop: the low-latency stream (--every) grows its own")
         if not 0 <= lead <= 1:
@@ -110,7 +117,7 @@ def stream_motion(
         pipe = Pipeline.from_pretrained(model, device=device, window=30 * window, overlap=30 * overlap,
                                         fade=30, crossfade=crossfade, grow=grow, lead=round(30 * lead))
         for chunk in pipe.stream(feed, source_rate, settings, every=every_frames, catch_up=catch_up,
-                                 immediate=immediate):
+                                 immediate=immediate, delay=delay_frames):
             lag = feed.latencies(chunk.start, chunk.stop)
             latencies.append(lag)
             faces.append(chunk.face)
@@ -128,12 +135,13 @@ def stream_motion(
     motion = Motion(face=np.concatenate(faces)[None], body=np.concatenate(bodies)[None], fps=pipe.fps, rig=pipe.rig,
                     settings={**asdict(settings), "parts": list(settings.parts), "stream": True, "window": window,
                               "hop": hop, "crossfade": crossfade, "grow": grow, "lead": lead, "every": every,
-                              "immediate": immediate, "realtime": realtime,
+                              "immediate": immediate, "delay": delay, "realtime": realtime,
                               "audio": "stdin" if stdin else str(audio)})
     npz = motion.save(out / f"{name}.npz")
     p50, p95 = np.percentile(lag, [50, 95])
     figures = {"frames": len(lag), "seconds": len(lag) / pipe.fps, "realtime": realtime, "window_s": window,
-               "hop_s": hop, "lead_s": lead, "every_s": every, "immediate": immediate, "chunk_ms": chunk_ms,
+               "hop_s": hop, "lead_s": lead, "every_s": every, "immediate": immediate, "delay_s": delay,
+               "chunk_ms": chunk_ms,
                "latency_p50_s": float(p50), "latency_p95_s": float(p95), "latency_max_s": float(lag.max())}
     from gesticulate.io import atomic_write_text
 

@@ -176,7 +176,7 @@ class Pipeline:
 
     def stream(self, chunks: Iterable[np.ndarray], sample_rate: int = SAMPLE_RATE,
                settings: SamplingSettings | None = None, *, every: int | None = None, catch_up: bool = False,
-               immediate: bool = False, **overrides) -> Iterator[MotionChunk]:
+               immediate: bool = False, delay: int = 0, **overrides) -> Iterator[MotionChunk]:
         """One take of motion for audio that arrives in chunks, handed out as it becomes final.
 
         chunks: float32 arrays of any size, (n,) for the self alone or (n, 2) for self and partner, at
@@ -197,6 +197,8 @@ class Pipeline:
         the audio came, not only on the audio.
         immediate (with every): each window's new frames go out as soon as it has run, instead of waiting to
         crossfade into the next window: `every` frames less latency, the joins held by the in-painting alone.
+        delay (with immediate, frames, 0 to `every` - 1): all but each window's newest `delay` frames go out at once,
+        and the next window crossfades from those into its own: the mouth then hears `delay` frames past each frame.
         """
         opts = _settings(settings, overrides)
         if opts.samples != 1:
@@ -208,15 +210,20 @@ class Pipeline:
             raise ValueError("catch_up is for the low-latency stream: give `every` too")
         if immediate and every is None:
             raise ValueError("immediate is for the low-latency stream: give `every` too")
+        if delay and not (immediate and isinstance(delay, int) and 0 < delay < every):
+            raise ValueError(f"delay={delay!r}: give a whole number of frames below `every` ({every}), with immediate")
         index = self.bundle.person_index(opts.person)  # checked now, not at the first chunk
         self.face_for(opts)
         self.body_for(opts)
         person = None if index is None else torch.full((1,), index, dtype=torch.long, device=self.device)
-        return self._stream(iter(chunks), StreamAudio(sample_rate), opts, person, every, catch_up, immediate)
+        return self._stream(iter(chunks), StreamAudio(sample_rate), opts, person, every, catch_up,
+                            delay if immediate else None)
 
     def _stream(self, chunks: Iterator[np.ndarray], audio: StreamAudio, opts: SamplingSettings,
                 person: torch.Tensor | None, every: int | None, catch_up: bool,
-                immediate: bool) -> Iterator[MotionChunk]:
+                delay: int | None) -> Iterator[MotionChunk]:
+        """delay: the frames each low-latency window holds back for the next (immediate); None: all it made (the
+        crossfading stream)."""
         w, hop, st = self.window, self.window - self.overlap, self.bundle.stats
         clip = self._new_clip(1, w, "body" in opts.parts, None)  # the buffers hold clip frames [origin, origin + w)
         gen = torch.Generator(device=self.device).manual_seed(opts.seed)
@@ -275,7 +282,7 @@ class Pipeline:
                 most = self.overlap // 2 // every if catch_up else 1
                 while audio.frames > computed + every:
                     stop = computed + every * min(most, (audio.frames - computed - 1) // every)
-                    yield from live(stop, stop if immediate else computed)
+                    yield from live(stop, computed if delay is None else stop - delay)
                 return
             while audio.frames > upcoming.stop:
                 planned(upcoming)
