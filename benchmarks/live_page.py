@@ -1,7 +1,8 @@
 """The live page's latency as a browser sees it: chromium's microphone plays real speech into /live.
 
     python benchmarks/live_page.py [--model BUNDLE] [--seconds 60] [--audio FILE] [--port 7870] [--screenshot PNG]
-                                   [--no-browser [--every S] [--steps N] [--immediate | --no-immediate]]
+                                   [--no-browser [--every S] [--steps N] [--immediate | --no-immediate]
+                                    [--delay S]]
 
 Starts `gesticulate serve` with the model, drives the page in Debian's chromium (tests/js/live_page.mjs,
 after `npm ci --prefix tests/js`) with AUDIO's self channel (default: the bundled demo conversation's) as
@@ -64,9 +65,10 @@ def socket_client(url: str, speech: np.ndarray, rate: int, seconds: float, setti
                 last = -(-(f + 1) * rate // FPS)  # one past its last sample
                 latencies.append(now - sent_at(-(-last // size) * size))
             streamed += len(message["root"]) if now < started + seconds else 0
+    held = f", {ready['delay']:g} s held back" if ready["delay"] else ""
     return {"latencies": latencies, "streamed": streamed, "errors": [], "pageErrors": [],
             "settings": f"every {ready['every']:g} s, {ready['steps']} steps"
-                        f"{', immediate' if ready['immediate'] else ''}"}
+                        f"{', immediate' if ready['immediate'] else ''}{held}"}
 
 
 def main() -> None:
@@ -81,6 +83,8 @@ def main() -> None:
     parser.add_argument("--steps", type=int, default=None, help="--no-browser: solver steps (default: the page's)")
     parser.add_argument("--immediate", action=argparse.BooleanOptionalAction, default=None,
                         help="--no-browser: each window's frames out at once, or not (default: the page's)")
+    parser.add_argument("--delay", type=float, default=None,
+                        help="--no-browser, --immediate: seconds of each window's newest frames held back")
     args = parser.parse_args()
     chromium = shutil.which("chromium")
     if not args.no_browser and (chromium is None or not (JS / "node_modules" / "playwright-core").is_dir()):
@@ -100,8 +104,8 @@ def main() -> None:
                 time.sleep(0.5)
             url = f"http://127.0.0.1:{args.port}/live"
             if args.no_browser:
-                asked = {k: v for k, v in (("every", args.every), ("steps", args.steps), ("immediate", args.immediate))
-                         if v is not None}
+                asked = {k: v for k, v in (("every", args.every), ("steps", args.steps), ("immediate", args.immediate),
+                                           ("delay", args.delay)) if v is not None}
                 page = socket_client(url, wave[:, 0], rate, args.seconds, asked)
             else:
                 report, screenshot = Path(tmp) / "page.json", args.screenshot or Path(tmp) / "page.png"

@@ -197,9 +197,10 @@ def test_the_live_stream_hands_out_every_frame_once_in_order_in_the_avatars_term
     from gesticulate.web.live import ANIMATED
 
     url, _ = server
-    start = {"rate": 16_000, "every": 0.3, "steps": 2, "immediate": True, "person": "bram"}
+    start = {"rate": 16_000, "every": 0.3, "steps": 2, "immediate": True, "delay": 0.1, "person": "bram"}
     replies = _live(url, start, _speech(2.5, 16_000))
-    ready = {"fps": 30, "every": 0.3, "steps": 2, "immediate": True, "person": "bram", "distilled_face": True}
+    ready = {"fps": 30, "every": 0.3, "steps": 2, "immediate": True, "delay": 0.1, "person": "bram",
+             "distilled_face": True}
     assert replies[0] == {"ready": ready}, replies[0]
     chunks, end = replies[1:-1], replies[-1]
     assert end == {"end": 75}, end
@@ -216,6 +217,9 @@ def test_the_live_stream_hands_out_every_frame_once_in_order_in_the_avatars_term
     ({"rate": 16_000, "every": 2}, "every 2: give seconds from 1/30 to 1.5"),
     ({"rate": 16_000, "steps": 0}, "steps 0: give a whole number"),
     ({"rate": 16_000, "immediate": "yes"}, "immediate 'yes': give true (each window's frames out at once) or false"),
+    ({"rate": 16_000, "delay": 0.1}, "delay 0.1: give seconds from 1/30 to less than every (0.3 s), with immediate"),
+    ({"rate": 16_000, "immediate": True, "delay": 0.3}, "delay 0.3: give seconds from 1/30 to less than every"),
+    ({"rate": 16_000, "immediate": True, "delay": "a"}, "delay 'a': give seconds"),
     ({"rate": 16_000, "person": "zed"}, "person 'zed': choose from ada, bram"),
     ({"rate": 16_000, "volume": 3}, "unknown settings ['volume']"),
 ])

@@ -15,9 +15,11 @@ GUIDANCE_BODY = 1.0
 # of the face on GUIDANCE_FACE (36 validation chunks, 2 samples; docs/models.md "The mouth and the gaze on scales of
 # their own"). Guidance widens the gaze, which 2.5 leaves too tame (variance 0.057 against the data's 0.077), and
 # the lips come nearer with less of it: face FD_g 0.0094 and lips 4.02 / 3.37 / 3.47 mm^2 at 2.5 for all, 0.0070
-# and 3.64 / 2.44 / 2.87 with the mouth at 1.5 and the gaze at 3 (gaze variance 0.078)
+# and 3.64 / 2.44 / 2.87 with the mouth at 1.5 and the gaze at 3 (gaze variance 0.078). On all 72 validation chunks
+# (18 a person, 2 samples) the gaze at 2.25 / 2.5 / 2.75 / 3 gives face FD_g 0.0046 / 0.0042 / 0.0044 / 0.0050, lips
+# 3.66 / 2.62 / 2.91, 3.60 / 2.62 / 2.88, 3.56 / 2.62 / 2.86, 3.52 / 2.61 / 2.85 mm^2: 2.5
 GUIDANCE_MOUTH = 1.5
-GUIDANCE_GAZE = 3.0
+GUIDANCE_GAZE = 2.5
 # beyond the paper (the official samples its guide tokens unguided): guidance on the guide transformer's token
 # logits brings the sampled guide poses nearer the data, and since the body follows them closely (a residual on
 # their track) the whole body too: on the validation scenes body FD_g 0.363 at 1, 0.263 at 2, 0.318 at 3

@@ -4,11 +4,11 @@ newest audio every `every` seconds), and the page's three.js avatar, the glb exp
 with each chunk of frames; the page shows how long after its audio each frame arrived.
 
 The WebSocket `/live/ws`, one conversation per connection:
-  page -> server  first a text message, JSON: {"rate": Hz, "every": s, "steps": n, "immediate": bool,
-                  "person": name} (all but rate optional; immediate: Pipeline.stream's); then binary messages of
+  page -> server  first a text message, JSON: {"rate": Hz, "every": s, "steps": n, "immediate": bool, "delay": s,
+                  "person": name} (all but rate optional; immediate, delay: Pipeline.stream's); then binary messages of
                   little-endian float32 mono PCM at that rate (the self's voice; the partner is silent); the text
                   "end" when the audio has ended.
-  server -> page  {"ready": {"fps", "every", "steps", "immediate", "person"}} once the stream starts, then per
+  server -> page  {"ready": {"fps", "every", "steps", "immediate", "delay", "person"}} once the stream starts, then per
                   chunk of motion {"start": first frame, "root": (F, 3) metres, "rotations": (F, J, 4) xyzw
                   quaternions of the joints that /live/settings.json names, each in its parent, "weights":
                   (F, W) the head's morph targets},
@@ -52,6 +52,7 @@ class LiveSettings:
     every: float = defaults.LIVE_EVERY / FPS
     steps: int = defaults.LIVE_STEPS
     immediate: bool = defaults.LIVE_IMMEDIATE
+    delay: float = 0.0  # with immediate: seconds of each window's newest frames held back for the next
     person: str | None = None
 
 
@@ -61,7 +62,7 @@ def parse_start(text: str, people: tuple[str, ...]) -> LiveSettings:
         message = json.loads(text)
     except (TypeError, ValueError):
         raise LiveError('the first message must be JSON: {"rate": Hz, "every": s, "steps": n, "immediate": bool, '
-                        '"person": name}') from None
+                        '"delay": s, "person": name}') from None
     if not isinstance(message, dict):
         raise LiveError('the first message must be a JSON object: {"rate": Hz, ...}')
     names = [f.name for f in fields(LiveSettings)]
@@ -70,7 +71,7 @@ def parse_start(text: str, people: tuple[str, ...]) -> LiveSettings:
         raise LiveError(f"unknown settings {sorted(unknown)}; give {', '.join(names[:-1])} and {names[-1]}")
     rate, every = message.get("rate"), message.get("every", LiveSettings.every)
     steps, person = message.get("steps", LiveSettings.steps), message.get("person")
-    immediate = message.get("immediate", LiveSettings.immediate)
+    immediate, delay = message.get("immediate", LiveSettings.immediate), message.get("delay", LiveSettings.delay)
     if not isinstance(rate, int) or not MIN_RATE <= rate <= MAX_RATE:
         raise LiveError(f"rate {rate!r}: give the audio's sample rate in Hz, {MIN_RATE} to {MAX_RATE}")
     if not isinstance(every, (int, float)) or not 1 <= round(every * FPS) <= MAX_EVERY_S * FPS:
@@ -79,10 +80,14 @@ def parse_start(text: str, people: tuple[str, ...]) -> LiveSettings:
         raise LiveError(f"steps {steps!r}: give a whole number of diffusion steps, 1 to 100")
     if not isinstance(immediate, bool):
         raise LiveError(f"immediate {immediate!r}: give true (each window's frames out at once) or false")
+    number = isinstance(delay, (int, float)) and not isinstance(delay, bool)
+    if not number or delay and not (immediate and 1 <= round(delay * FPS) < round(every * FPS)):
+        raise LiveError(f"delay {delay!r}: give seconds from 1/{FPS} to less than every ({every:g} s), with immediate "
+                        f"true, or 0")
     if person is not None and person not in people:
         raise LiveError(f"person {person!r}: " + (f"choose from {', '.join(people)}" if people else
                                                   "this model moves one person; leave it out"))
-    return LiveSettings(rate, float(every), steps, immediate, person)
+    return LiveSettings(rate, float(every), steps, immediate, float(delay), person)
 
 
 def pcm(data: bytes) -> np.ndarray:
@@ -175,7 +180,8 @@ class LiveServer:
                 chunks = (np.concatenate(got) for got in audio)
                 for chunk in self.pipe.stream(chunks, settings.rate, steps=settings.steps, person=settings.person,
                                               every=round(settings.every * FPS), catch_up=True,
-                                              immediate=settings.immediate, distilled_face=self.distilled_face):
+                                              immediate=settings.immediate, delay=round(settings.delay * FPS),
+                                              distilled_face=self.distilled_face):
                     if stop.is_set():
                         break
                     loop.call_soon_threadsafe(out.put_nowait, pose_message(chunk.start, chunk.face, chunk.body))
@@ -187,7 +193,8 @@ class LiveServer:
 
         worker = threading.Thread(target=generate, name="live-stream", daemon=True)
         await ws.send_json({"ready": {"fps": FPS, "every": settings.every, "steps": settings.steps,
-                                      "immediate": settings.immediate, "person": settings.person,
+                                      "immediate": settings.immediate, "delay": settings.delay,
+                                      "person": settings.person,
                                       "distilled_face": self.distilled_face}})
         worker.start()
 
@@ -240,7 +247,7 @@ def add_routes(app: FastAPI, pipe) -> LiveServer:
     def settings() -> dict:
         return {"joints": list(ANIMATED), "people": list(pipe.people), "default_person": pipe.bundle.default_person,
                 "every": LiveSettings.every, "steps": LiveSettings.steps, "immediate": LiveSettings.immediate,
-                "max_every": MAX_EVERY_S, "camera": live.camera}
+                "delay": LiveSettings.delay, "max_every": MAX_EVERY_S, "camera": live.camera}
 
     @app.get("/live/avatar.glb", include_in_schema=False)
     def avatar() -> Response:

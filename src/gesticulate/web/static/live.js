@@ -123,6 +123,7 @@ async function start() {
   socket.binaryType = "arraybuffer";
   const settings = { rate, every: Number($("every").value), steps: Number($("steps").value),
                      immediate: $("immediate").checked };
+  if (settings.immediate) settings.delay = Number($("delay").value);
   if ($("person").value) settings.person = $("person").value;
   socket.onopen = () => socket.send(JSON.stringify(settings));
   socket.onclose = () => { if (live.state !== "ended") stop(); };
@@ -184,6 +185,7 @@ camera.fov = info.camera.fov;
 $("every").value = info.every;
 $("steps").value = info.steps;
 $("immediate").checked = info.immediate;
+$("delay").value = info.delay;
 $("every").max = info.max_every;
 for (const name of info.people) $("person").add(new Option(name, name, false, name === info.default_person));
 new GLTFLoader().load("live/avatar.glb", (gltf) => {
