@@ -115,7 +115,8 @@ def main() -> None:
         start = time.process_time()
         r = run(pipe, audio, args.chunk_ms, None if plain else round(FPS * args.every), args.immediate,
                 round(FPS * args.delay), steps=args.steps,
-                spacing_face=STREAM_SETTINGS["spacing_face"] if plain else 1.0, distilled_face=args.distilled_face, distilled_body=args.distilled_body)
+                spacing_face=STREAM_SETTINGS["spacing_face"] if plain else 1.0, distilled_face=args.distilled_face,
+                distilled_body=args.distilled_body)
         cpu = time.process_time() - start
         print(f"  {name}: latency p50 {r['p50']:.2f} s, p95 {r['p95']:.2f} s, max {r['max']:.2f} s over {r['frames']} "
               f"frames; p95 per minute {', '.join(f'{v:.2f}' for v in r['per_minute_p95'])} s; "
