@@ -5,7 +5,7 @@
                                         [--[no-]crossfade] [--[no-]grow] [--[no-]distilled-face]
                                         [--distilled-body] [--every 0.2 0.3] [--live-window 4] [--live-steps 4]
                                         [--immediate] [--live-distilled-face] [--live-distilled-body]
-                                        [--lead 30] [--lead-in 15] [--takes 1]
+                                        [--lead 30] [--lead-in 15] [--scene-starts] [--takes 1]
 
 Rows, each chunk generated as its own person with --takes takes (seeds: the chunk's index, then on by the number of
 chunks; FD pools them as samples), against the ground truth of every person's validation chunks (never the test
@@ -18,7 +18,8 @@ that many frames early (Pipeline's lead). Figures: body FD_g, FD_k and keyframe 
 lip errors (mm^2), the listener/speaker motion ratio and the mouth's correlation with the self's loudness.
 --lead-in S streams S seconds of each scene before its chunk (and leaves out the chunks with less before them, in
 every row): streams in their steady state rather than at the start of a conversation, where the windows are still
-short or, without growing, the first one waits.
+short or, without growing, the first one waits. --scene-starts keeps only the chunks that begin their scene, as every
+test chunk of the evaluation does: a conversation streamed from its very start.
 """
 
 from __future__ import annotations
@@ -102,9 +103,12 @@ def main() -> None:
     parser.add_argument("--lead-in", type=float, default=0.0,
                         help="seconds of each scene streamed before its chunk, the chunks without as much before them "
                              "left out of every row: streams in their steady state, not at a conversation's start")
+    parser.add_argument("--scene-starts", action="store_true",
+                        help="only the chunks that begin their scene (a conversation's start, as the evaluation's)")
     args = parser.parse_args()
     lead_in = round(args.lead_in * FPS)
-    chunks = [c for c in validation_chunks(args.people, args.chunks_per_person) if c.start >= lead_in]
+    chunks = [c for c in validation_chunks(args.people, args.chunks_per_person)
+              if c.start >= lead_in and (c.start == 0 or not args.scene_starts)]
     audio = [c.audio() for c in chunks]
     gt = MethodMotion(*(np.stack([c.takes()[0][k] for c in chunks]) for k in (0, 1)))
     onsets = [audio_onsets(a) for a in audio]

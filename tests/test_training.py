@@ -197,6 +197,30 @@ def test_every_trainable_parameter_gets_a_gradient(rig_corpus, rig_configs):
         assert not missing, (kind, missing[:5])
 
 
+def test_a_guide_told_to_pad_trains_on_short_windows(rig_corpus, rig_configs):
+    """A guide for a stream's first windows: padded ones of 1 s and up, their keyframes past the end unscored."""
+    vq, guide = GuidePoseVQ(rig_configs.rvq), GuideTransformer(rig_configs.guide)
+    window = WindowConfig(min_frames=30, max_frames=90, keyframe_step=30, padding=True)
+    ds = ModelWindows(Corpus(rig_corpus), "train", window, WindowInputs(features=FEATURES))
+    items = [ds[i] for i in range(12)]
+    assert min(int(item["mask"].sum()) for item in items) < 60  # some hold one or two keyframes of three
+    batch = torch.utils.data.default_collate(items)
+    assert torch.isfinite(module_class(KINDS["guide"])(guide, RECIPE, {"vq": vq}).losses(batch)["loss"])
+    guide.eval()
+    tokens = vq.encode(batch["keyframes"])
+    past = torch.arange(3)[None, :, None] >= batch["keyframe_length"][:, None, None]
+    keyframes = torch.arange(3)[None] < batch["keyframe_length"][:, None]
+    loss, loss_moved = (guide.training_loss(t, batch["features"], 90, batch["mask"], keyframes,
+                                            torch.Generator().manual_seed(0))["loss"]
+                        for t in (tokens, torch.where(past, (tokens + 1) % rig_configs.rvq.codebook_size, tokens)))
+    assert past.any() and torch.allclose(loss, loss_moved)
+    mixed = ModelWindows(Corpus(rig_corpus), "train", dataclasses.replace(window, whole_share=0.5), WindowInputs())
+    lengths = [int(mixed[i]["mask"].sum()) for i in range(24)]
+    assert 90 in lengths and min(lengths) < 90  # half of them whole, the rest 1 s and up
+    with pytest.raises(ValueError, match="whole_share"):
+        dataclasses.replace(window, whole_share=1.5)
+
+
 def test_diffusion_loss_goes_down_on_a_repeated_batch(rig_corpus, rig_configs):
     corpus = Corpus(rig_corpus)
     model = BodyDiffusion(rig_configs.body)
@@ -424,6 +448,7 @@ def test_cli(rig_corpus, official_corpus, tmp_path):
     assert ok.exit_code == 0, ok.output
     record = json.loads((tmp_path / "tuned" / "vq" / "training.json").read_text())
     assert (record["recipe"]["lr"], record["recipe"]["warmup_steps"], record["window"]["min_frames"]) == (2e-3, 1, 75)
+    assert record["window"]["padding"] is True  # the VQ-VAE, given a shortest window, trains on padded ones
     too_long = runner.invoke(train_app, [*tuned, "4", "--force"])
     assert too_long.exit_code == 2 and "fewer than the 4 steps" in too_long.output
     face = runner.invoke(train_app, ["face", "--data", str(rig_corpus), "--out", str(out)])

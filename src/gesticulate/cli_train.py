@@ -113,8 +113,11 @@ def _kind_command(kind: str):
                                                                               "(default: the recipe's)."),
         min_window: float = typer.Option(None, "--min-window", min=0.1, max=19.9, help="Shortest training window in "
                                          "seconds (default 13.3; windows are 20 s at most; the VQ-VAE and the guide "
-                                         "always take whole ones): shorter ones train a model for short generation "
-                                         "windows too, such as streaming's."),
+                                         "take whole ones unless it is given): shorter ones train a model for short "
+                                         "generation windows too, such as streaming's first ones."),
+        whole_share: float = typer.Option(0.0, "--whole-share", min=0.0, max=1.0, help="With --min-window: this "
+                                          "share of the training windows whole (20 s) instead, so that a model keeps "
+                                          "what it does on whole ones."),
         ablation: str = typer.Option("full", "--ablation", help=KINDS[kind].ablation_help),
         resume: bool = typer.Option(True, "--resume/--no-resume", help="Resume from OUT/<model>/run/checkpoints/"
                                                                        "last.ckpt, or start over."),
@@ -134,7 +137,8 @@ def _kind_command(kind: str):
         from gesticulate.timebase import FPS
         from gesticulate.training import train_model
 
-        window = WindowConfig() if min_window is None else WindowConfig(min_frames=round(min_window * FPS))
+        window = (WindowConfig() if min_window is None
+                  else WindowConfig(min_frames=round(min_window * FPS), padding=True, whole_share=whole_share))
         _report([_run(train_model, kind, steps=steps, batch_size=batch_size, lr=lr, warmup_steps=warmup_steps,
                       window=window, ablation=ablation, resume=resume, force=force, start_from=start_from,
                       distil_from=distil_from, few_step=KINDS[kind].few_step and default_few_step(kind), **training)])

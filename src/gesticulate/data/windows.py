@@ -24,13 +24,18 @@ class WindowConfig:
     min_frames: int = 400
     max_frames: int = 600  # 20 s at 30 fps
     keyframe_step: int = 30  # 1 fps guide poses
-    padding: bool = True  # False: always max_frames (VQ and guide training)
+    # False: always max_frames; None: padded, but whole windows for the models that train on them by default (the
+    # VQ-VAE and the guide), which True trains on padded ones too
+    padding: bool | None = None
     with_audio: bool = True
+    whole_share: float = 0.0  # padded windows: this share of them whole instead (what a model keeps of whole ones)
 
     def __post_init__(self) -> None:
         if not 1 <= self.min_frames < self.max_frames:
             raise ValueError(f"training windows need 1 <= min_frames ({self.min_frames}) < max_frames "
                              f"({self.max_frames})")
+        if not 0 <= self.whole_share <= 1:
+            raise ValueError(f"whole_share must be between 0 and 1, got {self.whole_share}")
 
     @property
     def keyframes(self) -> int:
@@ -70,7 +75,9 @@ class TrainingWindows(Dataset):
         frames, cfg = len(self.bodies[name]), self.config
         for _ in range(100):
             start = int(rng.integers(0, frames - cfg.max_frames + 1))
-            n = int(rng.integers(cfg.min_frames, cfg.max_frames)) if cfg.padding else cfg.max_frames
+            # no draw for the share unless asked: the windows of a run without one stay as they were
+            whole = cfg.padding is False or (cfg.whole_share > 0 and rng.random() < cfg.whole_share)
+            n = cfg.max_frames if whole else int(rng.integers(cfg.min_frames, cfg.max_frames))
             if self.face_valid[name][start : start + n].any():
                 return start, n
         raise CorpusError(f"{self.corpus.directory}/{name}: no window with a visible face in 100 draws")

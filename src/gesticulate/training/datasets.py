@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import torch
@@ -50,8 +50,7 @@ class ModelWindows(TrainingWindows):
 
     def __init__(self, corpus: Corpus, split: str, window: WindowConfig, inputs: WindowInputs, seed: int = 0,
                  length: int | None = None, stats: Stats | None = None) -> None:
-        window = WindowConfig(window.min_frames, window.max_frames, window.keyframe_step, window.padding,
-                              with_audio=inputs.waveform)
+        window = replace(window, with_audio=inputs.waveform)
         super().__init__(corpus, split, window, seed, length, stats)
         self.inputs = inputs
         self._features: dict[str, np.ndarray] = {}  # memory maps, opened lazily in each worker

@@ -232,7 +232,9 @@ def _loaders(kind: ModelKind, model: nn.Module, data: TrainingData, r: Recipe, l
         raise TrainingError(f"the {kind.name} model takes guide poses every {stride} frames, the windows have keyframes "
                             f"every {window.keyframe_step}")
     # the diffusion models see 400-599 frames padded to 600 (so they learn to stop anywhere), VQ and guide whole windows
-    window = replace(window, padding=not kind.whole_windows)
+    # unless told to pad (a guide for a stream's first, short windows)
+    if window.padding is None:
+        window = replace(window, padding=not kind.whole_windows)
     if data.people:
         def windows(split: str, seed: int, length: int | None = None) -> PeopleWindows:
             return _people_windows(data, split, window, inputs, seed, length)
