@@ -449,6 +449,8 @@ def test_cli(rig_corpus, official_corpus, tmp_path):
     record = json.loads((tmp_path / "tuned" / "vq" / "training.json").read_text())
     assert (record["recipe"]["lr"], record["recipe"]["warmup_steps"], record["window"]["min_frames"]) == (2e-3, 1, 75)
     assert record["window"]["padding"] is True  # the VQ-VAE, given a shortest window, trains on padded ones
+    alone = runner.invoke(train_app, ["guide", "--data", str(rig_corpus), "--out", str(out), "--whole-share", "0.5"])
+    assert alone.exit_code == 2 and "needs --min-window" in alone.output
     too_long = runner.invoke(train_app, [*tuned, "4", "--force"])
     assert too_long.exit_code == 2 and "fewer than the 4 steps" in too_long.output
     face = runner.invoke(train_app, ["face", "--data", str(rig_corpus), "--out", str(out)])
