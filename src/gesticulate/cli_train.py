@@ -138,8 +138,7 @@ def _kind_command(kind: str):
         from gesticulate.training import train_model
 
         if whole_share and min_window is None:
-            raise typer.BadParameter("needs --min-window: without it the windows are the default ones",
-                                     param_hint="--whole-share")
+            fail("--whole-share needs --min-window: without it the windows are the default ones")
         window = (WindowConfig() if min_window is None
                   else WindowConfig(min_frames=round(min_window * FPS), padding=True, whole_share=whole_share))
         _report([_run(train_model, kind, steps=steps, batch_size=batch_size, lr=lr, warmup_steps=warmup_steps,

@@ -24,8 +24,8 @@ class WindowConfig:
     min_frames: int = 400
     max_frames: int = 600  # 20 s at 30 fps
     keyframe_step: int = 30  # 1 fps guide poses
-    # False: always max_frames; None: padded, but whole windows for the models that train on them by default (the
-    # VQ-VAE and the guide), which True trains on padded ones too
+    # True: every model's windows padded; None (training's default): all but the VQ-VAE's and the guide's, which
+    # take whole ones; False: always max_frames
     padding: bool | None = None
     with_audio: bool = True
     whole_share: float = 0.0  # padded windows: this share of them whole instead (what a model keeps of whole ones)
