@@ -5,7 +5,8 @@
                                         [--[no-]crossfade] [--[no-]grow] [--[no-]distilled-face]
                                         [--distilled-body] [--every 0.2 0.3] [--live-window 4] [--live-steps 4]
                                         [--immediate] [--live-distilled-face] [--live-distilled-body]
-                                        [--lead 30] [--lead-in 15] [--scene-starts] [--takes 1]
+                                        [--lead 30] [--guide-window 20] [--live-guide-window 20]
+                                        [--lead-in 15] [--scene-starts] [--takes 1]
 
 Rows, each chunk generated as its own person with --takes takes (seeds: the chunk's index, then on by the number of
 chunks; FD pools them as samples), against the ground truth of every person's validation chunks (never the test
@@ -14,7 +15,8 @@ scenes): offline generation at each of --steps; the stream in live streaming's w
 --spacing-face / --crossfade: other ones, the same hop); and the low-latency stream in the live page's windows
 (Pipeline.stream's `every`; --live-window: other lengths) at each of --every seconds and --live-steps (with
 --immediate, also each of those handing its frames out at once). --lead: both streams sample their guide keyframes
-that many frames early (Pipeline's lead). Figures: body FD_g, FD_k and keyframe speed peak, face FD_g, the three
+that many frames early (Pipeline's lead); --guide-window / --live-guide-window: the seconds of audio their guide
+transformer reads (Pipeline's guide_window). Figures: body FD_g, FD_k and keyframe speed peak, face FD_g, the three
 lip errors (mm^2), the listener/speaker motion ratio and the mouth's correlation with the self's loudness.
 --lead-in S streams S seconds of each scene before its chunk (and leaves out the chunks with less before them, in
 every row): streams in their steady state rather than at the start of a conversation, where the windows are still
@@ -99,6 +101,11 @@ def main() -> None:
                         help="frames the immediate rows hold back (one row each; Pipeline.stream's delay)")
     parser.add_argument("--lead", type=int, default=0,
                         help="frames before its frame that the streamed rows sample each guide keyframe")
+    parser.add_argument("--guide-window", type=float, default=STREAM_PIPELINE["guide_window"] / FPS,
+                        help="seconds of audio the guide of a shorter streamed window reads (Pipeline's guide_window; "
+                             "default live streaming's)")
+    parser.add_argument("--live-guide-window", type=float, default=0.0,
+                        help="the same for the low-latency rows (default the live page's: each window's own)")
     parser.add_argument("--takes", type=int, default=1, help="takes of each chunk in every row (one seed each)")
     parser.add_argument("--lead-in", type=float, default=0.0,
                         help="seconds of each scene streamed before its chunk, the chunks without as much before them "
@@ -116,16 +123,18 @@ def main() -> None:
     window = round(args.window * FPS)
     # one bundle loaded, three window plans over it
     windows = Pipeline(whole.bundle, whole.device, window=window, overlap=window - STREAM_HOP, crossfade=args.crossfade,
-                       grow=args.grow, lead=args.lead)
+                       grow=args.grow, lead=args.lead, guide_window=round(args.guide_window * FPS))
     live_window = round(args.live_window * FPS)
-    live = Pipeline(whole.bundle, whole.device, window=live_window, overlap=live_window - STREAM_HOP, lead=args.lead)
+    live = Pipeline(whole.bundle, whole.device, window=live_window, overlap=live_window - STREAM_HOP, lead=args.lead,
+                    guide_window=round(args.live_guide_window * FPS))
     early = f", keyframes {args.lead} frames early" * bool(args.lead)
     rows = {f"offline, {s} steps": offline(whole, s) for s in args.steps}
     if not args.no_windows:
         face = "distilled face" if args.distilled_face else f"face spacing {args.spacing_face:g}"
         rows[f"stream, windows of {window / FPS:g} s every {STREAM_HOP // FPS} s, {args.stream_steps} steps, "
              f"{face}{', distilled body' * args.distilled_body}{', crossfading' * args.crossfade}"
-             f"{', growing' * args.grow}{early}"] = \
+             f"{', growing' * args.grow}{early}"
+             f"{f', guide reads {args.guide_window:g} s' * bool(args.guide_window)}"] = \
             streamed(windows, None, lead_in=lead_in, steps=args.stream_steps, spacing_face=args.spacing_face,
                      distilled_face=args.distilled_face, distilled_body=args.distilled_body)
     for every in args.every:
@@ -133,7 +142,7 @@ def main() -> None:
             rows[f"low latency, {live_window / FPS:g} s every {every:g} s, {args.live_steps} steps"
                  f"{', immediate' * immediate}{f', {delay} frames held back' * bool(delay)}"
                  f"{', distilled face' * args.live_distilled_face}{', distilled body' * args.live_distilled_body}"
-                 f"{early}"] = \
+                 f"{early}{f', guide reads {args.live_guide_window:g} s' * bool(args.live_guide_window)}"] = \
                 streamed(live, round(FPS * every), immediate, lead_in, delay, steps=args.live_steps,
                          distilled_face=args.live_distilled_face, distilled_body=args.live_distilled_body)
     print(f"{len(chunks)} validation chunks of 20 s, {args.takes} take(s) each"

@@ -1,7 +1,8 @@
 """Streaming latency: audio fed at real-time pace in small chunks through Pipeline.stream.
 
     python benchmarks/streaming.py [--audio FILE] [--minutes 5] [--chunk-ms 100] [--window 10] [--hop 1]
-                                   [--every 0.2 [--immediate [--delay 0.067]]] [--lead 1] [--steps 8]
+                                   [--every 0.2 [--immediate [--delay 0.067]]] [--lead 1] [--guide-window 20]
+                                   [--steps 8]
                                    [--[no-]distilled-face] [--distilled-body]
                                    [--threads 2]
                                    [--paper]
@@ -76,6 +77,9 @@ def main() -> None:
     parser.add_argument("--lead", type=float, default=0.0,
                         help="seconds before its frame that each guide keyframe is sampled (the live page: "
                              f"{LIVE_LEAD / FPS:g})")
+    parser.add_argument("--guide-window", type=int, default=None,
+                        help="seconds of audio the guide of a shorter window reads (default live streaming's "
+                             f"{STREAM_PIPELINE['guide_window'] // FPS}, with --every 0: each window's own)")
     parser.add_argument("--paper", action="store_true", help="also a paper-preset bundle (random weights)")
     args = parser.parse_args()
     if args.immediate and args.every is None:
@@ -87,6 +91,8 @@ def main() -> None:
     plain = args.every is None  # live streaming's windows run with its face, joins and growing start (the same work)
     if args.distilled_face is None:
         args.distilled_face = STREAM_SETTINGS["distilled_face"] if plain else False
+    if args.guide_window is None:
+        args.guide_window = STREAM_PIPELINE["guide_window"] // FPS if plain else 0
     torch.set_num_threads(args.threads)
     clip = conversation(args.audio)
     audio = np.tile(clip, (int(np.ceil(args.minutes * 60 * SAMPLE_RATE / len(clip))), 1))[: int(args.minutes * 60
@@ -101,12 +107,13 @@ def main() -> None:
                                                             or args.distilled_body)))
     windows = dict(window=FPS * args.window, overlap=FPS * (args.window - args.hop),
                    crossfade=STREAM_PIPELINE["crossfade"] if plain else True, grow=STREAM_PIPELINE["grow"] and plain,
-                   lead=round(FPS * args.lead))
+                   lead=round(FPS * args.lead), guide_window=FPS * args.guide_window)
     live = "" if plain else (f", low latency every {args.every:g} s{', immediate' * args.immediate}"
                              f"{f', {args.delay:g} s held back' * bool(args.delay)}")
     print(f"{args.minutes:g} min of {args.audio.name} at real-time pace in {args.chunk_ms} ms chunks; windows of "
           f"{args.window} s every {args.hop} s{', growing' * windows['grow']}{live}"
-          f"{f', keyframes {args.lead:g} s ahead' * bool(args.lead)}; "
+          f"{f', keyframes {args.lead:g} s ahead' * bool(args.lead)}"
+          f"{f', the guide reading {args.guide_window} s' * bool(args.guide_window)}; "
           f"{args.steps} diffusion steps{' (the face distilled)' * args.distilled_face}"
           f"{' (the body distilled)' * args.distilled_body}; "
           f"{args.threads} torch thread(s)")

@@ -7,6 +7,7 @@ import time
 
 import numpy as np
 import pytest
+import torch
 
 from gesticulate.audio.load import AudioError
 from gesticulate.export.livelink import APPLE_ORDER
@@ -90,6 +91,40 @@ def test_a_stream_of_growing_windows_is_its_offline_motion_and_starts_a_stride_i
     np.testing.assert_array_equal(face, offline.face[0])
     if seconds > 5:  # one second out each second from the second second on, not after the first whole window
         assert [c.stop for c in chunks[:4]] == [30, 60, 90, 120]
+
+
+def test_a_guide_window_gives_the_guide_that_much_audio_the_last_frame_held(pipe: Pipeline, monkeypatch) -> None:
+    """guide_window: however short a window (a stream's first), its guide transformer reads that much audio, the
+    window's own and then its last frame's input held over the rest, and samples only the window's keyframes; the
+    clip's last window, after which the conversation is over, reads its own audio alone, as every window does
+    without a guide_window. A stream is still its offline motion."""
+    read = []  # (audio, keyframes, num_frames) of every guide call
+    sample = pipe.bundle.guide.sample
+
+    def spy(audio, num_keyframes=None, *, num_frames=None, **kwargs):
+        read.append((audio, num_keyframes, num_frames))
+        return sample(audio, num_keyframes, num_frames=num_frames, **kwargs)
+
+    monkeypatch.setattr(pipe.bundle.guide, "sample", spy)
+    windows = dict(window=150, overlap=120, fade=30, crossfade=False, grow=True)
+    held = Pipeline(pipe.bundle, pipe.device, **windows, guide_window=200)
+    rng = np.random.default_rng(5)
+    audio = (0.1 * rng.standard_normal((int(2.5 * 48_000), 2))).astype(np.float32)
+    offline = held(audio, steps=STEPS, seed=4)
+    assert [(k, t) for _, k, t in read] == [(1, 200), (2, 200), (3, 75)]  # 1 s, 2 s, then the last window of 2.5 s
+    for (x, _, _), frames in zip(read[:2], (30, 60), strict=True):
+        r = x.shape[1] // 200  # audio feature frames per motion frame
+        tail = x[:, frames * r :].reshape(x.shape[0], 200 - frames, r, *x.shape[2:])
+        assert torch.equal(tail, x[:, None, (frames - 1) * r : frames * r].expand_as(tail))
+    face, body, _ = joined(held.stream(chunked(audio, rng), steps=STEPS, seed=4))
+    np.testing.assert_array_equal(body, offline.body[0])
+    np.testing.assert_array_equal(face, offline.face[0])
+    assert offline.settings["guide_window"] == 200
+    read.clear()
+    plain = Pipeline(pipe.bundle, pipe.device, **windows)(audio, steps=STEPS, seed=4)
+    assert [t for _, _, t in read] == [30, 60, 75] and not np.allclose(plain.body, offline.body)
+    with pytest.raises(ValueError, match=r"guide_window=-1: give a whole number of frames, 0 or more"):
+        Pipeline(pipe.bundle, pipe.device, guide_window=-1)
 
 
 def test_windows_that_sample_their_keyframes_ahead_give_the_body_the_next_one(pipe: Pipeline, monkeypatch) -> None:
@@ -295,14 +330,14 @@ def test_the_stream_command_from_a_file_and_from_stdin_with_live_link(bundle_dir
         receiver.bind(("127.0.0.1", 0))
         receiver.settimeout(5)
         port = receiver.getsockname()[1]
-        result = runner.invoke(app, ["stream", str(tmp_path / "talk.wav"), *common, "--grow", "--livelink",
-                                     f"127.0.0.1:{port}"])
+        result = runner.invoke(app, ["stream", str(tmp_path / "talk.wav"), *common, "--grow", "--guide-window", "3",
+                                     "--livelink", f"127.0.0.1:{port}"])
         assert result.exit_code == 0, result.output
         packets = [decode(receiver.recv(4096)) for _ in range(90)]
     assert [p.frame for p in packets] == list(range(90))
     assert re.search(r"frames 0-29 \(1\.0 s\)", result.output)  # --grow: the first second out on its own
     motion = Motion.load(tmp_path / "o" / "talk.npz")
-    assert motion.body.shape == (1, 90, 315)
+    assert motion.body.shape == (1, 90, 315) and motion.settings["guide_window"] == 3
     jaw = APPLE_ORDER.index("JawOpen")  # what Unreal shows is the motion written
     np.testing.assert_allclose([p.values[jaw] for p in packets], motion.face[0, :, blendshape_index("jawOpen")],
                                atol=1e-6)
@@ -335,6 +370,7 @@ def test_the_stream_command_from_a_file_and_from_stdin_with_live_link(bundle_dir
      "--every 2: give 1/30 s (one frame) to half of --window minus --hop (1.5 s)"),
     (["X.wav", "--immediate"], "--immediate is for the low-latency stream: give --every too"),
     (["X.wav", "--lead", "1.5"], "--lead 1.5: give 0 to 1 second (one guide keyframe period)"),
+    (["X.wav", "--guide-window", "-1"], "--guide-window -1: give 0 (each window's own audio) or more seconds"),
     (["X.wav", "--every", "0.2", "--delay", "0.1"], "--delay 0.1: give it with --immediate, from 1/30 s"),
     (["X.wav", "--every", "0.2", "--immediate", "--delay", "0.2"], "to less than --every"),
     (["X.wav", "--window", "4", "--hop", "1", "--every", "0.5", "--grow"], "--grow is for windows every --hop"),

@@ -70,7 +70,7 @@ class Pipeline:
 
     def __init__(self, bundle: Bundle, device: torch.device | str = "cpu", *, window: int = WINDOW,
                  overlap: int = OVERLAP, fade: int = FADE, crossfade: bool = True, grow: bool = False,
-                 lead: int = 0):
+                 lead: int = 0, guide_window: int = 0):
         self.bundle, self.device = bundle, torch.device(device)
         self.window, self.overlap, self.fade, self.crossfade, self.grow = window, overlap, fade, crossfade, grow
         self.stride = bundle.body.config.guide_stride
@@ -78,6 +78,9 @@ class Pipeline:
         if not (isinstance(lead, int) and 0 <= lead <= self.stride):
             raise ValueError(f"lead={lead!r}: give a whole number of frames from 0 to {self.stride}")
         self.lead = lead
+        if not (isinstance(guide_window, int) and guide_window >= 0):
+            raise ValueError(f"guide_window={guide_window!r}: give a whole number of frames, 0 or more")
+        self.guide_window = guide_window
         self.specs = {
             "guide": InputSpec.of(bundle.guide.config.audio) if bundle.guide is not None else None,
             "body": InputSpec.of(bundle.body.config.audio) if bundle.body.audio_encoder is not None else None,
@@ -100,7 +103,11 @@ class Pipeline:
         each window also samples the guide keyframes of the `lead` frames after it, its audio's last frame held over
         them (the audio so far is all a stream has), and its body moves towards them. A stream's newest frames then
         head for their next keyframe instead of holding the last one and jumping when it comes (docs/models.md,
-        "Keyframes ahead of the stream").
+        "Keyframes ahead of the stream"). guide_window (frames): the guide transformer of a shorter window reads
+        this much audio, the window's last frame held over the rest as over the lead (a stream's windows end at
+        the audio so far; the clip's last window, after which the conversation is over, reads its own alone; 0:
+        every window its own). A stream's first windows then give the guide a whole window of audio, as it was
+        trained on, not 1, 2, 3 ... s (docs/models.md, "The guide's whole window").
         """
         return cls(load_bundle(directory, device, face=face, body=body), device, **kwargs)
 
@@ -155,7 +162,8 @@ class Pipeline:
         stages = len(opts.parts) + (clip.track is not None)
         for i, win in enumerate(windows):
             self._window(clip, WindowInputs(wave, win.start, win.stop, samples, self.device), win, opts, gen, clock,
-                         lambda done: _report(progress, i * stages + done, len(windows) * stages), person)
+                         lambda done: _report(progress, i * stages + done, len(windows) * stages), person,
+                         end=i == len(windows) - 1)
         with clock("denormalise"):
             st = self.bundle.stats
             _denormalise(clip.body, st.pose_mean, st.pose_std)
@@ -166,6 +174,7 @@ class Pipeline:
         settings = {**asdict(opts), "parts": list(opts.parts), "person": None if index is None else self.people[index],
                     "window": self.window, "overlap": self.overlap,
                     "fade": self.fade, "crossfade": self.crossfade, "grow": self.grow, "lead": self.lead,
+                    "guide_window": self.guide_window,
                     "windows": len(windows),
                     "frames": frames,
                     "bundle": str(self.bundle.directory),
@@ -231,21 +240,22 @@ class Pipeline:
         origin = final = 0
         computed = 0  # the clip frames the last window made: [origin, computed)
 
-        def run(stop: int, known: int, fade: int) -> None:
-            """The window of clip frames [origin, stop), its first `known` in-painted, then `fade` crossfading."""
+        def run(stop: int, known: int, fade: int, end: bool = False) -> None:
+            """The window of clip frames [origin, stop), its first `known` in-painted, then `fade` crossfading; end:
+            the stream's last, ending with its audio."""
             context = min(1, origin)  # the frame before the window, which its features read
             inputs = WindowInputs(audio.samples, context, context + stop - origin, 1, self.device)
             with torch.inference_mode():  # per window: a generator must not leave it on between yields
                 self._window(clip, inputs, Window(0, stop - origin, known, fade), opts, gen, clock,
-                             lambda done: None, person, origin)
+                             lambda done: None, person, origin, end)
 
         plan = window_plan(w, self.overlap, self.fade, self.stride, self.grow)  # offline generation's windows
         upcoming, ran = next(plan), None
 
-        def planned(win: Window) -> None:  # a window of the plan, in clip frames
+        def planned(win: Window, end: bool = False) -> None:  # a window of the plan, in clip frames
             while origin < win.start:
                 shift()
-            run(win.stop, win.known, win.fade)
+            run(win.stop, win.known, win.fade, end)
 
         def hand_out(stop: int) -> MotionChunk:
             nonlocal final
@@ -266,11 +276,12 @@ class Pipeline:
             if clip.track is not None:
                 clip.track.keep_for(self.bundle.vq, origin // self.stride)
 
-        def live(stop: int, out: int) -> Iterator[MotionChunk]:  # a window ending at `stop`; frames up to `out` go
+        def live(stop: int, out: int, end: bool = False) -> Iterator[MotionChunk]:
+            """A window ending at `stop`; frames up to `out` go out."""
             nonlocal computed
             while stop - origin > w:
                 shift()
-            run(stop, final - origin, computed - final)  # what is out in-painted, the last window's rest crossfaded
+            run(stop, final - origin, computed - final, end)  # what is out in-painted, the last one's rest crossfaded
             computed = stop
             if out > final:
                 yield hand_out(out)
@@ -300,10 +311,10 @@ class Pipeline:
             raise AudioError("the stream held no audio")
         if every is not None:
             if total > final:
-                yield from live(total, total)
+                yield from live(total, total, end=True)
             return
         if ran is None or total > ran.stop:  # where offline generation plans one more window, cut at the end
-            planned(Window(upcoming.start, total, upcoming.known, upcoming.fade))
+            planned(Window(upcoming.start, total, upcoming.known, upcoming.fade), end=True)
         if total > final:
             yield hand_out(total)
 
@@ -338,10 +349,11 @@ class Pipeline:
 
     def _window(self, clip: _Clip, inputs: WindowInputs, win: Window, opts: SamplingSettings, gen: torch.Generator,
                 clock: "_Clock", report: Callable[[int], None], person: torch.Tensor | None = None,
-                origin: int = 0) -> None:
+                origin: int = 0, end: bool = False) -> None:
         """Guide poses, then body, then face for one window, joined into the clip's buffers; person (S,): who moves
         (a person-conditioned bundle), None otherwise. `win` is in the buffers' frames, whose first is frame
-        `origin` of the clip (a stream keeps only its recent frames; a multiple of the guide stride)."""
+        `origin` of the clip (a stream keeps only its recent frames; a multiple of the guide stride); end: the
+        clip's last window, which ends where its audio does."""
         done = 0
         diffusion = dict(sampler=opts.sampler, steps=opts.steps, generator=gen, batch_size=opts.samples)
         used = {"guide": clip.track is not None, "body": "body" in opts.parts, "face": "face" in opts.parts}
@@ -351,7 +363,7 @@ class Pipeline:
         guide_poses = None
         if clip.track is not None:
             with clock("guide"):
-                guide_poses = self._guide_poses(clip.track, inputs, win, opts, gen, person, origin)
+                guide_poses = self._guide_poses(clip.track, inputs, win, opts, gen, person, origin, end)
                 first, inside = win.start // self.stride, num_guide_poses(win.frames, self.stride)
                 clip.guide[:, first : first + inside] = guide_poses[:, :inside].cpu().numpy()  # not the lead's
             done += 1
@@ -405,17 +417,19 @@ class Pipeline:
         return None if spec is None else inputs(spec)
 
     def _guide_poses(self, track: GuideTrack, inputs: WindowInputs, win: Window, opts: SamplingSettings,
-                     gen: torch.Generator, person: torch.Tensor | None = None, origin: int = 0) -> torch.Tensor:
+                     gen: torch.Generator, person: torch.Tensor | None = None, origin: int = 0,
+                     end: bool = False) -> torch.Tensor:
         """Sample this window's guide tokens (and those of the `lead` frames after it), continuing the overlap's, and
-        decode them to guide poses."""
+        decode them to guide poses; end: the clip's last window (no guide_window held after it)."""
         first, count = (origin + win.start) // self.stride, num_guide_poses(win.frames + self.lead, self.stride)
         if track.filled >= first + count:  # a low-latency stream's window that reached no new keyframe
             return track.poses(self.bundle.vq, first, count)
         audio, frames = self._input(inputs, "guide"), win.frames
-        if self.lead:  # the lead's audio is not in yet: the conversation as it is now (its last frame's input) held
+        held = max(self.lead, 0 if end else self.guide_window - frames)  # the lead's audio, the rest: not in yet
+        if held:  # the conversation as it is now (its last frame's input) held over them
             last = audio[:, -(audio.shape[1] // frames) :]
-            audio = torch.cat([audio, last.repeat(1, self.lead, *[1] * (last.dim() - 2))], 1)
-            frames += self.lead
+            audio = torch.cat([audio, last.repeat(1, held, *[1] * (last.dim() - 2))], 1)
+            frames += held
         tokens = self.bundle.guide.sample(audio, count, num_frames=frames, top_p=opts.top_p,
                                           temperature=opts.temperature, generator=gen,
                                           prefix=track.prefix(first, count), guidance_scale=opts.guidance_guide,
