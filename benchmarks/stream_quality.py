@@ -101,11 +101,10 @@ def main() -> None:
                         help="frames the immediate rows hold back (one row each; Pipeline.stream's delay)")
     parser.add_argument("--lead", type=int, default=0,
                         help="frames before its frame that the streamed rows sample each guide keyframe")
-    parser.add_argument("--guide-window", type=float, default=STREAM_PIPELINE["guide_window"] / FPS,
-                        help="seconds of audio the guide of a shorter streamed window reads (Pipeline's guide_window; "
-                             "default live streaming's)")
-    parser.add_argument("--live-guide-window", type=float, default=0.0,
-                        help="the same for the low-latency rows (default the live page's: each window's own)")
+    parser.add_argument("--guide-window", type=float, default=0.0,
+                        help="seconds of audio the guide of a shorter streamed window reads, the audio so far held "
+                             "over the rest (Pipeline's guide_window; 0: each window's own)")
+    parser.add_argument("--live-guide-window", type=float, default=0.0, help="the same for the low-latency rows")
     parser.add_argument("--takes", type=int, default=1, help="takes of each chunk in every row (one seed each)")
     parser.add_argument("--lead-in", type=float, default=0.0,
                         help="seconds of each scene streamed before its chunk, the chunks without as much before them "

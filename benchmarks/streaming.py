@@ -77,9 +77,9 @@ def main() -> None:
     parser.add_argument("--lead", type=float, default=0.0,
                         help="seconds before its frame that each guide keyframe is sampled (the live page: "
                              f"{LIVE_LEAD / FPS:g})")
-    parser.add_argument("--guide-window", type=int, default=None,
-                        help="seconds of audio the guide of a shorter window reads (default live streaming's "
-                             f"{STREAM_PIPELINE['guide_window'] // FPS}, with --every 0: each window's own)")
+    parser.add_argument("--guide-window", type=int, default=0,
+                        help="seconds of audio the guide of a shorter window reads, the audio so far held over the "
+                             "rest (Pipeline's guide_window; 0: each window's own)")
     parser.add_argument("--paper", action="store_true", help="also a paper-preset bundle (random weights)")
     args = parser.parse_args()
     if args.immediate and args.every is None:
@@ -91,8 +91,6 @@ def main() -> None:
     plain = args.every is None  # live streaming's windows run with its face, joins and growing start (the same work)
     if args.distilled_face is None:
         args.distilled_face = STREAM_SETTINGS["distilled_face"] if plain else False
-    if args.guide_window is None:
-        args.guide_window = STREAM_PIPELINE["guide_window"] // FPS if plain else 0
     torch.set_num_threads(args.threads)
     clip = conversation(args.audio)
     audio = np.tile(clip, (int(np.ceil(args.minutes * 60 * SAMPLE_RATE / len(clip))), 1))[: int(args.minutes * 60

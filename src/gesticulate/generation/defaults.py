@@ -57,21 +57,14 @@ STREAM_CROSSFADE = False
 # that grow" and "A distilled face for a stream's short windows"
 STREAM_DISTILLED_FACE = True
 STREAM_GROW = True
-# and the guide transformer of every window but the last reading 20 s of audio, the window's last frame held over
-# what is not in yet: a stream's first windows gave it 1, 2, 3 ... s, its steady ones 15 s, where it was trained on 20
-# s alone (offline, the same on 10 s clips moved the listener more: 0.241 -> 0.301; 36 validation chunks, 2 samples):
-# docs/models.md, "The guide's whole window"
-STREAM_GUIDE_WINDOW = WINDOW
 # live streaming put together once: the Pipeline's windows, the settings of its runs, and its command line
 STREAM_PIPELINE = MappingProxyType({"window": STREAM_WINDOW, "overlap": STREAM_WINDOW - STREAM_HOP,
-                                    "crossfade": STREAM_CROSSFADE, "grow": STREAM_GROW,
-                                    "guide_window": STREAM_GUIDE_WINDOW})
+                                    "crossfade": STREAM_CROSSFADE, "grow": STREAM_GROW})
 STREAM_SETTINGS = MappingProxyType({"steps": STREAM_STEPS, "spacing_face": STREAM_SPACING_FACE,
                                     "distilled_face": STREAM_DISTILLED_FACE})
 STREAM_COMMAND = (f"gesticulate stream --window {STREAM_WINDOW // 30} --hop {STREAM_HOP // 30} --steps {STREAM_STEPS}"
                   + (" --distilled-face" if STREAM_DISTILLED_FACE else f" --spacing-face {STREAM_SPACING_FACE:g}")
-                  + " --no-crossfade" * (not STREAM_CROSSFADE) + " --grow" * STREAM_GROW
-                  + f" --guide-window {STREAM_GUIDE_WINDOW // 30}" * bool(STREAM_GUIDE_WINDOW))
+                  + " --no-crossfade" * (not STREAM_CROSSFADE) + " --grow" * STREAM_GROW)
 # the web app's live page: a window ending at the newest audio every 0.3 s, 4 solver steps, each window's newest frames
 # crossfading into the next's. Every 0.1 s at 2 steps with the frames out at once brings the 95th percentile of the
 # latency to 0.50 s on 2 cores, but the motion jitters (FD_k 51x offline's): README, benchmarks/streaming.py
