@@ -6,7 +6,7 @@
                                         [--distilled-body] [--every 0.2 0.3] [--live-window 4] [--live-steps 4]
                                         [--immediate] [--live-distilled-face] [--live-distilled-body]
                                         [--lead 30] [--guide-window 20] [--live-guide-window 20]
-                                        [--lead-in 15] [--scene-starts] [--takes 1]
+                                        [--lead-in 15] [--scene-starts | --all-scenes] [--takes 1]
 
 Rows, each chunk generated as its own person with --takes takes (seeds: the chunk's index, then on by the number of
 chunks; FD pools them as samples), against the ground truth of every person's validation chunks (never the test
@@ -21,7 +21,8 @@ lip errors (mm^2), the listener/speaker motion ratio and the mouth's correlation
 --lead-in S streams S seconds of each scene before its chunk (and leaves out the chunks with less before them, in
 every row): streams in their steady state rather than at the start of a conversation, where the windows are still
 short or, without growing, the first one waits. --scene-starts keeps only the chunks that begin their scene, as every
-test chunk of the evaluation does: a conversation streamed from its very start.
+test chunk of the evaluation does: a conversation streamed from its very start. --all-scenes takes the first 20 s
+of every scene of every split instead, for a corpus no model trained on (a new one of the same people).
 """
 
 from __future__ import annotations
@@ -33,6 +34,7 @@ from pathlib import Path
 
 import numpy as np
 
+from gesticulate.data.people import open_people
 from gesticulate.evaluation import metrics
 from gesticulate.evaluation.beat import audio_onsets
 from gesticulate.evaluation.evaluate import CHUNK, MethodMotion, TestChunk, _behaviour, _lip_table
@@ -111,10 +113,16 @@ def main() -> None:
                              "left out of every row: streams in their steady state, not at a conversation's start")
     parser.add_argument("--scene-starts", action="store_true",
                         help="only the chunks that begin their scene (a conversation's start, as the evaluation's)")
+    parser.add_argument("--all-scenes", action="store_true",
+                        help="the first 20 s of every scene, every split: a corpus that no model trained on")
     args = parser.parse_args()
+    if args.all_scenes and (args.lead_in or args.scene_starts):
+        parser.error("--all-scenes takes every scene's start: leave out --lead-in and --scene-starts")
     lead_in = round(args.lead_in * FPS)
-    chunks = [c for c in validation_chunks(args.people, args.chunks_per_person)
-              if c.start >= lead_in and (c.start == 0 or not args.scene_starts)]
+    chunks = ([TestChunk(corpus, person, scene, 0) for person, corpus in open_people(args.people).items()
+               for scene in corpus.names] if args.all_scenes else
+              [c for c in validation_chunks(args.people, args.chunks_per_person)
+               if c.start >= lead_in and (c.start == 0 or not args.scene_starts)])
     audio = [c.audio() for c in chunks]
     gt = MethodMotion(*(np.stack([c.takes()[0][k] for c in chunks]) for k in (0, 1)))
     onsets = [audio_onsets(a) for a in audio]
@@ -144,7 +152,8 @@ def main() -> None:
                  f"{early}{f', guide reads {args.live_guide_window:g} s' * bool(args.live_guide_window)}"] = \
                 streamed(live, round(FPS * every), immediate, lead_in, delay, steps=args.live_steps,
                          distilled_face=args.live_distilled_face, distilled_body=args.live_distilled_body)
-    print(f"{len(chunks)} validation chunks of 20 s, {args.takes} take(s) each"
+    which = "scene starts" if args.all_scenes else "validation chunks"
+    print(f"{len(chunks)} {which} of 20 s, {args.takes} take(s) each"
           + (f"; the streams start {args.lead_in:g} s before each" if lead_in else ""))
     for name, generate in rows.items():
         start = time.perf_counter()

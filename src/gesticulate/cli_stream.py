@@ -57,8 +57,8 @@ def stream_motion(
                                                    "sampled, from the audio so far: the newest motion heads for its "
                                                    "next keyframe instead of holding the last one."),
     guide_window: int = typer.Option(0, "--guide-window", help="Seconds of audio the guide transformer of a "
-                                                                      "shorter window reads, the audio so far held "
-                                                                      "over the rest (0: the window's own)."),
+                                                               "shorter window reads, the audio so far held over "
+                                                               "the rest (0: the window's own)."),
     livelink: Optional[str] = typer.Option(None, "--livelink", help="HOST:PORT: send the face as Live Link Face "
                                                                     "packets (Unreal / MetaHuman)."),
     model: Path = typer.Option(defaults.DEFAULT_MODEL, "--model", show_default="the bundled default model",
