@@ -22,7 +22,8 @@ lip errors (mm^2), the listener/speaker motion ratio and the mouth's correlation
 every row): streams in their steady state rather than at the start of a conversation, where the windows are still
 short or, without growing, the first one waits. --scene-starts keeps only the chunks that begin their scene, as every
 test chunk of the evaluation does: a conversation streamed from its very start. --all-scenes takes the first 20 s
-of every scene of every split instead, for a corpus no model trained on (a new one of the same people).
+of every scene of every split instead, test scenes too: for a corpus no model trained on (a new one of the same
+people), not the bundle's own.
 """
 
 from __future__ import annotations
