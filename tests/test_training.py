@@ -12,6 +12,7 @@ import pytest
 import torch
 from conftest import make_corpus
 from lightning.pytorch.callbacks import Callback
+from safetensors.torch import save_file
 from typer.testing import CliRunner
 
 from gesticulate.audio.features import LogMelConfig
@@ -329,6 +330,22 @@ def test_a_run_starts_from_a_trained_model_of_the_same_config_only(bundle, rig_c
     with pytest.raises(TrainingError, match="no finished model"):
         train_model("guide", rig_corpus, tmp_path / "b", configs=rig_configs, start_from=tmp_path, **still)
 
+
+
+def test_a_face_started_from_another_trains_on_out_s_lip_regressor(bundle, rig_corpus, rig_configs, tmp_path):
+    out, _ = bundle
+    shutil.copytree(out / "lip", tmp_path / "lip")
+    lip = load_model(tmp_path / "lip")
+    with torch.no_grad():  # another lip regressor than the one inside the face it starts from
+        for p in lip.parameters():
+            p.add_(1.0)
+    save_file(lip.state_dict(), str(tmp_path / "lip" / "model.safetensors"))
+    still = dict(recipe=dataclasses.replace(RECIPE, lr=0.0), window=WINDOW, progress=False)
+    result = train_model("face", rig_corpus, tmp_path, configs=rig_configs, start_from=out / "face", **still)
+    start, trained = load_model(out / "face").state_dict(), load_model(result.directory).state_dict()
+    inside = [k for k in trained if k.startswith("lip_regressor.")]
+    assert inside and all(torch.equal(trained[k], lip.state_dict()[k.removeprefix("lip_regressor.")]) for k in inside)
+    assert all(torch.equal(start[k], trained[k]) for k in trained if k not in inside)
 
 class _StopAt(Callback):
     def __init__(self, step: int) -> None:

@@ -177,6 +177,15 @@ def _build(kind: ModelKind, config: Any, out_dir: Path, data_dir: Path,
     return kind.make(config, frozen), frozen
 
 
+def _load_start(model: nn.Module, weights: dict, frozen: dict[str, nn.Module]) -> None:
+    """The start's weights but for the frozen models inside it, which stay OUT's: a face started from another trains on
+    OUT/lip's regressor, the one its training record names, even where the start was trained on another."""
+    inside = tuple(f"{name}." for name, m in model.named_modules() if any(m is f for f in frozen.values()))
+    state = model.state_dict()
+    state.update({k: v for k, v in weights.items() if not k.startswith(inside)})
+    model.load_state_dict(state)
+
+
 def _check_run_config(run_dir: Path, model: nn.Module, depends_on: dict) -> None:
     """A resumed run must rebuild the network it checkpointed, on the same frozen models; the first start
     records both."""
@@ -291,7 +300,8 @@ def train_model(
     the training window lengths (the paper's: 400-600 frames, keyframes every 30). `data_dir` may be a people
     directory: one person-conditioned model of all its people (num_people set from it). `start_from`: a finished
     model directory of this kind and config (a release's too) whose weights a new run starts from instead of
-    random ones (its steps come on top; a resumed run's checkpoint wins). `distil_from`: a finished face or body model
+    random ones (its steps come on top; a resumed run's checkpoint wins), but for the frozen models inside it (the
+    face's lip regressor), which are OUT's. `distil_from`: a finished face or body model
     of this config to distil into the few-step sampler `few_step` says (its timesteps and the teacher's guidance;
     models/distillation.py), which starts from its weights, into OUT/face-distilled (OUT/face-wo-L-distilled) or
     OUT/body-distilled.
@@ -346,7 +356,7 @@ def train_model(
     torch.manual_seed(seed)  # the initial weights too are the seed's, whatever ran before in this process
     model, frozen = _build(what, config, out_dir, data_dir, corpus)
     if start is not None:
-        model.load_state_dict(start[0])
+        _load_start(model, start[0], frozen)
     needs_features = audio_input(model) == "features"
     if needs_features:
         for c in data.corpora.values():
