@@ -340,7 +340,8 @@ def test_a_face_started_from_another_trains_on_out_s_lip_regressor(bundle, rig_c
         for p in lip.parameters():
             p.add_(1.0)
     save_file(lip.state_dict(), str(tmp_path / "lip" / "model.safetensors"))
-    still = dict(recipe=dataclasses.replace(RECIPE, lr=0.0), window=WINDOW, progress=False)
+    # lr 0: nothing moves; the weights' EMA neither, not even by rounding, frozen or not
+    still = dict(recipe=dataclasses.replace(RECIPE, lr=0.0, ema_decay=0.99), window=WINDOW, progress=False)
     result = train_model("face", rig_corpus, tmp_path, configs=rig_configs, start_from=out / "face", **still)
     start, trained = load_model(out / "face").state_dict(), load_model(result.directory).state_dict()
     inside = [k for k in trained if k.startswith("lip_regressor.")]

@@ -34,6 +34,8 @@ class WarmupEMA(WeightAveraging):
 
         @torch.no_grad()
         def avg_fn(averaged: torch.Tensor, current: torch.Tensor, num_averaged: torch.Tensor) -> torch.Tensor:
+            if torch.equal(averaged, current):  # a frozen model inside (the face's lip regressor) stays bit for bit
+                return current
             d = ema_decay_at(int(num_averaged), decay)
             return d * averaged + (1.0 - d) * current
 
