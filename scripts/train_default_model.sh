@@ -6,9 +6,9 @@
 #   bash scripts/train_default_model.sh [WORKDIR] [all|model|ablations|distil]   (default: out/default-model all)
 #
 # Three stages, each under 2.5 hours on 2 cores: "model" (the corpus, the five models, the bundle's release),
-# "ablations" (the paper's four ablations and their release) and "distil" (the face trained on again and distilled
-# into live streaming's few-step face, the body distilled into the low-latency stream's, after "model", and their
-# release); "all" runs all three. The first two run
+# "ablations" (the paper's four ablations and their release) and "distil" (the face trained on again, the lip
+# regressor trained on and the face on it, that face distilled into live streaming's few-step face, the body distilled
+# into the low-latency stream's, after "model", and their release); "all" runs all three. The first two run
 # two chains side by side with one torch thread each (faster than one run on two threads on a 2-core machine). Every
 # step resumes from its last checkpoint and a finished model is skipped, so the same command continues an
 # interrupted run.
@@ -20,6 +20,7 @@ case $stage in all|model|ablations|distil) ;; *) echo "unknown stage '$stage': c
 corpus=$work/people bundle=$work/bundle
 continued=$work/continued  # the faces trained on gently; released over the bundle's 3000-step ones
 again=$work/continued-again  # and 600 steps more the same way, released over those
+lipped=$work/continued-lip  # the lip regressor trained on, and that face 600 steps on it, released over those
 continued_body=$work/continued-body  # the body trained on gently, released over the bundle's
 bash scripts/setup.sh all
 g=.venv/bin/gesticulate
@@ -89,13 +90,18 @@ if [ "$stage" = all ] || [ "$stage" = ablations ]; then
   $g train release --out "$again" --to models/default-ablations --ablations  # the face w/o L trained on twice
 fi
 if [ "$stage" = all ] || [ "$stage" = distil ]; then
-  # the continued face trained on again (as its w/o L ablation was), then distilled into 4 single passes, from
-  # windows' prefixes as well as whole ones (docs/models.md, "A face distilled for live streaming", "A distilled face
-  # for a stream's short windows"), alone on both cores; both released into the bundle
+  # the continued face trained on again (as its w/o L ablation was); the lip regressor trained 2000 steps more (its
+  # 700 were far from converged) and that face 600 steps more on it (docs/models.md, "A lip regressor trained on");
+  # that face distilled into 4 single passes, from windows' prefixes as well as whole ones ("A face distilled for
+  # live streaming", "A distilled face for a stream's short windows"); alone on both cores; all three released into
+  # the bundle
   continue_model "$continued" "$again" face 600 --threads 2  # the later --threads wins over the function's 1
-  $g train face --data "$corpus" --out "$again" --steps 1000 --lr 1e-4 --warmup-steps 50 --threads 2 \
-    --distil-from "$again/face"
-  $g train release --out "$again" --to src/gesticulate/assets/default-model --person bram
+  $g train lip --data "$corpus" --out "$lipped" --steps 2000 --threads 2 --start-from "$bundle/lip"
+  $g train face --data "$corpus" --out "$lipped" --steps 600 --lr 1e-4 --warmup-steps 50 --threads 2 \
+    --start-from "$again/face"  # on OUT's lip regressor, the one just trained
+  $g train face --data "$corpus" --out "$lipped" --steps 1000 --lr 1e-4 --warmup-steps 50 --threads 2 \
+    --distil-from "$lipped/face"
+  $g train release --out "$lipped" --to src/gesticulate/assets/default-model --person bram
   # the continued body distilled into 2 single passes, from prefixes that end at any frame, for the low-latency
   # stream (docs/models.md, "A distilled body"), and released into the bundle
   $g train body --data "$corpus" --out "$continued_body" --steps 1000 --lr 1e-4 --warmup-steps 50 --threads 2 \
