@@ -5,7 +5,7 @@
                                         [--[no-]crossfade] [--[no-]grow] [--[no-]distilled-face]
                                         [--distilled-body] [--every 0.2 0.3] [--live-window 4] [--live-steps 4]
                                         [--immediate] [--live-distilled-face] [--live-distilled-body]
-                                        [--lead 30] [--guide-window 20] [--live-guide-window 20]
+                                        [--lead 30] [--guide-window 20] [--live-guide-window 20] [--guide-preroll 15]
                                         [--lead-in 15] [--scene-starts | --all-scenes] [--takes 1]
 
 Rows, each chunk generated as its own person with --takes takes (seeds: the chunk's index, then on by the number of
@@ -16,8 +16,9 @@ scenes): offline generation at each of --steps; the stream in live streaming's w
 (Pipeline.stream's `every`; --live-window: other lengths) at each of --every seconds and --live-steps (with
 --immediate, also each of those handing its frames out at once). --lead: both streams sample their guide keyframes
 that many frames early (Pipeline's lead); --guide-window / --live-guide-window: the seconds of audio their guide
-transformer reads (Pipeline's guide_window). Figures: body FD_g, FD_k and keyframe speed peak, face FD_g, the three
-lip errors (mm^2), the listener/speaker motion ratio and the mouth's correlation with the self's loudness.
+transformer reads (Pipeline's guide_window); --guide-preroll: the seconds of a quiet room every row's guide hears
+before the conversation (Pipeline's guide_preroll). Figures: body FD_g, FD_k and keyframe speed peak, face FD_g, the
+three lip errors (mm^2), the listener/speaker motion ratio and the mouth's correlation with the self's loudness.
 --lead-in S streams S seconds of each scene before its chunk (and leaves out the chunks with less before them, in
 every row): streams in their steady state rather than at the start of a conversation, where the windows are still
 short or, without growing, the first one waits. --scene-starts keeps only the chunks that begin their scene, as every
@@ -108,6 +109,9 @@ def main() -> None:
                         help="seconds of audio the guide of a shorter streamed window reads, the audio so far held "
                              "over the rest (Pipeline's guide_window; 0: each window's own)")
     parser.add_argument("--live-guide-window", type=float, default=0.0, help="the same for the low-latency rows")
+    parser.add_argument("--guide-preroll", type=int, default=0,
+                        help="seconds of a quiet room every row's guide hears before the conversation "
+                             "(Pipeline's guide_preroll)")
     parser.add_argument("--takes", type=int, default=1, help="takes of each chunk in every row (one seed each)")
     parser.add_argument("--lead-in", type=float, default=0.0,
                         help="seconds of each scene streamed before its chunk, the chunks without as much before them "
@@ -127,14 +131,16 @@ def main() -> None:
     audio = [c.audio() for c in chunks]
     gt = MethodMotion(*(np.stack([c.takes()[0][k] for c in chunks]) for k in (0, 1)))
     onsets = [audio_onsets(a) for a in audio]
-    whole = Pipeline.from_pretrained(args.bundle)
+    preroll = FPS * args.guide_preroll
+    whole = Pipeline.from_pretrained(args.bundle, guide_preroll=preroll)
     window = round(args.window * FPS)
     # one bundle loaded, three window plans over it
     windows = Pipeline(whole.bundle, whole.device, window=window, overlap=window - STREAM_HOP, crossfade=args.crossfade,
-                       grow=args.grow, lead=args.lead, guide_window=round(args.guide_window * FPS))
+                       grow=args.grow, lead=args.lead, guide_window=round(args.guide_window * FPS),
+                       guide_preroll=preroll)
     live_window = round(args.live_window * FPS)
     live = Pipeline(whole.bundle, whole.device, window=live_window, overlap=live_window - STREAM_HOP, lead=args.lead,
-                    guide_window=round(args.live_guide_window * FPS))
+                    guide_window=round(args.live_guide_window * FPS), guide_preroll=preroll)
     early = f", keyframes {args.lead} frames early" * bool(args.lead)
     rows = {f"offline, {s} steps": offline(whole, s) for s in args.steps}
     if not args.no_windows:
@@ -155,6 +161,7 @@ def main() -> None:
                          distilled_face=args.live_distilled_face, distilled_body=args.live_distilled_body)
     which = "scene starts" if args.all_scenes else "validation chunks"
     print(f"{len(chunks)} {which} of 20 s, {args.takes} take(s) each"
+          + f"; the guide hears {args.guide_preroll} s of a quiet room first" * bool(preroll)
           + (f"; the streams start {args.lead_in:g} s before each" if lead_in else ""))
     for name, generate in rows.items():
         start = time.perf_counter()

@@ -2,6 +2,7 @@
 
     python benchmarks/streaming.py [--audio FILE] [--minutes 5] [--chunk-ms 100] [--window 10] [--hop 1]
                                    [--every 0.2 [--immediate [--delay 0.067]]] [--lead 1] [--guide-window 20]
+                                   [--guide-preroll 15]
                                    [--steps 8]
                                    [--[no-]distilled-face] [--distilled-body]
                                    [--threads 2]
@@ -80,6 +81,9 @@ def main() -> None:
     parser.add_argument("--guide-window", type=int, default=0,
                         help="seconds of audio the guide of a shorter window reads, the audio so far held over the "
                              "rest (Pipeline's guide_window; 0: each window's own)")
+    parser.add_argument("--guide-preroll", type=int, default=0,
+                        help="seconds of a quiet room the guide hears before the conversation (Pipeline's "
+                             "guide_preroll)")
     parser.add_argument("--paper", action="store_true", help="also a paper-preset bundle (random weights)")
     args = parser.parse_args()
     if args.immediate and args.every is None:
@@ -105,13 +109,15 @@ def main() -> None:
                                                             or args.distilled_body)))
     windows = dict(window=FPS * args.window, overlap=FPS * (args.window - args.hop),
                    crossfade=STREAM_PIPELINE["crossfade"] if plain else True, grow=STREAM_PIPELINE["grow"] and plain,
-                   lead=round(FPS * args.lead), guide_window=FPS * args.guide_window)
+                   lead=round(FPS * args.lead), guide_window=FPS * args.guide_window,
+                   guide_preroll=FPS * args.guide_preroll)
     live = "" if plain else (f", low latency every {args.every:g} s{', immediate' * args.immediate}"
                              f"{f', {args.delay:g} s held back' * bool(args.delay)}")
     print(f"{args.minutes:g} min of {args.audio.name} at real-time pace in {args.chunk_ms} ms chunks; windows of "
           f"{args.window} s every {args.hop} s{', growing' * windows['grow']}{live}"
           f"{f', keyframes {args.lead:g} s ahead' * bool(args.lead)}"
-          f"{f', the guide reading {args.guide_window} s' * bool(args.guide_window)}; "
+          f"{f', the guide reading {args.guide_window} s' * bool(args.guide_window)}"
+          f"{f', {args.guide_preroll} s of a quiet room before' * bool(args.guide_preroll)}; "
           f"{args.steps} diffusion steps{' (the face distilled)' * args.distilled_face}"
           f"{' (the body distilled)' * args.distilled_body}; "
           f"{args.threads} torch thread(s)")

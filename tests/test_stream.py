@@ -127,6 +127,44 @@ def test_a_guide_window_gives_the_guide_that_much_audio_the_last_frame_held(pipe
         Pipeline(pipe.bundle, pipe.device, guide_window=-1)
 
 
+def test_a_guide_preroll_gives_the_guide_a_quiet_room_before_the_conversation(pipe: Pipeline, monkeypatch) -> None:
+    """guide_preroll: the guide first samples the pre-roll's keyframes from a quiet room alone, once; every window
+    that begins at the conversation's start reads the room before its audio, those keyframes its prefix; later windows
+    read their own audio alone. A stream is still its offline motion."""
+    read = []  # (audio, keyframes, num_frames, prefix) of every guide call
+    sample = pipe.bundle.guide.sample
+
+    def spy(audio, num_keyframes=None, *, num_frames=None, prefix=None, **kwargs):
+        tokens = sample(audio, num_keyframes, num_frames=num_frames, prefix=prefix, **kwargs)
+        read.append((audio, num_keyframes, num_frames, prefix, tokens))
+        return tokens
+
+    monkeypatch.setattr(pipe.bundle.guide, "sample", spy)
+    windows = dict(window=150, overlap=120, fade=30, crossfade=False, grow=True)
+    room = Pipeline(pipe.bundle, pipe.device, **windows, guide_preroll=60)
+    rng = np.random.default_rng(8)
+    audio = (0.1 * rng.standard_normal((6 * 48_000, 2))).astype(np.float32)
+    offline = room(audio, steps=STEPS, seed=4)
+    # the room alone, the windows of 1 ... 5 s from the start after it, then the window of frames 30-180 alone
+    assert [(k, t) for _, k, t, _, _ in read] == [(2, 60), (3, 90), (4, 120), (5, 150), (6, 180), (7, 210), (5, 150)]
+    quiet, _, _, none, preroll = read[0]
+    assert none is None and quiet.mean() < read[6][0].mean() - 1  # log-mel: the room is far quieter than the audio
+    for x, k, _, prefix, tokens in read[1:6]:
+        r = quiet.shape[1] // 60  # audio feature frames per motion frame
+        assert torch.equal(x[:, : 60 * r], quiet) and torch.equal(prefix[:, :2], preroll)
+        assert torch.equal(tokens[:, :2], preroll)
+    assert not torch.equal(read[6][0][:, : 60 * r], quiet)
+    face, body, _ = joined(room.stream(chunked(audio, rng), steps=STEPS, seed=4))
+    np.testing.assert_array_equal(body, offline.body[0])
+    np.testing.assert_array_equal(face, offline.face[0])
+    assert offline.settings["guide_preroll"] == 60
+    plain = Pipeline(pipe.bundle, pipe.device, **windows)(audio, steps=STEPS, seed=4)
+    assert not np.allclose(plain.guide_poses, offline.guide_poses)
+    for bad in (-30, 45):
+        with pytest.raises(ValueError, match=rf"guide_preroll={bad}: give a whole number of guide keyframes' frames"):
+            Pipeline(pipe.bundle, pipe.device, guide_preroll=bad)
+
+
 def test_windows_that_sample_their_keyframes_ahead_give_the_body_the_next_one(pipe: Pipeline, monkeypatch) -> None:
     """lead: each window also samples the keyframes of the frames just after it, and its body is given them; a stream
     is still its offline motion, and a low-latency one hands each frame out once."""
@@ -331,13 +369,14 @@ def test_the_stream_command_from_a_file_and_from_stdin_with_live_link(bundle_dir
         receiver.settimeout(5)
         port = receiver.getsockname()[1]
         result = runner.invoke(app, ["stream", str(tmp_path / "talk.wav"), *common, "--grow", "--guide-window", "3",
-                                     "--livelink", f"127.0.0.1:{port}"])
+                                     "--guide-preroll", "2", "--livelink", f"127.0.0.1:{port}"])
         assert result.exit_code == 0, result.output
         packets = [decode(receiver.recv(4096)) for _ in range(90)]
     assert [p.frame for p in packets] == list(range(90))
     assert re.search(r"frames 0-29 \(1\.0 s\)", result.output)  # --grow: the first second out on its own
     motion = Motion.load(tmp_path / "o" / "talk.npz")
     assert motion.body.shape == (1, 90, 315) and motion.settings["guide_window"] == 3
+    assert motion.settings["guide_preroll"] == 2
     jaw = APPLE_ORDER.index("JawOpen")  # what Unreal shows is the motion written
     np.testing.assert_allclose([p.values[jaw] for p in packets], motion.face[0, :, blendshape_index("jawOpen")],
                                atol=1e-6)
@@ -371,6 +410,7 @@ def test_the_stream_command_from_a_file_and_from_stdin_with_live_link(bundle_dir
     (["X.wav", "--immediate"], "--immediate is for the low-latency stream: give --every too"),
     (["X.wav", "--lead", "1.5"], "--lead 1.5: give 0 to 1 second (one guide keyframe period)"),
     (["X.wav", "--guide-window", "-1"], "--guide-window -1: give 0 (each window's own audio) or more seconds"),
+    (["X.wav", "--guide-preroll", "-1"], "--guide-preroll -1: give 0 (none) or more seconds"),
     (["X.wav", "--every", "0.2", "--delay", "0.1"], "--delay 0.1: give it with --immediate, from 1/30 s"),
     (["X.wav", "--every", "0.2", "--immediate", "--delay", "0.2"], "to less than --every"),
     (["X.wav", "--window", "4", "--hop", "1", "--every", "0.5", "--grow"], "--grow is for windows every --hop"),

@@ -59,6 +59,8 @@ def stream_motion(
     guide_window: int = typer.Option(0, "--guide-window", help="Seconds of audio the guide transformer of a "
                                                                "shorter window reads, the audio so far held over "
                                                                "the rest (0: the window's own)."),
+    guide_preroll: int = typer.Option(0, "--guide-preroll", help="Seconds of a quiet room the guide transformer "
+                                                                 "hears before the conversation (0: none)."),
     livelink: Optional[str] = typer.Option(None, "--livelink", help="HOST:PORT: send the face as Live Link Face "
                                                                     "packets (Unreal / MetaHuman)."),
     model: Path = typer.Option(defaults.DEFAULT_MODEL, "--model", show_default="the bundled default model",
@@ -96,6 +98,8 @@ def stream_motion(
             raise ValueError(f"--lead {lead:g}: give 0 to 1 second (one guide keyframe period)")
         if guide_window < 0:
             raise ValueError(f"--guide-window {guide_window}: give 0 (each window's own audio) or more seconds")
+        if guide_preroll < 0:
+            raise ValueError(f"--guide-preroll {guide_preroll}: give 0 (none) or more seconds")
         if settings.samples != 1:
             raise ValueError("a stream makes one take: leave --samples at 1")
         address = parse_address(livelink) if livelink else None
@@ -121,7 +125,7 @@ def stream_motion(
         # fade: the overlap's last second
         pipe = Pipeline.from_pretrained(model, device=device, window=30 * window, overlap=30 * overlap,
                                         fade=30, crossfade=crossfade, grow=grow, lead=round(30 * lead),
-                                        guide_window=30 * guide_window)
+                                        guide_window=30 * guide_window, guide_preroll=30 * guide_preroll)
         for chunk in pipe.stream(feed, source_rate, settings, every=every_frames, catch_up=catch_up,
                                  immediate=immediate, delay=delay_frames):
             lag = feed.latencies(chunk.start, chunk.stop)
@@ -141,7 +145,7 @@ def stream_motion(
     motion = Motion(face=np.concatenate(faces)[None], body=np.concatenate(bodies)[None], fps=pipe.fps, rig=pipe.rig,
                     settings={**asdict(settings), "parts": list(settings.parts), "stream": True, "window": window,
                               "hop": hop, "crossfade": crossfade, "grow": grow, "lead": lead,
-                              "guide_window": guide_window, "every": every,
+                              "guide_window": guide_window, "guide_preroll": guide_preroll, "every": every,
                               "immediate": immediate, "delay": delay, "realtime": realtime,
                               "audio": "stdin" if stdin else str(audio)})
     npz = motion.save(out / f"{name}.npz")

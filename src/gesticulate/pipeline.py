@@ -28,11 +28,12 @@ import numpy as np
 import torch
 
 from gesticulate.audio.load import SAMPLE_RATE, SAMPLES_PER_FRAME, AudioError
+from gesticulate.audio.noise import NOISE_DB, room_noise
 from gesticulate.bundle import Bundle, BundleError, load_bundle, model_dir
 from gesticulate.bundle.layout import distilled_dir
 from gesticulate.generation.audio_input import AudioInput, conversation
 from gesticulate.generation.defaults import FADE, OVERLAP, WINDOW
-from gesticulate.generation.features import InputSpec, WindowInputs
+from gesticulate.generation.features import InputSpec, WindowInputs, window_input
 from gesticulate.generation.guide_track import GuideTrack
 from gesticulate.generation.settings import PARTS, SamplingSettings
 from gesticulate.generation.streaming import MotionChunk, StreamAudio
@@ -70,7 +71,7 @@ class Pipeline:
 
     def __init__(self, bundle: Bundle, device: torch.device | str = "cpu", *, window: int = WINDOW,
                  overlap: int = OVERLAP, fade: int = FADE, crossfade: bool = True, grow: bool = False,
-                 lead: int = 0, guide_window: int = 0):
+                 lead: int = 0, guide_window: int = 0, guide_preroll: int = 0):
         self.bundle, self.device = bundle, torch.device(device)
         self.window, self.overlap, self.fade, self.crossfade, self.grow = window, overlap, fade, crossfade, grow
         self.stride = bundle.body.config.guide_stride
@@ -81,6 +82,10 @@ class Pipeline:
         if not (isinstance(guide_window, int) and guide_window >= 0):
             raise ValueError(f"guide_window={guide_window!r}: give a whole number of frames, 0 or more")
         self.guide_window = guide_window
+        if not (isinstance(guide_preroll, int) and guide_preroll >= 0 and guide_preroll % self.stride == 0):
+            raise ValueError(f"guide_preroll={guide_preroll!r}: give a whole number of guide keyframes' frames "
+                             f"(a multiple of {self.stride}), 0 or more")
+        self.guide_preroll, self._preroll_input = guide_preroll, None
         self.specs = {
             "guide": InputSpec.of(bundle.guide.config.audio) if bundle.guide is not None else None,
             "body": InputSpec.of(bundle.body.config.audio) if bundle.body.audio_encoder is not None else None,
@@ -107,7 +112,11 @@ class Pipeline:
         this much audio, the window's last frame held over the rest as over the lead (a stream's windows end at
         the audio so far; the clip's last window, after which the conversation is over, reads its own alone; 0:
         every window its own). A stream's first windows then give the guide a whole window of audio, as it was
-        trained on, not 1, 2, 3 ... s (docs/models.md, "The guide's whole window").
+        trained on, not 1, 2, 3 ... s (docs/models.md, "The guide's whole window"). guide_preroll (frames, whole
+        keyframes): before the conversation the guide hears this much of a quiet room (audio.noise), samples its
+        keyframes there once a clip from that alone, and the windows that begin at the conversation's start read it
+        before their audio, those keyframes their history: the guide has never sampled a conversation's first
+        keyframe with nothing before it (docs/models.md, "A silence before the guide").
         """
         return cls(load_bundle(directory, device, face=face, body=body), device, **kwargs)
 
@@ -174,7 +183,7 @@ class Pipeline:
         settings = {**asdict(opts), "parts": list(opts.parts), "person": None if index is None else self.people[index],
                     "window": self.window, "overlap": self.overlap,
                     "fade": self.fade, "crossfade": self.crossfade, "grow": self.grow, "lead": self.lead,
-                    "guide_window": self.guide_window,
+                    "guide_window": self.guide_window, "guide_preroll": self.guide_preroll,
                     "windows": len(windows),
                     "frames": frames,
                     "bundle": str(self.bundle.directory),
@@ -325,7 +334,8 @@ class Pipeline:
         if given is not None:
             guide = self._given_guide_poses(given, samples, keyframes)
         elif b.guide is not None and body:
-            track = GuideTrack(samples, keyframes, b.guide.config.num_quantizers, self.device)
+            preroll = self.guide_preroll // self.stride  # keyframes -preroll .. -1: the room before the conversation
+            track = GuideTrack(samples, preroll + keyframes, b.guide.config.num_quantizers, self.device, -preroll)
             guide = np.zeros((samples, keyframes, b.body_dim), np.float32)
         return _Clip(np.zeros((samples, frames, b.body_dim), np.float32),
                      np.zeros((samples, frames, b.face_dim), np.float32), guide, track)
@@ -430,12 +440,28 @@ class Pipeline:
             last = audio[:, -(audio.shape[1] // frames) :]
             audio = torch.cat([audio, last.repeat(1, held, *[1] * (last.dim() - 2))], 1)
             frames += held
-        tokens = self.bundle.guide.sample(audio, count, num_frames=frames, top_p=opts.top_p,
-                                          temperature=opts.temperature, generator=gen,
-                                          prefix=track.prefix(first, count), guidance_scale=opts.guidance_guide,
-                                          person=person)
+        sample = dict(top_p=opts.top_p, temperature=opts.temperature, generator=gen,
+                      guidance_scale=opts.guidance_guide, person=person)
+        poses = first
+        if first == 0 and self.guide_preroll:  # a window from the conversation's start: the room before it first
+            room = self._room(audio.shape[0])
+            if track.filled < 0:  # its keyframes, once a clip: the guide has heard nothing else yet
+                track.write(track.origin, self.bundle.guide.sample(room, -track.origin, num_frames=self.guide_preroll,
+                                                                   **sample))
+            audio, frames = torch.cat([room, audio], 1), frames + self.guide_preroll
+            first, count = track.origin, count - track.origin
+        tokens = self.bundle.guide.sample(audio, count, num_frames=frames, prefix=track.prefix(first, count), **sample)
         track.write(first, tokens)
-        return track.poses(self.bundle.vq, first, count)
+        return track.poses(self.bundle.vq, poses, first + count - poses)
+
+    def _room(self, samples: int) -> torch.Tensor:
+        """The guide's input for guide_preroll frames of a quiet room on both channels, batched to `samples`."""
+        if self._preroll_input is None:  # the same room for every clip: its own seed, at the noise floor's middle
+            spec, rng = self.specs["guide"], np.random.default_rng(0)
+            n = self.guide_preroll * spec.samples_per_frame
+            room = np.stack([room_noise(n, rng, float(np.mean(NOISE_DB))) for _ in range(2)], 1).astype(np.float32)
+            self._preroll_input = window_input(room, 0, self.guide_preroll, spec).to(self.device)
+        return self._preroll_input[None].expand(samples, *self._preroll_input.shape)
 
 
 class _Clock:

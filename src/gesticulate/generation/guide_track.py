@@ -23,10 +23,12 @@ class GuideTrack:
     """Tokens (S, keyframes, Q) of keyframes [origin, filled): a whole clip's, or a stream's recent ones
     (grown as they are sampled, and forgotten before what the next window can still need)."""
 
-    def __init__(self, samples: int, num_keyframes: int, num_quantizers: int, device: torch.device | str):
+    def __init__(self, samples: int, num_keyframes: int, num_quantizers: int, device: torch.device | str,
+                 origin: int = 0):
+        """origin: the first keyframe (below 0: keyframes before the clip, a history for the guide)."""
         self.tokens = torch.zeros(samples, num_keyframes, num_quantizers, dtype=torch.long, device=device)
-        self.origin = 0  # the keyframe of self.tokens[:, 0]
-        self.filled = 0  # keyframes [origin, filled) are sampled
+        self.origin = origin  # the keyframe of self.tokens[:, 0]
+        self.filled = origin  # keyframes [origin, filled) are sampled
 
     def prefix(self, first: int, count: int) -> Tensor | None:
         """Already-sampled tokens (S, P, Q) of keyframes [first, first + count), or None."""

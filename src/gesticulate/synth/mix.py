@@ -6,8 +6,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.ndimage import gaussian_filter1d, uniform_filter1d
+from scipy.ndimage import uniform_filter1d
 
+from gesticulate.audio.noise import room_noise
 from gesticulate.data.layout import SAMPLE_RATE
 from gesticulate.synth.conversation import Placed
 from gesticulate.synth.phones import SILENCE
@@ -17,8 +18,6 @@ BACKCHANNEL_DB = -3.0  # backchannels are said more quietly
 CROSSTALK_DB = (-30.0, -24.0)  # the other person in your microphone, re your own level
 CROSSTALK_DELAY = (0.001, 0.004)  # s: the extra distance to the other microphone
 CROSSTALK_MUFFLE = 5  # samples of box filter: the leaked voice is duller (first null near 10 kHz)
-NOISE_DB = (-66.0, -58.0)  # dBFS RMS of the noise floor
-NOISE_COLOUR = 3.0  # samples of Gaussian smoothing: room noise is mostly low frequency
 PEAK = 0.99
 
 
@@ -59,8 +58,7 @@ def mix(placed: list[Placed], n_samples: int, levels_db: tuple[float, float], rn
         delay = int(rng.uniform(*CROSSTALK_DELAY) * SAMPLE_RATE)
         leak = uniform_filter1d(np.concatenate([np.zeros(delay), other[: n_samples - delay]]), CROSSTALK_MUFFLE)
         out[ch] += _db(rng.uniform(*CROSSTALK_DB)) * leak
-        noise = gaussian_filter1d(rng.standard_normal(n_samples), NOISE_COLOUR)
-        out[ch] += noise * (_db(rng.uniform(*NOISE_DB)) / max(np.std(noise), 1e-12))
+        out[ch] += room_noise(n_samples, rng)
     peak = np.abs(out).max()
     if peak > PEAK:
         out *= PEAK / peak
