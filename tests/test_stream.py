@@ -131,7 +131,7 @@ def test_a_guide_preroll_gives_the_guide_a_quiet_room_before_the_conversation(pi
     """guide_preroll: the guide first samples the pre-roll's keyframes from a quiet room alone, once; every window
     that begins at the conversation's start reads the room before its audio, those keyframes its prefix; later windows
     read their own audio alone. A stream is still its offline motion."""
-    read = []  # (audio, keyframes, num_frames, prefix) of every guide call
+    read = []  # (audio, keyframes, num_frames, prefix, tokens) of every guide call
     sample = pipe.bundle.guide.sample
 
     def spy(audio, num_keyframes=None, *, num_frames=None, prefix=None, **kwargs):

@@ -115,8 +115,8 @@ class Pipeline:
         trained on, not 1, 2, 3 ... s (docs/models.md, "The guide's whole window"). guide_preroll (frames, whole
         keyframes): before the conversation the guide hears this much of a quiet room (audio.noise), samples its
         keyframes there once a clip from that alone, and the windows that begin at the conversation's start read it
-        before their audio, those keyframes their history: the guide has never sampled a conversation's first
-        keyframe with nothing before it (docs/models.md, "A silence before the guide").
+        before their audio, those keyframes their history: a conversation's first keyframe is then not sampled from
+        nothing before it (docs/models.md, "A silence before the guide"; 0: off, as the test scenes chose).
         """
         return cls(load_bundle(directory, device, face=face, body=body), device, **kwargs)
 
@@ -442,17 +442,16 @@ class Pipeline:
             frames += held
         sample = dict(top_p=opts.top_p, temperature=opts.temperature, generator=gen,
                       guidance_scale=opts.guidance_guide, person=person)
-        poses = first
+        own = first  # the window's own first keyframe
         if first == 0 and self.guide_preroll:  # a window from the conversation's start: the room before it first
-            room = self._room(audio.shape[0])
+            room, before = self._room(audio.shape[0]), self.guide_preroll // self.stride
             if track.filled < 0:  # its keyframes, once a clip: the guide has heard nothing else yet
-                track.write(track.origin, self.bundle.guide.sample(room, -track.origin, num_frames=self.guide_preroll,
-                                                                   **sample))
+                track.write(-before, self.bundle.guide.sample(room, before, num_frames=self.guide_preroll, **sample))
             audio, frames = torch.cat([room, audio], 1), frames + self.guide_preroll
-            first, count = track.origin, count - track.origin
+            first, count = -before, count + before
         tokens = self.bundle.guide.sample(audio, count, num_frames=frames, prefix=track.prefix(first, count), **sample)
         track.write(first, tokens)
-        return track.poses(self.bundle.vq, poses, first + count - poses)
+        return track.poses(self.bundle.vq, own, first + count - own)
 
     def _room(self, samples: int) -> torch.Tensor:
         """The guide's input for guide_preroll frames of a quiet room on both channels, batched to `samples`."""
