@@ -11,7 +11,7 @@ from typer.testing import CliRunner
 from conftest import make_corpus
 from gesticulate.cli import app
 from gesticulate.data.layout import write_take
-from gesticulate.evaluation.evaluate import upsample_guide_poses
+from gesticulate.evaluation.evaluate import MethodMotion, chunks_sha256, upsample_guide_poses
 from gesticulate.generation.random_bundle import write_random_bundle
 from gesticulate.rig import MANNEQUIN
 
@@ -25,6 +25,21 @@ def test_upsampled_guide_poses_pass_through_the_keyframes() -> None:
     np.testing.assert_allclose(up[:, [0, 30, 60]], guide)
     np.testing.assert_allclose(up[:, 15], (guide[:, 0] + guide[:, 1]) / 2)
     np.testing.assert_allclose(up[:, 74], guide[:, 2])
+
+
+def test_the_test_sets_digest_tells_one_changed_value() -> None:
+    """Two reports rest on the same test set only if its digest is the same: one sample of audio or one value of
+    one take moves it; copies of the same arrays do not."""
+    rng = np.random.default_rng(0)
+    audio = [rng.standard_normal((100, 2)).astype(np.float32) for _ in range(2)]
+    body, face = rng.standard_normal((2, 2, 6, 4)).astype(np.float32), np.full((2, 2, 6, 3), np.nan, np.float32)
+    takes = MethodMotion(body, face)  # lost face frames are NaN
+    digest = chunks_sha256(audio, takes)
+    assert digest == chunks_sha256([a.copy() for a in audio], MethodMotion(takes.body.copy(), takes.face.copy()))
+    moved = takes.body.copy()
+    moved[1, 0, 3, 2] += 1e-6
+    assert chunks_sha256(audio, MethodMotion(moved, takes.face)) != digest
+    assert chunks_sha256([audio[0], audio[1][::-1].copy()], takes) != digest
 
 
 def test_evaluate_writes_the_report(tmp_path: Path) -> None:
@@ -60,6 +75,7 @@ def test_evaluate_writes_the_report(tmp_path: Path) -> None:
     assert set(data["behaviour"]["Ours w/o A"]) == {"listener/speaker", "beat", "keyframe speed peak",
                                                           "keyframe step"}
     assert set(data["figure7"]) == {"audio", "GT", "Ours", "Diffusion-only (w/o P)", "VQ-only"}
+    assert len(data["test_set_sha256"]) == 64 and data["test_set_sha256"][:16] in report
     # the swapped-in models are the ablations': other weights, so other motion than the model's own
     assert body["Diffusion-only (w/o P)"]["FD_g"]["mean"] != body["Ours"]["FD_g"]["mean"]
     assert body["Ours (streaming)"]["FD_g"]["mean"] != body["Ours"]["FD_g"]["mean"]  # other windows, other motion

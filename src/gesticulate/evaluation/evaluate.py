@@ -22,6 +22,7 @@ from that person's own training scenes.
 
 from __future__ import annotations
 
+import hashlib
 from collections import defaultdict
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -103,6 +104,15 @@ class MethodMotion:
 
     body: np.ndarray | None
     face: np.ndarray | None
+
+
+def chunks_sha256(audio: list[np.ndarray], takes: MethodMotion) -> str:
+    """SHA-256 of the test chunks' audio and every ground-truth take: two reports rest on the same test set only if
+    it is the same (a corpus synthesised again need not be, byte for byte: docs/models.md, "The evaluation")."""
+    digest = hashlib.sha256()
+    for a in (*audio, takes.body, takes.face):
+        digest.update(np.ascontiguousarray(a).tobytes())
+    return digest.hexdigest()
 
 
 def upsample_guide_poses(guide: np.ndarray, frames: int, stride: int = 30) -> np.ndarray:
@@ -312,7 +322,8 @@ def evaluate(model_dir, data_dir, *, samples: int = 5, steps: int | None = None,
     result: dict = {"chunks": len(todo), "samples": samples, "repeats": repeats, "ground_truth_takes": n_takes,
                     "people": {p: sum(c.person == p for c in todo) for p in people},
                     "test_scenes": len({(c.person, c.scene) for c in todo}), "seconds": len(todo) * CHUNK / 30,
-                    "ablations_missing": missing, "table1": {"body": {}, "face": {}}, "table2": {}, "behaviour": {}}
+                    "ablations_missing": missing, "test_set_sha256": chunks_sha256(audio, gt_takes),
+                    "table1": {"body": {}, "face": {}}, "table2": {}, "behaviour": {}}
     if n_takes > 1:  # the floor of FD and the ceiling of Div_sample
         for part in ("body", "face"):
             other = getattr(gt_takes, part)[1:]

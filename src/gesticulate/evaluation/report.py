@@ -76,7 +76,9 @@ def write_report(result: dict, out: str | Path, command: str) -> Path:
            "person and compared with their own ground truth, Random and KNN from their own training scenes"
            if result.get("people") else "")
         + f"), {result['samples']} samples each, {result['repeats']} repeat(s) "
-        "(mean ± standard deviation over repeats). Raw rig space: 315-d pose vectors, 52 ARKit coefficients.",
+        "(mean ± standard deviation over repeats). Raw rig space: 315-d pose vectors, 52 ARKit coefficients."
+        + (f" The test set's SHA-256 (its audio and every take): {result['test_set_sha256'][:16]}..."
+           if "test_set_sha256" in result else ""),
         "'GT (other takes)': the ground truth's other takes of the same audio against take 0: the floor of FD and "
         "the ceiling of Div_sample. 'Ours (GT guide poses)': the body model driven by the ground truth's own "
         "poses at 1 fps (a perfect guide transformer; not a method, a diagnostic of the guide stage)."
