@@ -331,8 +331,8 @@ def test_a_run_starts_from_a_trained_model_of_the_same_config_only(bundle, rig_c
         train_model("guide", rig_corpus, tmp_path / "b", configs=rig_configs, start_from=tmp_path, **still)
 
 
-
 def test_a_face_started_from_another_trains_on_out_s_lip_regressor(bundle, rig_corpus, rig_configs, tmp_path):
+    """start_from: the start's weights but for the lip regressor inside the face, which stays OUT/lip's."""
     out, _ = bundle
     shutil.copytree(out / "lip", tmp_path / "lip")
     lip = load_model(tmp_path / "lip")
@@ -347,6 +347,7 @@ def test_a_face_started_from_another_trains_on_out_s_lip_regressor(bundle, rig_c
     inside = [k for k in trained if k.startswith("lip_regressor.")]
     assert inside and all(torch.equal(trained[k], lip.state_dict()[k.removeprefix("lip_regressor.")]) for k in inside)
     assert all(torch.equal(start[k], trained[k]) for k in trained if k not in inside)
+
 
 class _StopAt(Callback):
     def __init__(self, step: int) -> None:
