@@ -35,6 +35,7 @@ from gesticulate.models import (
     with_ablation,
 )
 from gesticulate.generation.guide_track import receptive_field
+from gesticulate.models.audio_encoder import PretrainedSpeechEncoder
 from gesticulate.models.config import config_from_dict, config_to_dict
 from gesticulate.models.diffusion import make_scheduler, solver_timesteps
 from gesticulate.models.guidance import combine
@@ -510,6 +511,37 @@ def test_guide_sampling_tokens_prefix_and_seed():
     b = guide.sample(audio, prefix=prefix, top_p=0.9, generator=g(), guidance_scale=2.0)
     assert b.shape == (2, 3, 4) and torch.equal(b[:, :1], prefix)
     assert guide.sample(audio, 5, top_p=0.9).shape == (2, 5, 4)
+
+
+def test_a_guide_with_an_audio_lookahead_hears_each_keyframe_s_audio_up_to_its_frame_plus_the_lookahead():
+    """A keyframe's logits stay when only later audio changes, and a window cut after it (a stream's first windows)
+    gives it the whole clip's logits; conv blocks read 1 frame past a frame each (1 here)."""
+    lookahead, past = 10, 1 + 1  # the lookahead, then what the mel conv and the conv block read past a frame
+    guide = GuideTransformer(dataclasses.replace(guide_cfg(), audio_lookahead=lookahead, num_people=2)).eval()
+    person, audio = torch.tensor([1, 0]), feats(2, 120)
+    codes = torch.randint(0, 32, (2, 4 * 4))
+    with torch.no_grad():
+        whole = guide(codes[:, :-1], audio, person=person)
+        later = audio.clone()
+        later[:, (30 + lookahead + past + 1) * R:] += 3.0
+        moved = guide(codes[:, :-1], later, person=person)
+        cut = guide(codes[:, : 2 * 4 - 1], audio[:, : 60 * R], 60, person=person)
+        state = guide.init_state(audio[:, : 60 * R], 60, person=person)
+        cached = torch.cat([guide.step(state), guide.step(state, codes[:, : 2 * 4 - 1])], 1)
+    assert torch.equal(moved[:, : 2 * 4], whole[:, : 2 * 4])  # keyframes 0 and 1 (frames 0, 30)
+    assert not torch.allclose(moved[:, 2 * 4:], whole[:, 2 * 4:])  # keyframe 2 hears the change
+    torch.testing.assert_close(cut, whole[:, : 2 * 4], atol=1e-5, rtol=1e-5)
+    torch.testing.assert_close(cached, cut, atol=1e-5, rtol=1e-5)
+    # without a lookahead every keyframe hears the whole window
+    plain = GuideTransformer(guide_cfg()).eval()
+    with torch.no_grad():
+        assert not torch.allclose(plain(codes[:, :-1], later)[:, :4], plain(codes[:, :-1], audio)[:, :4])
+    with pytest.raises(ValueError, match="audio_lookahead=-1"):
+        GuideTransformer(dataclasses.replace(guide_cfg(), audio_lookahead=-1))
+    with pytest.raises(ValueError, match="for a causal guide"):
+        GuideTransformer(dataclasses.replace(guide_cfg(), audio_lookahead=10, order="masked"))
+    with pytest.raises(ValueError, match="causal needs the log_mel encoder"):
+        PretrainedSpeechEncoder(AudioEncoderConfig(kind="pretrained", causal=True, pretrained_dir="unused"))
 
 
 def test_masked_guide_sees_both_ways_trains_on_hidden_tokens_and_fills_in_after_a_prefix():

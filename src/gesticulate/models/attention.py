@@ -79,11 +79,12 @@ class Attention(nn.Module):
         key_mask: Tensor | None = None,
         causal: bool = False,
         cache: KVCache | None = None,
+        allowed: Tensor | None = None,
     ) -> Tensor:
         """x (B, T, D) attends to `context` (self-attention if None), or to precomputed `kv`.
 
-        key_mask (B, S) is True for keys that may be attended. With `cache`, x holds only the new
-        tokens; their keys are appended and the queries see everything cached (plus causality).
+        key_mask (B, S) is True for keys that may be attended, allowed (T, S) for those each query may. With `cache`,
+        x holds only the new tokens; their keys are appended and the queries see everything cached (plus causality).
         """
         q = rearrange(self.to_q(x), "b t (h d) -> b h t d", h=self.heads)
         if q_freqs is not None:
@@ -97,7 +98,9 @@ class Attention(nn.Module):
         if causal:
             t, s = q.shape[-2], k.shape[-2]
             q_idx = torch.arange(s - t, s, device=x.device)[:, None]
-            allowed = torch.arange(s, device=x.device)[None, :] <= q_idx
+            before = torch.arange(s, device=x.device)[None, :] <= q_idx
+            mask = before if mask is None else mask & before
+        if allowed is not None:
             mask = allowed if mask is None else mask & allowed
         out = F.scaled_dot_product_attention(q, k, v, attn_mask=mask, dropout_p=self.dropout if self.training else 0.0)
         return self.to_out(rearrange(out, "b h t d -> b t (h d)"))

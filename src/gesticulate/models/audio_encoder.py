@@ -34,10 +34,19 @@ class AudioEncoder(Protocol):
     def __call__(self, audio: Tensor, num_frames: int | None = None, mask: Tensor | None = None) -> Tensor: ...
 
 
+class FrameNorm(nn.LayerNorm):
+    """LayerNorm of each frame's channels, for (B, C, T) conv activations: no statistic over time."""
+
+    def forward(self, x: Tensor) -> Tensor:
+        return super().forward(x.transpose(1, 2)).transpose(1, 2)
+
+
 class ConvBlock(nn.Module):
-    def __init__(self, dim: int, dropout: float = 0.0):
+    def __init__(self, dim: int, dropout: float = 0.0, causal: bool = False):
         super().__init__()
-        self.net = nn.Sequential(nn.GroupNorm(1, dim), nn.GELU(), nn.Conv1d(dim, dim, 3, padding=1), nn.Dropout(dropout))
+        # GroupNorm(1) normalises over the whole clip, which a causal encoder must not see: per frame instead
+        norm = FrameNorm(dim) if causal else nn.GroupNorm(1, dim)
+        self.net = nn.Sequential(norm, nn.GELU(), nn.Conv1d(dim, dim, 3, padding=1), nn.Dropout(dropout))
 
     def forward(self, x: Tensor) -> Tensor:
         return x + self.net(x)
@@ -59,10 +68,11 @@ class MelAudioEncoder(nn.Module):
         self.frontend = nn.Sequential(
             nn.Conv1d(config.n_mels, d, 3, padding=1), nn.GELU(),
             nn.Conv1d(d, d, r, stride=r), nn.GELU(),  # exactly one output per motion frame
-            *[ConvBlock(d, config.dropout) for _ in range(config.conv_blocks)],
+            *[ConvBlock(d, config.dropout, config.causal) for _ in range(config.conv_blocks)],
         )
         self.combine = nn.Linear(config.channels * d, d)
-        self.encoder = Encoder(d, config.depth, config.heads, config.ff_dim, config.dropout, attention_rate(config))
+        self.encoder = Encoder(d, config.depth, config.heads, config.ff_dim, config.dropout, attention_rate(config),
+                               causal=config.causal)
         self.norm = nn.LayerNorm(d)
 
     @torch.no_grad()
@@ -131,6 +141,8 @@ class PretrainedSpeechEncoder(nn.Module):
 
     def __init__(self, config: AudioEncoderConfig):
         super().__init__()
+        if config.causal:
+            raise ValueError("a pretrained speech encoder hears the whole clip: causal needs the log_mel encoder")
         tf = _import_transformers()
         if config.pretrained_config is not None:
             raw = dict(config.pretrained_config)

@@ -33,6 +33,9 @@ class AudioEncoderConfig:
     ff_dim: int = 512
     dropout: float = 0.1
     attention_dropout: float | None = None  # on the attention weights; None: `dropout` (attention_rate)
+    # each frame's features from the audio up to it (its convs read 2-3 frames past it): what a stream has heard
+    # ("log_mel" only; GuideTransformerConfig.audio_lookahead sets it)
+    causal: bool = False
     # kind="pretrained": a transformers Wav2Vec2 / HuBERT / WavLM directory, fed 48 kHz waveform
     pretrained_dir: str | None = None
     pretrained_layer: int | None = None  # index into hidden_states; None = last layer
@@ -233,6 +236,10 @@ class GuideTransformerConfig:
     # the easy tokens first and its samples collapse, 20 reveals them in near-random order (the best measured)
     confidence_noise: float = 20.0
     num_people: int = 0  # > 0: conditioned on who moves (a person embedding in its FiLM vector); 0: not
+    # None: the paper's, every keyframe hears the whole window's audio; L >= 0 (beyond the paper): the keyframe at frame
+    # f hears the audio up to frame f + L alone (a causal audio encoder, masked cross-attention, the pooled FiLM vector
+    # a running mean), so that a stream's first windows, which have heard only that much, sample as offline ones do
+    audio_lookahead: int | None = None
 
 
 @dataclass

@@ -42,7 +42,8 @@ class TimestepEmbedding(nn.Sequential):
 
 
 class FiLM(nn.Module):
-    """(1 + scale) * h + shift, scale and shift from the conditioning vector; starts as identity."""
+    """(1 + scale) * h + shift, scale and shift from the conditioning vector (B, D), or one per token (B, T, D);
+    starts as identity."""
 
     def __init__(self, dim: int):
         super().__init__()
@@ -51,8 +52,8 @@ class FiLM(nn.Module):
         nn.init.zeros_(self.to_scale_shift[1].bias)
 
     def forward(self, h: Tensor, film: Tensor) -> Tensor:
-        scale, shift = self.to_scale_shift(film).chunk(2, dim=-1)
-        return h * (1 + scale[:, None]) + shift[:, None]
+        scale, shift = self.to_scale_shift(film if film.dim() == 3 else film[:, None]).chunk(2, dim=-1)
+        return h * (1 + scale) + shift
 
 
 class PersonEmbedding(nn.Embedding):
@@ -90,12 +91,14 @@ def person_vector(embedding: PersonEmbedding | None, person: Tensor | None, batc
 
 @dataclass
 class CrossInput:
-    """A sequence to cross-attend: tokens (B, S, D), rotary angles of queries and keys, key mask."""
+    """A sequence to cross-attend: tokens (B, S, D), rotary angles of queries and keys, key mask, and (T, S) the keys
+    each query may attend (None: all)."""
 
     memory: Tensor
     q_freqs: Tensor | None = None
     k_freqs: Tensor | None = None
     mask: Tensor | None = None
+    allowed: Tensor | None = None
 
 
 class FiLMDecoderLayer(nn.Module):
@@ -122,11 +125,11 @@ class FiLMDecoderLayer(nn.Module):
             kv = attn.project_kv(inp.memory, inp.k_freqs)
             if cache is not None:
                 setattr(cache, slot, kv)
-        return attn(x, q_freqs=inp.q_freqs, kv=kv, key_mask=inp.mask)
+        return attn(x, q_freqs=inp.q_freqs, kv=kv, key_mask=inp.mask, allowed=inp.allowed)
 
     def forward(self, x: Tensor, film: Tensor, *, freqs: Tensor | None = None, mask: Tensor | None = None,
                 cross: CrossInput | None = None, guide: CrossInput | None = None, cache: LayerCache | None = None) -> Tensor:
-        """x (B, T, D), film (B, D); mask (B, T) valid keys for self-attention.
+        """x (B, T, D), film (B, D) or (B, T, D); mask (B, T) valid keys for self-attention.
 
         cache: the memory/guide K/V are computed once and reused (across sampling steps or
         tokens); cache.self_attn, when set, makes self-attention incremental (guide sampling).

@@ -11,7 +11,9 @@ at the frame of the keyframe they predict, so audio and tokens share a time line
 sampling K keyframes cost one audio encoding and one token step per token (the official re-runs
 the audio stack and the whole prefix for each of its 80 tokens); sampling can continue a given
 token prefix, and optionally apply classifier-free guidance to the logits; a person-conditioned
-model (num_people > 0) adds who moves to its FiLM vector, in both passes of guidance.
+model (num_people > 0) adds who moves to its FiLM vector, in both passes of guidance; an audio lookahead L
+(config.audio_lookahead) makes the audio causal: each keyframe hears the audio up to its own frame + L, its FiLM vector
+the running mean to there (so a stream's first windows sample as offline ones; it samples further from the data).
 
 Also beyond the paper, GuideTransformerConfig.order "masked" (MaskGIT, Chang et al. 2022): the same network
 with bidirectional self-attention, trained to fill in a cosine-scheduled share of hidden tokens, and sampled in
@@ -63,11 +65,19 @@ def nucleus_sample(logits: Tensor, top_p: float = 0.94, temperature: float = 1.0
 ORDERS = ("causal", "masked")
 
 
+def running_mean(x: Tensor, mask: Tensor | None = None) -> Tensor:
+    """(B, T, D) -> (B, T, D): row t the mean of the valid rows of x up to t (a row before any valid one: zeros)."""
+    w = torch.ones(x.shape[:2], dtype=x.dtype, device=x.device) if mask is None else mask.to(x.dtype)
+    return (x * w[..., None]).cumsum(1) / w.cumsum(1).clamp_min(1.0)[..., None]
+
+
 @dataclass
 class AudioContext:
     memory: Tensor  # (B, T, dim)
     mask: Tensor | None  # (B, T)
-    pooled: Tensor  # (B, dim): the FiLM vector (+ who moves, for a person-conditioned model)
+    # (B, dim): the FiLM vector (+ who moves, for a person-conditioned model); with an audio lookahead (B, T, dim), row
+    # t the FiLM vector of the audio up to frame t
+    pooled: Tensor
 
     def cat(self, other: "AudioContext") -> "AudioContext":
         mask = None if self.mask is None else torch.cat([self.mask, other.mask])
@@ -90,7 +100,12 @@ class GuideTransformer(nn.Module):
         if config.order not in ORDERS:
             raise ValueError(f"unknown guide order {config.order!r}; choose from {ORDERS}")
         self.masked = config.order == "masked"
-        self.audio_encoder = build_audio_encoder(config.audio)
+        if config.audio_lookahead is not None and (config.audio_lookahead < 0 or self.masked):
+            raise ValueError(f"audio_lookahead={config.audio_lookahead}: give None (the whole window) or 0 or more "
+                             "frames, for a causal guide (a masked one's later tokens would tell its earlier ones)")
+        self.lookahead = config.audio_lookahead
+        self.audio_encoder = build_audio_encoder(replace(config.audio, causal=True) if self.lookahead is not None
+                                                 else config.audio)
         self.config = replace(config, audio=self.audio_encoder.config)
         self.input_kind = self.audio_encoder.input_kind
         self.start_token = q * c  # causal: the start token; masked: the hidden token (its level embedding added)
@@ -125,10 +140,17 @@ class GuideTransformer(nn.Module):
         b, frames, _ = h.shape
         drop = torch.zeros(b, dtype=torch.bool, device=h.device) if cond_drop is None else cond_drop.bool()
         memory = self.memory_norm(self.audio_proj(h))
-        pooled = torch.where(drop[:, None], self.null_pooled.expand(b, -1), self.audio_pool(masked_mean(memory, mask)))
+        if self.lookahead is None:
+            pooled = torch.where(drop[:, None], self.null_pooled.expand(b, -1),
+                                 self.audio_pool(masked_mean(memory, mask)))
+        else:
+            pooled = torch.where(drop[:, None, None], self.null_pooled.expand(b, frames, -1),
+                                 self.audio_pool(running_mean(memory, mask)))
         memory = torch.where(drop[:, None, None], self.null_memory.expand(b, frames, -1), memory)
         who = person_vector(self.person_embedding, person, b)
-        return AudioContext(memory, mask, pooled if who is None else pooled + who)
+        if who is not None:
+            pooled = pooled + (who if pooled.dim() == 2 else who[:, None])
+        return AudioContext(memory, mask, pooled)
 
     def _input_ids(self, codes: Tensor, first_token: int) -> Tensor:
         """Flat codes (B, n) of tokens first_token ... -> embedding rows (offset by their level)."""
@@ -145,9 +167,14 @@ class GuideTransformer(nn.Module):
         self_freqs = rotary_freqs(self.rotary, positions)
         query_frames = (positions // q) * stride  # the frame of the keyframe being predicted
         memory_frames = torch.arange(audio.memory.shape[1], device=ids.device)
-        cross = CrossInput(audio.memory, rotary_freqs(self.rotary, query_frames), rotary_freqs(self.rotary, memory_frames), audio.mask)
+        film, allowed = audio.pooled, None
+        if self.lookahead is not None:  # each token hears the audio up to its keyframe's frame + the lookahead
+            heard = (query_frames + self.lookahead).clamp(max=audio.memory.shape[1] - 1)
+            film, allowed = audio.pooled[:, heard], memory_frames[None, :] <= heard[:, None]
+        cross = CrossInput(audio.memory, rotary_freqs(self.rotary, query_frames),
+                           rotary_freqs(self.rotary, memory_frames), audio.mask, allowed)
         for i, layer in enumerate(self.layers):
-            x = layer(x, audio.pooled, freqs=self_freqs, cross=cross, cache=None if caches is None else caches[i])
+            x = layer(x, film, freqs=self_freqs, cross=cross, cache=None if caches is None else caches[i])
         logits = rearrange(self.to_logits(self.out_norm(x)), "b l (q c) -> b l q c", q=q)
         return logits.gather(2, repeat(levels, "l -> b l 1 c", b=ids.shape[0], c=c))[:, :, 0]
 

@@ -24,17 +24,20 @@ class EncoderLayer(nn.Module):
         self.ff = FeedForward(dim, ff_dim, dropout)
         self.drop = nn.Dropout(dropout)
 
-    def forward(self, x: Tensor, freqs: Tensor | None = None, mask: Tensor | None = None) -> Tensor:
-        x = x + self.drop(self.attn(self.norm1(x), q_freqs=freqs, k_freqs=freqs, key_mask=mask))
+    def forward(self, x: Tensor, freqs: Tensor | None = None, mask: Tensor | None = None,
+                causal: bool = False) -> Tensor:
+        x = x + self.drop(self.attn(self.norm1(x), q_freqs=freqs, k_freqs=freqs, key_mask=mask, causal=causal))
         return x + self.ff(self.norm2(x))
 
 
 class Encoder(nn.Module):
-    """A stack of EncoderLayers sharing one rotary embedding; positions are frame indices."""
+    """A stack of EncoderLayers sharing one rotary embedding; positions are frame indices; causal: each frame
+    attends to itself and the frames before it alone."""
 
     def __init__(self, dim: int, depth: int, heads: int, ff_dim: int, dropout: float = 0.0,
-                 attention_dropout: float = 0.0):
+                 attention_dropout: float = 0.0, causal: bool = False):
         super().__init__()
+        self.causal = causal
         self.rotary = RotaryEmbedding(dim // heads)
         self.layers = nn.ModuleList([EncoderLayer(dim, heads, ff_dim, dropout, attention_dropout) for _ in range(depth)])
 
@@ -44,5 +47,5 @@ class Encoder(nn.Module):
             return x
         freqs = rotary_freqs(self.rotary, torch.arange(x.shape[1], device=x.device))
         for layer in self.layers:
-            x = layer(x, freqs, mask)
+            x = layer(x, freqs, mask, self.causal)
         return x
