@@ -140,17 +140,12 @@ class GuideTransformer(nn.Module):
         b, frames, _ = h.shape
         drop = torch.zeros(b, dtype=torch.bool, device=h.device) if cond_drop is None else cond_drop.bool()
         memory = self.memory_norm(self.audio_proj(h))
-        if self.lookahead is None:
-            pooled = torch.where(drop[:, None], self.null_pooled.expand(b, -1),
-                                 self.audio_pool(masked_mean(memory, mask)))
-        else:
-            pooled = torch.where(drop[:, None, None], self.null_pooled.expand(b, frames, -1),
-                                 self.audio_pool(running_mean(memory, mask)))
+        mean = masked_mean(memory, mask) if self.lookahead is None else running_mean(memory, mask)  # (B[, T], dim)
+        per_sample = (b, *(1,) * (mean.dim() - 1))  # broadcasts a (B,) or (B, dim) over mean's shape
+        pooled = torch.where(drop.reshape(per_sample), self.null_pooled.expand_as(mean), self.audio_pool(mean))
         memory = torch.where(drop[:, None, None], self.null_memory.expand(b, frames, -1), memory)
         who = person_vector(self.person_embedding, person, b)
-        if who is not None:
-            pooled = pooled + (who if pooled.dim() == 2 else who[:, None])
-        return AudioContext(memory, mask, pooled)
+        return AudioContext(memory, mask, pooled if who is None else pooled + who.reshape(*per_sample[:-1], -1))
 
     def _input_ids(self, codes: Tensor, first_token: int) -> Tensor:
         """Flat codes (B, n) of tokens first_token ... -> embedding rows (offset by their level)."""
