@@ -515,8 +515,8 @@ def test_guide_sampling_tokens_prefix_and_seed():
 
 def test_a_guide_with_an_audio_lookahead_hears_each_keyframe_s_audio_up_to_its_frame_plus_the_lookahead():
     """A keyframe's logits stay when only later audio changes, and a window cut after it (a stream's first windows)
-    gives it the whole clip's logits; conv blocks read 1 frame past a frame each (1 here)."""
-    lookahead, past = 10, 1 + 1  # the lookahead, then what the mel conv and the conv block read past a frame
+    gives it the whole clip's logits."""
+    lookahead, past = 10, 1 + 1  # the lookahead, then the frames the mel conv and the one conv block read past one
     guide = GuideTransformer(dataclasses.replace(guide_cfg(), audio_lookahead=lookahead, num_people=2)).eval()
     person, audio = torch.tensor([1, 0]), feats(2, 120)
     codes = torch.randint(0, 32, (2, 4 * 4))

@@ -33,8 +33,8 @@ class AudioEncoderConfig:
     ff_dim: int = 512
     dropout: float = 0.1
     attention_dropout: float | None = None  # on the attention weights; None: `dropout` (attention_rate)
-    # each frame's features from the audio up to it (its convs read 2-3 frames past it): what a stream has heard
-    # ("log_mel" only; GuideTransformerConfig.audio_lookahead sets it)
+    # each frame's features from the audio up to it (its convs read conv_blocks + 1 frames past it): what a stream
+    # has heard ("log_mel" only; GuideTransformerConfig.audio_lookahead sets it)
     causal: bool = False
     # kind="pretrained": a transformers Wav2Vec2 / HuBERT / WavLM directory, fed 48 kHz waveform
     pretrained_dir: str | None = None
